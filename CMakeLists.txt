@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(magrains VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MAGRAINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MAGRAINS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(box2d REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MAGRAINS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Shaders are real files in shaders/, embedded at build time as C++ string literals.
+file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
+     ${CMAKE_SOURCE_DIR}/shaders/*.frag ${CMAKE_SOURCE_DIR}/shaders/*.geom)
+# Configs embedded too: the default scene ships inside the binary.
+set(EMBED_FILES ${SHADER_FILES} ${CMAKE_SOURCE_DIR}/configs/default.toml)
+set(EMBED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+add_custom_command(
+  OUTPUT ${EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${EMBED_FILES}"
+          -P ${CMAKE_SOURCE_DIR}/scripts/embed_files.cmake
+  DEPENDS ${EMBED_FILES} ${CMAKE_SOURCE_DIR}/scripts/embed_files.cmake
+  COMMENT "Embedding shaders and default config")
+
+# The library holds everything; every folder of src/ but cli/ is one layer of it.
+file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/physics/*.cpp ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/video/*.cpp ${CMAKE_SOURCE_DIR}/src/sweep/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/check/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp)
+add_library(magrains_lib STATIC ${LIB_SOURCES} ${EMBED_CPP})
+target_include_directories(magrains_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(magrains_lib PUBLIC
+  MAGRAINS_FONT_DIR="/usr/share/fonts/truetype/dejavu"
+  MAGRAINS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::OSMESA PkgConfig::FFMPEG
+  Threads::Threads)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(magrains ${CLI_SOURCES})
+target_link_libraries(magrains PRIVATE magrains_lib CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,50 @@
+#pragma once
+// Everything measured on one state (docs/analysis.md gives each definition).
+
+#include <string>
+#include <vector>
+
+#include "analysis/contact_graph.hpp"
+
+namespace mg::analysis {
+
+enum class ShapeClass { Monomer, Dimer, Globular, Linear, Branched };
+std::string shape_class_name(ShapeClass c);  // "monomer", "dimer", "globular", "linear", "branched"
+
+struct Cluster {
+  int id = 0;                  // index into Analysis::clusters; clusters sorted by size, largest first
+  std::vector<int> members;    // grain indices, ascending
+  int n_type1 = 0, n_type2 = 0;
+  double radius_of_gyration_d = 0;
+  double asphericity = 0;      // (l1 - l2)^2 / (l1 + l2)^2 of the 2D gyration tensor, in [0, 1]
+  ShapeClass shape = ShapeClass::Monomer;
+  int max_degree = 0;          // largest degree inside the cluster
+  int n_branch_points = 0;     // grains of degree >= 3 inside the cluster
+  double psi4 = 0, psi6 = 0;   // |mean bond-orientational order| over members with degree >= 1
+};
+
+struct Analysis {
+  ContactGraph graph;
+  std::vector<int> degree;     // per grain
+  std::vector<int> cluster;    // per grain: id into clusters
+  std::vector<Cluster> clusters;
+  double mean_degree = 0;      // <k> over all grains, isolated grains count 0
+  double mean_degree_type1 = 0;  // <k_1>
+  double mean_degree_type2 = 0;  // <k_2>
+  int mixed_contacts = 0;      // edges between a type-1 and a type-2 grain
+  int same_type_contacts = 0;  // edges between grains of one type
+  int cluster_count = 0;       // all connected components, monomers included
+  int largest_cluster = 0;
+  double monomer_fraction = 0;  // fraction of clusters that are monomers
+  double dimer_fraction = 0;    // fraction of clusters that are dimers
+  std::vector<int> size_histogram;  // size_histogram[s] = number of clusters of size s
+  int shape_counts[5] = {0, 0, 0, 0, 0};  // indexed by ShapeClass
+  double psi4 = 0, psi6 = 0;    // global |<psi>| over grains with degree >= 1
+};
+
+// Analyses `s` with the given contact graph (geometric or Box2D).
+Analysis analyse(const State& s, const ContactGraph& g);
+// Analyses `s` with geometric contacts.
+inline Analysis analyse(const State& s) { return analyse(s, geometric_contacts(s)); }
+
+}  // namespace mg::analysis

@@ -1,0 +1,32 @@
+// magrains: simulate, measure and draw the self-assembly of self-propelled magnetic grains.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"magrains: self-assembly of self-propelled magnetic grains (Box2D + OSMesa)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("magrains ") + MAGRAINS_VERSION);
+  int exit_code = 0;
+  mg::cli::add_run_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "magrains: %s\n", e.what());
+    return mg::kExitInputError;
+  } catch (const mg::InputError& e) {
+    std::fprintf(stderr, "magrains: %s\n", e.what());
+    return mg::kExitInputError;
+  } catch (const mg::RuntimeFailure& e) {
+    std::fprintf(stderr, "magrains: %s\n", e.what());
+    return mg::kExitRuntimeFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "magrains: internal error: %s\n", e.what());
+    return mg::kExitRuntimeFailure;
+  }
+  return exit_code;
+}

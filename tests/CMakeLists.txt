@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test executable per folder of tests/ keeps GL-free tests apart from GL ones.
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(unit_tests ${UNIT_TESTS})
+target_link_libraries(unit_tests PRIVATE magrains_lib GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE
+  MAGRAINS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAGRAINS_BINARY="$<TARGET_FILE:magrains>")
+add_dependencies(unit_tests magrains)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+if(GL_TESTS)
+  add_executable(gl_tests ${GL_TESTS})
+  target_link_libraries(gl_tests PRIVATE magrains_lib GTest::gtest_main)
+  target_compile_definitions(gl_tests PRIVATE
+    MAGRAINS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAGRAINS_BINARY="$<TARGET_FILE:magrains>")
+  add_dependencies(gl_tests magrains)
+  gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
