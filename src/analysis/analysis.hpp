@@ -21,6 +21,11 @@ struct Cluster {
   int max_degree = 0;          // largest degree inside the cluster
   int n_branch_points = 0;     // grains of degree >= 3 inside the cluster
   double psi4 = 0, psi6 = 0;   // |mean bond-orientational order| over members with degree >= 1
+  // Added by the analysis layer (docs/analysis.md):
+  int n_contacts = 0;          // edges inside the cluster
+  int n_long_arms = 0;         // chain ends of >= 2 grains (shape_class.hpp)
+  int backbone_grains = 0;     // grains on the longest path (exact for trees)
+  double psi4_local = 0, psi6_local = 0;  // mean |psi_n(i)| over members with degree >= 1
 };
 
 struct Analysis {
@@ -40,6 +45,10 @@ struct Analysis {
   std::vector<int> size_histogram;  // size_histogram[s] = number of clusters of size s
   int shape_counts[5] = {0, 0, 0, 0, 0};  // indexed by ShapeClass
   double psi4 = 0, psi6 = 0;    // global |<psi>| over grains with degree >= 1
+  // Added by the analysis layer (docs/analysis.md):
+  double psi4_local = 0, psi6_local = 0;  // mean |psi_n(i)| over grains with degree >= 1
+  int n_type1 = 0, n_type2 = 0;           // grains of each type
+  std::vector<int> degree_histogram;      // degree_histogram[k] = grains with degree k
 };
 
 // Analyses `s` with the given contact graph (geometric or Box2D).

@@ -1,0 +1,156 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/analysis.hpp"
+#include "analysis/shape_class.hpp"
+#include "analysis_states.hpp"
+
+namespace {
+using namespace mg;
+using namespace mg::analysis;
+using namespace mg::analysis::test;
+const double kPi = units::kPi;
+
+// The one cluster of a state that must hold exactly one cluster.
+Cluster only_cluster(const State& s) {
+  const Analysis a = analyse(s);
+  EXPECT_EQ(a.cluster_count, 1);
+  return a.clusters.at(0);
+}
+
+// Criterion (docs/analysis.md): size 1 is a monomer, size 2 a dimer; fractions are of clusters.
+TEST(AnalysisShapes, MonomersAndDimersAreCountedAsFractionsOfClusters) {
+  const Analysis a = analyse(state_of({disk(0, 0), disk(5, 0), disk(10, 0), disk(11, 0)}));
+  ASSERT_EQ(a.cluster_count, 3);
+  EXPECT_EQ(a.clusters[0].shape, ShapeClass::Dimer);
+  EXPECT_EQ(a.clusters[1].shape, ShapeClass::Monomer);
+  EXPECT_EQ(a.clusters[2].shape, ShapeClass::Monomer);
+  EXPECT_NEAR(a.monomer_fraction, 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(a.dimer_fraction, 1.0 / 3.0, 1e-15);
+  EXPECT_EQ(a.shape_counts[static_cast<int>(ShapeClass::Monomer)], 2);
+  EXPECT_NEAR(a.clusters[0].radius_of_gyration_d, 0.5, 1e-15);  // two points 1 d apart
+  EXPECT_NEAR(a.clusters[0].asphericity, 1.0, 1e-15);    // a segment
+  EXPECT_EQ(a.clusters[1].radius_of_gyration_d, 0.0);
+}
+
+// A straight chain of 10: inner grains degree 2, ends 1, linear; a segment of 10 points has
+// R_g = sqrt((N^2 - 1) / 12) d and asphericity 1 (1e-12).
+TEST(AnalysisShapes, StraightChainHasInnerDegreeTwoAndIsLinear) {
+  const State s = state_of(chain(10));
+  const Analysis a = analyse(s);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(a.degree[i], (i == 0 || i == 9) ? 1 : 2);
+  const Cluster& c = a.clusters.at(0);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+  EXPECT_NEAR(c.radius_of_gyration_d, std::sqrt(99.0 / 12.0), 1e-12);
+  EXPECT_NEAR(c.asphericity, 1.0, 1e-12);
+  EXPECT_EQ(c.n_long_arms, 2);
+  EXPECT_EQ(c.backbone_grains, 10);
+  // psi_n of a straight chain: every bond at 0 or pi, so both orders are 1 (no 2D arrangement).
+  EXPECT_NEAR(c.psi4, 1.0, 1e-12);
+  EXPECT_NEAR(c.psi6, 1.0, 1e-12);
+}
+
+// A chain bent along 250 degrees of a circle (14 disks, radius 3 d, touching neighbours) is
+// linear although its asphericity is far below the elongation threshold: the criterion for
+// one-grain-thick chains is topological (acyclic, backbone >= 2/3 of the grains).
+TEST(AnalysisShapes, CurvedChainIsLinearByTopologyNotByAsphericity) {
+  const double R = 3.0, step = 2 * std::asin(1.0 / (2 * R));
+  std::vector<Grain> g;
+  for (int i = 0; i < 14; ++i) g.push_back(disk(R * std::cos(i * step), R * std::sin(i * step)));
+  const Cluster c = only_cluster(state_of(g));
+  EXPECT_EQ(c.n_contacts, 13);
+  EXPECT_LT(c.asphericity, kElongatedAsphericity);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+}
+
+// A chain with one single side grain is still linear: arms shorter than 2 grains do not count.
+TEST(AnalysisShapes, ChainWithOneSideGrainIsLinear) {
+  std::vector<Grain> g = chain(8);
+  g.push_back(disk(3, 1));
+  const Cluster c = only_cluster(state_of(g));
+  EXPECT_EQ(c.n_branch_points, 1);
+  EXPECT_EQ(c.n_long_arms, 2);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+}
+
+// Compact patches are globular: a hexagonal patch of 2 rings (19 disks) and a 4 x 4 square
+// patch (asphericity 0 to 1e-12 by symmetry, many cycles, no long arms).
+TEST(AnalysisShapes, CompactHexAndSquarePatchesAreGlobular) {
+  const Cluster hex = only_cluster(hex_patch(2));
+  EXPECT_EQ(hex.shape, ShapeClass::Globular);
+  EXPECT_NEAR(hex.asphericity, 0.0, 1e-12);
+  const Cluster sq = only_cluster(square_patch(4, 4));
+  EXPECT_EQ(sq.shape, ShapeClass::Globular);
+  EXPECT_NEAR(sq.asphericity, 0.0, 1e-12);
+  EXPECT_EQ(only_cluster(hex_patch(1)).shape, ShapeClass::Globular);
+  EXPECT_EQ(only_cluster(state_of({disk(0, 0), disk(1, 0), disk(0.5, std::sqrt(0.75))})).shape,
+            ShapeClass::Globular);  // three disks in a triangle
+}
+
+// A ribbon two grains thick and 10 long (square lattice) has cycles but a gyration aspect
+// ratio sqrt(l1/l2) = sqrt(8.25 / 0.25) > 3: linear.
+TEST(AnalysisShapes, LongTwoGrainRibbonIsLinearByElongation) {
+  const Cluster c = only_cluster(square_patch(10, 2));
+  EXPECT_EQ(c.n_contacts, 9 * 2 + 10);  // cyclic: more than size - 1
+  EXPECT_NEAR(c.asphericity, std::pow(8.0 / 8.5, 2), 1e-12);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+}
+
+// Branched: three or more arms of >= 2 grains. A plus (4 arms of 3), a 3-armed star at 120
+// degrees (arms of 4), and a comb (a chain of 9 with three teeth of 2) are branched.
+TEST(AnalysisShapes, PlusStarAndCombAreBranched) {
+  std::vector<Grain> plus{disk(0, 0)};
+  for (const Grain& g : arms(0, 0, {0, kPi / 2, kPi, 3 * kPi / 2}, 3)) plus.push_back(g);
+  const Cluster p = only_cluster(state_of(plus));
+  EXPECT_EQ(p.shape, ShapeClass::Branched);
+  EXPECT_EQ(p.max_degree, 4);
+  EXPECT_EQ(p.n_branch_points, 1);
+  EXPECT_EQ(p.n_long_arms, 4);
+
+  std::vector<Grain> star{disk(0, 0)};
+  for (const Grain& g : arms(0, 0, {0.3, 0.3 + 2 * kPi / 3, 0.3 + 4 * kPi / 3}, 4)) star.push_back(g);
+  EXPECT_EQ(only_cluster(state_of(star)).shape, ShapeClass::Branched);
+
+  std::vector<Grain> comb = chain(9);
+  for (int x : {2, 4, 6})
+    for (int k = 1; k <= 2; ++k) comb.push_back(disk(x, k));
+  const Cluster c = only_cluster(state_of(comb));
+  EXPECT_EQ(c.n_long_arms, 5);  // three teeth and both ends of the spine
+  EXPECT_EQ(c.shape, ShapeClass::Branched);
+}
+
+// A compact core with three long arms is branched too, though it has cycles: a 7-disk
+// hexagon with arms of 3 leaving three alternate outer grains radially.
+TEST(AnalysisShapes, HexCoreWithThreeLongArmsIsBranched) {
+  State s = hex_patch(1);
+  for (double a : {0.0, 2 * kPi / 3, 4 * kPi / 3})
+    for (const Grain& g : arms(std::cos(a), std::sin(a), {a}, 3)) s.grains.push_back(g);
+  const Cluster c = only_cluster(s);
+  EXPECT_EQ(c.n_long_arms, 3);
+  EXPECT_EQ(c.shape, ShapeClass::Branched);
+}
+
+// One grain with four single grains around it (a "flower", the paper's type-1 grain
+// surrounded by type-2 grains) has no long arm and no elongation: globular, not branched.
+TEST(AnalysisShapes, GrainSurroundedBySingleGrainsIsGlobular) {
+  std::vector<Grain> g{disk(0, 0)};
+  for (const Grain& a : arms(0, 0, {0, kPi / 2, kPi, 3 * kPi / 2}, 1)) g.push_back(a);
+  const Cluster c = only_cluster(state_of(g));
+  EXPECT_EQ(c.n_long_arms, 0);
+  EXPECT_EQ(c.shape, ShapeClass::Globular);
+}
+
+// The classifier on its own: thresholds are applied as documented (>= at the boundary).
+TEST(AnalysisShapes, ClassifierAppliesDocumentedThresholdsAtTheirBoundaries) {
+  EXPECT_EQ(classify_shape({1, 0, 0, 1, 0.0}), ShapeClass::Monomer);
+  EXPECT_EQ(classify_shape({2, 1, 2, 2, 1.0}), ShapeClass::Dimer);
+  EXPECT_EQ(classify_shape({10, 9, 3, 6, 0.9}), ShapeClass::Branched);
+  EXPECT_EQ(classify_shape({6, 5, 2, 4, 0.1}), ShapeClass::Linear);    // tree, backbone 4/6 = 2/3
+  EXPECT_EQ(classify_shape({6, 5, 0, 3, 0.1}), ShapeClass::Globular);  // tree, backbone 1/2
+  EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity}), ShapeClass::Linear);
+  EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity - 1e-6}), ShapeClass::Globular);
+  EXPECT_EQ(shape_class_name(ShapeClass::Branched), "branched");
+}
+
+}  // namespace

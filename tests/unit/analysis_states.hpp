@@ -1,0 +1,82 @@
+#pragma once
+// Hand-built states for the analysis tests: grains placed exactly touching on lattices and
+// chains (no physics). Lengths in d; disks touch at centre distance 1.0 d.
+
+#include <cmath>
+#include <vector>
+
+#include "scene/state.hpp"
+
+namespace mg::analysis::test {
+
+inline Grain disk(double x, double y, int type = 1) {
+  Grain g;
+  g.type = type;
+  g.shape = Shape::Disk;
+  g.mu = type == 1 ? 1.0 : -1.0;
+  g.x_d = x;
+  g.y_d = y;
+  return g;
+}
+
+inline Grain triangle(double x, double y, double angle, int type = 1) {
+  Grain g = disk(x, y, type);
+  g.shape = Shape::Triangle;
+  g.angle_rad = angle;
+  return g;
+}
+
+inline State state_of(std::vector<Grain> grains) {
+  State s;
+  s.grains = std::move(grains);
+  return s;
+}
+
+// nx by ny disks on a square lattice of spacing 1 d; grain (i, j) has index j * nx + i.
+inline State square_patch(int nx, int ny) {
+  std::vector<Grain> g;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) g.push_back(disk(i, j, (i + j) % 2 == 0 ? 1 : 2));
+  return state_of(g);
+}
+
+// Disks on a triangular lattice of spacing 1 d inside a hexagon of `rings` rings around a
+// centre grain (index 0): 1 + 3 rings (rings + 1) grains.
+inline State hex_patch(int rings) {
+  std::vector<Grain> g{disk(0, 0)};
+  for (int q = -rings; q <= rings; ++q)
+    for (int r = -rings; r <= rings; ++r) {
+      if (std::abs(q + r) > rings || (q == 0 && r == 0)) continue;
+      g.push_back(disk(q + 0.5 * r, r * std::sqrt(3.0) / 2.0, 2));
+    }
+  return state_of(g);
+}
+
+// A straight chain of n disks along x starting at (x0, y0).
+inline std::vector<Grain> chain(int n, double x0 = 0, double y0 = 0) {
+  std::vector<Grain> g;
+  for (int i = 0; i < n; ++i) g.push_back(disk(x0 + i, y0, i % 2 == 0 ? 1 : 2));
+  return g;
+}
+
+// Arms of `length` disks leaving the point (x0, y0) at the given angles (radians), touching
+// each other along each arm; the centre grain itself is not included.
+inline std::vector<Grain> arms(double x0, double y0, const std::vector<double>& angles, int length) {
+  std::vector<Grain> g;
+  for (double a : angles)
+    for (int k = 1; k <= length; ++k) g.push_back(disk(x0 + k * std::cos(a), y0 + k * std::sin(a), 2));
+  return g;
+}
+
+inline State rotated(State s, double angle) {
+  const double c = std::cos(angle), sn = std::sin(angle);
+  for (Grain& g : s.grains) {
+    const double x = g.x_d, y = g.y_d;
+    g.x_d = c * x - sn * y;
+    g.y_d = sn * x + c * y;
+    g.angle_rad += angle;
+  }
+  return s;
+}
+
+}  // namespace mg::analysis::test
