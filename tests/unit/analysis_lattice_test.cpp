@@ -40,8 +40,8 @@ TEST(AnalysisLattice, RotatedSquarePatchKeepsPsi4OneWithin1e12) {
 }
 
 // Hexagonal patch of spacing 1 d with 3 rings (37 disks): interior degree 6, outer corners 3,
-// other rim grains 4; 9 R^2 + 3 R = 90 contacts; psi_6 = 1 (1e-12) while psi_4 stays below
-// 0.2: the two orders tell a triangular from a square arrangement.
+// other rim grains 4; 9 R^2 + 3 R = 90 contacts; psi_6 = 1 (1e-12) while psi_4 = 0 by the
+// six-fold symmetry (1e-12): the two orders tell a triangular from a square arrangement.
 TEST(AnalysisLattice, HexPatchHasInteriorDegreeSixAndPsi6OneWithin1e12) {
   const State s = hex_patch(3);
   ASSERT_EQ(s.grains.size(), 37u);
@@ -57,7 +57,8 @@ TEST(AnalysisLattice, HexPatchHasInteriorDegreeSixAndPsi6OneWithin1e12) {
   EXPECT_EQ(corners, 6);
   EXPECT_NEAR(a.psi6, 1.0, 1e-12);
   EXPECT_NEAR(a.psi6_local, 1.0, 1e-12);
-  EXPECT_LT(a.psi4, 0.2);
+  EXPECT_NEAR(a.psi4, 0.0, 1e-12);
+  EXPECT_LT(a.psi4_local, 0.1);  // only rim grains have a four-fold component
   EXPECT_EQ(a.degree_histogram, (std::vector<int>{0, 0, 0, 6, 12, 0, 19}));
 }
 
