@@ -35,12 +35,13 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert
 # Configs embedded too: the default scene ships inside the binary.
 set(EMBED_FILES ${SHADER_FILES} ${CMAKE_SOURCE_DIR}/configs/default.toml)
 set(EMBED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+string(REPLACE ";" "|" EMBED_FILES_ARG "${EMBED_FILES}")
 add_custom_command(
   OUTPUT ${EMBED_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${EMBED_FILES}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${EMBED_FILES_ARG}"
           -P ${CMAKE_SOURCE_DIR}/scripts/embed_files.cmake
   DEPENDS ${EMBED_FILES} ${CMAKE_SOURCE_DIR}/scripts/embed_files.cmake
-  COMMENT "Embedding shaders and default config")
+  COMMENT "Embedding shaders and default config" VERBATIM)
 
 # The library holds everything; every folder of src/ but cli/ is one layer of it.
 file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS
@@ -48,7 +49,8 @@ file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/physics/*.cpp ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
      ${CMAKE_SOURCE_DIR}/src/video/*.cpp ${CMAKE_SOURCE_DIR}/src/sweep/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/check/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp)
+     ${CMAKE_SOURCE_DIR}/src/check/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/run/*.cpp)
 add_library(magrains_lib STATIC ${LIB_SOURCES} ${EMBED_CPP})
 target_include_directories(magrains_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(magrains_lib PUBLIC
@@ -66,3 +68,8 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# The all-pairs dipole sum vectorises only when its additions may be reordered; the order is
+# still fixed at compile time, so results stay bit-for-bit reproducible for a build.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/physics/magnetic.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3;-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")

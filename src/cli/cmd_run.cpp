@@ -1,12 +1,39 @@
+// magrains run [CONFIG] [--seed N] [--out DIR] [--set key=value ...]
+#include <cstdio>
+#include <filesystem>
+
 #include "cli/commands.hpp"
+#include "cli/scene_args.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "run/run_scene.hpp"
 
 namespace mg::cli {
+
 void add_run_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("run", "Simulate one scene and write its analysis");
-  cmd->callback([&exit_code] {
+  auto* cmd = app.add_subcommand("run", "Simulate one scene and write config.toml, summary.json and final.xyz");
+  auto args = std::make_shared<SceneArgs>();
+  auto out = std::make_shared<std::string>("out/run");
+  add_scene_args(*cmd, *args);
+  cmd->add_option("--out", *out, "Output folder")->capture_default_str();
+  cmd->callback([args, out, &exit_code] {
+    const SceneConfig config = resolve_scene(*args);
+    install_interrupt_handler();
+    run::RunOptions opt;
+    opt.interrupt = interrupt_flag();
+    opt.trajectory_path = std::filesystem::path(*out) / "trajectory.xyz";
+    ensure_directory(*out);
+    const run::RunResult r = run::run_scene(config, opt);
+    run::write_run_folder(*out, r);
+    std::fprintf(stderr, "magrains: wrote %s/{config.toml,summary.json,final.xyz}\n", out->c_str());
     exit_code = 0;
-    throw RuntimeFailure("run: not implemented yet");
+    if (r.outcome.reason == physics::StopReason::Interrupted) exit_code = kExitInterrupted;
+    if (r.outcome.reason == physics::StopReason::Unstable) {
+      std::fprintf(stderr, "magrains: run unstable: %s (last good state saved)\n", r.outcome.message.c_str());
+      exit_code = kExitRuntimeFailure;
+    }
   });
 }
+
 }  // namespace mg::cli

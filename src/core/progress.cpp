@@ -1,0 +1,56 @@
+#include "core/progress.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace mg {
+
+Progress::Progress(std::string label, std::string unit, bool enabled)
+    : label_(std::move(label)), unit_(std::move(unit)), enabled_(enabled), tty_(::isatty(2) != 0),
+      start_(Clock::now()), last_(start_ - std::chrono::hours(1)) {}
+
+std::string Progress::format_duration(double s) {
+  char buf[32];
+  if (s < 0 || s != s) return "?";
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.1fs", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  return buf;
+}
+
+void Progress::update(double done, double total, const std::string& detail) {
+  if (!enabled_) return;
+  const auto now = Clock::now();
+  const double since_last = std::chrono::duration<double>(now - last_).count();
+  if (since_last < (tty_ ? 0.2 : 5.0)) return;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0;
+  std::string line = label_;
+  char buf[160];
+  if (total > 0) {
+    const double frac = done / total;
+    const int width = 20, filled = static_cast<int>(frac * width + 0.5);
+    line += " [" + std::string(std::min(filled, width), '#') + std::string(width - std::min(filled, width), '.') + "]";
+    std::snprintf(buf, sizeof buf, " %3.0f%% %.0f/%.0f %s, %.4g %s/s, ETA %s", 100 * frac, done, total,
+                  unit_.c_str(), rate, unit_.c_str(), rate > 0 ? format_duration((total - done) / rate).c_str() : "?");
+  } else {
+    std::snprintf(buf, sizeof buf, " %.0f %s, %.4g %s/s", done, unit_.c_str(), rate, unit_.c_str());
+  }
+  line += buf;
+  if (!detail.empty()) line += ", " + detail;
+  std::fprintf(stderr, tty_ ? "\r\033[K%s" : "%s\n", line.c_str());
+  std::fflush(stderr);
+  last_ = now;
+  last_done_ = done;
+  drawn_ = true;
+}
+
+void Progress::finish(const std::string& detail) {
+  if (!enabled_) return;
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  std::fprintf(stderr, "%s%s done in %s%s%s\n", tty_ && drawn_ ? "\r\033[K" : "", label_.c_str(),
+               format_duration(elapsed).c_str(), detail.empty() ? "" : ": ", detail.c_str());
+}
+
+}  // namespace mg

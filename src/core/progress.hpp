@@ -1,0 +1,30 @@
+#pragma once
+// A progress line on stderr for long work: what is done, the rate, the ETA.
+// Redrawn in place on a terminal, one line every few seconds otherwise (logs, CI).
+
+#include <chrono>
+#include <string>
+
+namespace mg {
+
+class Progress {
+ public:
+  // `label` starts the line; `unit` names what is counted ("steps", "frames", "runs").
+  Progress(std::string label, std::string unit, bool enabled = true);
+  // Reports `done` of `total` (total <= 0: unknown). `detail` is appended as is.
+  void update(double done, double total, const std::string& detail = "");
+  // Ends the line with a final message.
+  void finish(const std::string& detail = "");
+
+  static std::string format_duration(double seconds);  // "1h02m", "3m05s", "12.3s"
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string label_, unit_;
+  bool enabled_, tty_;
+  Clock::time_point start_, last_;
+  double last_done_ = 0;
+  bool drawn_ = false;
+};
+
+}  // namespace mg

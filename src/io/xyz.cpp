@@ -1,0 +1,152 @@
+#include "io/xyz.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace mg::io {
+namespace {
+constexpr const char* kProperties =
+    "id:I:1:species:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:degree:I:1:"
+    "velo:R:3:omega:R:1:angle:R:1";
+constexpr int kColumns = 19;
+
+std::string g17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Value of key=... in the comment line, or "" when absent.
+std::string comment_value(const std::string& line, const std::string& key) {
+  const std::string k = key + "=";
+  std::size_t pos = 0;
+  while ((pos = line.find(k, pos)) != std::string::npos) {
+    if (pos == 0 || line[pos - 1] == ' ') break;
+    pos += k.size();
+  }
+  if (pos == std::string::npos) return "";
+  pos += k.size();
+  if (pos < line.size() && line[pos] == '"') {
+    auto end = line.find('"', pos + 1);
+    return line.substr(pos + 1, end == std::string::npos ? std::string::npos : end - pos - 1);
+  }
+  return line.substr(pos, line.find(' ', pos) - pos);
+}
+}  // namespace
+
+void write_xyz_frame(std::ostream& os, const State& s, const GrainLabels& labels) {
+  const double R = s.arena.circumradius_d, L = 2 * R;
+  os << s.grains.size() << "\n";
+  os << "Lattice=\"" << g17(L) << " 0 0 0 " << g17(L) << " 0 0 0 1\" Origin=\"" << g17(-R) << " " << g17(-R)
+     << " -0.5\" Properties=" << kProperties << " pbc=\"F F F\" Time=" << g17(s.time_s) << " step=" << s.step
+     << " arena_sides=" << s.arena.sides << " arena_circumradius_d=" << g17(R) << "\n";
+  for (std::size_t i = 0; i < s.grains.size(); ++i) {
+    const Grain& g = s.grains[i];
+    const int cluster = i < labels.cluster.size() ? labels.cluster[i] : -1;
+    const int degree = i < labels.degree.size() ? labels.degree[i] : 0;
+    os << i << " type" << g.type << " " << g17(g.x_d) << " " << g17(g.y_d) << " 0 0 0 "
+       << g17(std::sin(g.angle_rad / 2)) << " " << g17(std::cos(g.angle_rad / 2)) << " "
+       << g17(geometry::bounding_radius_d(g.shape)) << " " << shape_name(g.shape) << " " << g17(g.mu) << " "
+       << cluster << " " << degree << " " << g17(g.vx_dps) << " " << g17(g.vy_dps) << " 0 " << g17(g.omega_radps)
+       << " " << g17(g.angle_rad) << "\n";
+  }
+}
+
+void write_xyz_file(const std::filesystem::path& path, const State& s, const GrainLabels& labels) {
+  std::ostringstream os;
+  write_xyz_frame(os, s, labels);
+  write_file_atomically(path, os.str());
+}
+
+State read_xyz_text(const std::string& text, const std::string& source, GrainLabels* labels) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  auto bad = [&](const std::string& what) -> InputError {
+    return InputError(source + ":" + std::to_string(line_no) + ": " + what);
+  };
+  State last;
+  GrainLabels last_labels;
+  bool any = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::size_t n = 0;
+    try {
+      std::size_t used = 0;
+      const long long v = std::stoll(line, &used);
+      if (v < 0 || line.find_first_not_of(" \t\r", used) != std::string::npos) throw std::invalid_argument("");
+      n = static_cast<std::size_t>(v);
+    } catch (const std::exception&) {
+      throw bad("expected the number of grains, got \"" + line.substr(0, 40) + "\"");
+    }
+    if (!std::getline(in, line)) throw bad("missing the comment line after the grain count");
+    ++line_no;
+    if (comment_value(line, "Properties") != kProperties)
+      throw bad("Properties= is not that of a magrains state (expected " + std::string(kProperties) + ")");
+    State s;
+    GrainLabels lab;
+    try {
+      s.time_s = std::stod(comment_value(line, "Time"));
+      s.step = std::stoll(comment_value(line, "step"));
+      s.arena.sides = std::stoi(comment_value(line, "arena_sides"));
+      s.arena.circumradius_d = std::stod(comment_value(line, "arena_circumradius_d"));
+    } catch (const std::exception&) {
+      throw bad("comment line lacks Time=, step=, arena_sides= or arena_circumradius_d=");
+    }
+    if (s.arena.sides < 3 || !(s.arena.circumradius_d > 0)) throw bad("arena_sides or arena_circumradius_d out of range");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::getline(in, line)) throw bad("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " grains");
+      ++line_no;
+      std::istringstream ls(line);
+      std::vector<std::string> col;
+      for (std::string w; ls >> w;) col.push_back(w);
+      if (col.size() != kColumns)
+        throw bad("expected " + std::to_string(kColumns) + " columns, got " + std::to_string(col.size()));
+      Grain g;
+      if (col[1] == "type1") g.type = 1;
+      else if (col[1] == "type2") g.type = 2;
+      else throw bad("species must be type1 or type2, got \"" + col[1] + "\"");
+      if (col[10] == "disk") g.shape = Shape::Disk;
+      else if (col[10] == "triangle") g.shape = Shape::Triangle;
+      else throw bad("shape must be disk or triangle, got \"" + col[10] + "\"");
+      auto num = [&](int c) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(col[c], &used);
+          if (used != col[c].size() || !std::isfinite(v)) throw std::invalid_argument("");
+          return v;
+        } catch (const std::exception&) {
+          throw bad("column " + std::to_string(c + 1) + " is not a finite number: \"" + col[c] + "\"");
+        }
+      };
+      g.x_d = num(2), g.y_d = num(3), g.mu = num(11);
+      g.vx_dps = num(14), g.vy_dps = num(15), g.omega_radps = num(17);
+      g.angle_rad = num(18);
+      lab.cluster.push_back(static_cast<int>(num(12)));
+      lab.degree.push_back(static_cast<int>(num(13)));
+      s.grains.push_back(g);
+    }
+    last = std::move(s);
+    last_labels = std::move(lab);
+    any = true;
+  }
+  if (!any) throw InputError(source + ": holds no state (empty file)");
+  if (labels) *labels = std::move(last_labels);
+  return last;
+}
+
+State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open state file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return read_xyz_text(ss.str(), path.string(), labels);
+}
+
+}  // namespace mg::io

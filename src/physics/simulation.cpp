@@ -1,0 +1,279 @@
+#include "physics/simulation.hpp"
+
+#include <box2d/box2d.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "physics/magnetic.hpp"
+
+namespace mg::physics {
+
+std::string stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::None: return "none";
+    case StopReason::KineticEnergy: return "kinetic_energy";
+    case StopReason::AtRest: return "at_rest";
+    case StopReason::TimeLimit: return "t_max";
+    case StopReason::Interrupted: return "interrupted";
+    case StopReason::Unstable: return "unstable";
+  }
+  return "?";
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+constexpr std::uintptr_t kWallTag = 0;  // body user data: 0 wall, i + 1 grain i
+
+int grain_of(const b2Fixture* f) {
+  return static_cast<int>(const_cast<b2Fixture*>(f)->GetBody()->GetUserData().pointer) - 1;
+}
+
+// Box2D mixes the friction of two fixtures as sqrt(f1 f2) and restitution as the maximum;
+// this listener sets each new contact's coefficients to the configured pair values instead.
+class ContactMaterials : public b2ContactListener {
+ public:
+  ContactMaterials(const SceneConfig& c) : c_(c) {}
+  void BeginContact(b2Contact* contact) override {
+    const bool wall = grain_of(contact->GetFixtureA()) < 0 || grain_of(contact->GetFixtureB()) < 0;
+    contact->SetFriction(static_cast<float>(wall ? c_.wall_friction : c_.grain_friction));
+    contact->SetRestitution(static_cast<float>(wall ? c_.wall_restitution : c_.grain_restitution));
+  }
+
+ private:
+  const SceneConfig& c_;
+};
+}  // namespace
+
+struct Simulation::World {
+  explicit World(const SceneConfig& c) : world(b2Vec2(0, 0)), materials(c) {}
+  b2World world;
+  ContactMaterials materials;
+  std::vector<b2Body*> bodies;  // one per grain, same order as State::grains
+};
+
+Simulation::Simulation(const SceneConfig& config, const State& initial)
+    : config_(config), world_(std::make_unique<World>(config_)), state_(initial) {
+  b2World& w = world_->world;
+  w.SetContactListener(&world_->materials);
+  w.SetAllowSleeping(sleeping_enabled());
+  w.SetContinuousPhysics(config_.bullets);
+
+  // The wall: a static chain loop along the polygon. Box2D 2.4 chains are one-sided and
+  // collide on the right of each edge, so the vertices go clockwise to face the inside.
+  b2BodyDef ground_def;
+  ground_def.userData.pointer = kWallTag;
+  b2Body* ground = w.CreateBody(&ground_def);
+  std::vector<b2Vec2> verts;
+  for (int i = state_.arena.sides; i > 0; --i) {
+    const auto v = state_.arena.vertex(i % state_.arena.sides);
+    verts.emplace_back(static_cast<float>(v.x), static_cast<float>(v.y));
+  }
+  b2ChainShape chain;
+  chain.CreateLoop(verts.data(), static_cast<int32>(verts.size()));
+  b2FixtureDef wall_fd;
+  wall_fd.shape = &chain;
+  wall_fd.friction = static_cast<float>(config_.wall_friction);
+  wall_fd.restitution = static_cast<float>(config_.wall_restitution);
+  wall_fd.restitutionThreshold = static_cast<float>(config_.restitution_threshold_mps);
+  ground->CreateFixture(&wall_fd);
+  // The base the friction joints hold on to: a body of its own, because Box2D never lets two
+  // bodies joined by a joint collide, and grains must collide with the wall.
+  b2Body* base = w.CreateBody(&ground_def);
+
+  b2CircleShape disk;
+  disk.m_radius = static_cast<float>(geometry::kDiskRadius_d);
+  b2PolygonShape triangle;
+  {
+    const auto v = geometry::triangle_vertices(0, 0, 0);
+    b2Vec2 p[3];
+    for (int j = 0; j < 3; ++j) p[j].Set(static_cast<float>(v[j].x), static_cast<float>(v[j].y));
+    triangle.Set(p, 3);
+  }
+  const double nu = config_.base_friction_coefficient;
+  const double m = units::kGrainMass_kg;
+  for (std::size_t i = 0; i < state_.grains.size(); ++i) {
+    const Grain& g = state_.grains[i];
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(static_cast<float>(g.x_d), static_cast<float>(g.y_d));
+    bd.angle = static_cast<float>(g.angle_rad);
+    bd.linearVelocity.Set(static_cast<float>(g.vx_dps), static_cast<float>(g.vy_dps));
+    bd.angularVelocity = static_cast<float>(g.omega_radps);
+    bd.bullet = config_.bullets;
+    bd.userData.pointer = i + 1;
+    b2Body* body = w.CreateBody(&bd);
+    b2FixtureDef fd;
+    fd.shape = g.shape == Shape::Disk ? static_cast<b2Shape*>(&disk) : static_cast<b2Shape*>(&triangle);
+    fd.density = static_cast<float>(units::kArealDensity_kgpm2);
+    fd.friction = static_cast<float>(config_.grain_friction);
+    fd.restitution = static_cast<float>(config_.grain_restitution);
+    fd.restitutionThreshold = static_cast<float>(config_.restitution_threshold_mps);
+    body->CreateFixture(&fd);
+    if (config_.base_friction == BaseFriction::Coulomb && nu > 0) {
+      // Coulomb friction with the base: a velocity constraint to the static ground whose
+      // force is capped at nu m g and torque at nu m g <|r|> (MODEL.md).
+      b2FrictionJointDef jd;
+      jd.Initialize(base, body, body->GetWorldCenter());
+      jd.maxForce = static_cast<float>(nu * m * units::kG_mps2);
+      jd.maxTorque = static_cast<float>(nu * m * units::kG_mps2 * geometry::mean_radius_d(g.shape));
+      w.CreateJoint(&jd);
+    }
+    world_->bodies.push_back(body);
+    if (g.mu != 0 && config_.magnetic_prefactor != 0) dipole_grains_.push_back(static_cast<int>(i));
+  }
+  if (dipole_grains_.size() < 2) dipole_grains_.clear();  // one dipole alone feels no force
+  rest_fx_.assign(state_.grains.size(), std::numeric_limits<double>::quiet_NaN());
+  rest_fy_ = rest_fx_;
+  kinetic_energy_J_ = mg::kinetic_energy_J(state_);
+}
+
+Simulation::~Simulation() = default;
+
+bool Simulation::sleeping_enabled() const {
+  return config_.sleep && config_.base_friction == BaseFriction::Coulomb;
+}
+
+bool Simulation::propelled() const { return state_.time_s < config_.t_off_s; }
+
+int Simulation::awake_count() const {
+  int n = 0;
+  for (const b2Body* b : world_->bodies) n += b->IsAwake();
+  return n;
+}
+
+void Simulation::apply_magnetic_forces() {
+  if (dipole_grains_.empty()) return;
+  const std::size_t n = dipole_grains_.size();
+  mx_.resize(n), my_.resize(n), mmu_.resize(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    const Grain& g = state_.grains[dipole_grains_[a]];
+    mx_[a] = g.x_d, my_[a] = g.y_d, mmu_[a] = g.mu;
+  }
+  MagneticOptions opt{config_.magnetic_prefactor * units::kWeight_N, config_.magnetic_cutoff_d, config_.cell_list,
+                      config_.force_precision};
+  magnetic_forces(opt, mx_, my_, mmu_, mfx_, mfy_);
+  const double wake_change_N = kWakeForceChange * config_.base_friction_coefficient * units::kWeight_N;
+  for (std::size_t a = 0; a < n; ++a) {
+    const int i = dipole_grains_[a];
+    b2Body* b = world_->bodies[i];
+    if (!b->IsAwake()) {
+      // Asleep: Coulomb friction holds it against this force. Keep it asleep while the force
+      // stays what it was when it fell asleep.
+      if (std::isnan(rest_fx_[i])) {
+        rest_fx_[i] = mfx_[a], rest_fy_[i] = mfy_[a];
+        continue;
+      }
+      if (std::hypot(mfx_[a] - rest_fx_[i], mfy_[a] - rest_fy_[i]) <= wake_change_N) continue;
+      b->SetAwake(true);
+    }
+    rest_fx_[i] = std::numeric_limits<double>::quiet_NaN();
+    b->ApplyForceToCenter(b2Vec2(static_cast<float>(mfx_[a]), static_cast<float>(mfy_[a])), false);
+  }
+}
+
+void Simulation::apply_seed_friction() {
+  // The authors' base friction (MODEL.md): above a velocity threshold an opposing force
+  // nu m g and spin damping 0.95 per step; below it the grain is stopped outright.
+  const double nu = config_.base_friction_coefficient;
+  const double threshold_mps = nu * units::kG_mps2 * config_.dt_s;
+  const double f_N = nu * units::kWeight_N;
+  for (b2Body* b : world_->bodies) {
+    const b2Vec2 v = b->GetLinearVelocity();
+    const double speed = v.Length();
+    if (speed > threshold_mps) {
+      b->ApplyForceToCenter(b2Vec2(static_cast<float>(-f_N * v.x / speed), static_cast<float>(-f_N * v.y / speed)), true);
+      b->SetAngularVelocity(0.95f * b->GetAngularVelocity());
+    } else {
+      b->SetLinearVelocity(b2Vec2(0, 0));
+      b->SetAngularVelocity(0);
+    }
+  }
+}
+
+void Simulation::apply_propulsion() {
+  if (!propelled() || state_.step % config_.period_steps != 0 || config_.impulse_force_fw == 0) return;
+  const double j_Ns = config_.impulse_force_fw * units::kWeight_N * config_.dt_s;
+  for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
+    b2Body* b = world_->bodies[i];
+    const Grain& g = state_.grains[i];
+    const double angle = config_.frame == PropulsionFrame::Body ? g.angle_rad : config_.lab_direction_rad;
+    const bool reverse = g.type == 1 ? config_.reverse_type1 : config_.reverse_type2;
+    const double s = reverse ? -j_Ns : j_Ns;
+    b->ApplyLinearImpulseToCenter(b2Vec2(static_cast<float>(s * std::cos(angle)), static_cast<float>(s * std::sin(angle))), true);
+  }
+}
+
+void Simulation::read_back() {
+  State next = state_;
+  const double R = state_.arena.circumradius_d;
+  for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
+    const b2Body* b = world_->bodies[i];
+    Grain& g = next.grains[i];
+    const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
+    g.x_d = p.x, g.y_d = p.y, g.angle_rad = b->GetAngle();
+    g.vx_dps = v.x, g.vy_dps = v.y, g.omega_radps = b->GetAngularVelocity();
+    const bool finite = std::isfinite(g.x_d) && std::isfinite(g.y_d) && std::isfinite(g.angle_rad) &&
+                        std::isfinite(g.vx_dps) && std::isfinite(g.vy_dps) && std::isfinite(g.omega_radps);
+    if (!finite || g.x_d * g.x_d + g.y_d * g.y_d > R * R) {
+      std::ostringstream os;
+      os << "step " << state_.step + 1 << ": grain " << i << (finite ? " left the arena" : " has a NaN or Inf")
+         << " at (" << g.x_d << ", " << g.y_d << ")";
+      instability_ = os.str();
+      return;
+    }
+  }
+  next.time_s = (state_.step + 1) * config_.dt_s;
+  next.step = state_.step + 1;
+  state_ = std::move(next);
+  kinetic_energy_J_ = mg::kinetic_energy_J(state_);
+}
+
+void Simulation::step() {
+  if (!instability_.empty()) return;
+  auto t0 = Clock::now();
+  apply_magnetic_forces();
+  auto t1 = Clock::now();
+  timings_.magnetic_s += std::chrono::duration<double>(t1 - t0).count();
+  if (config_.base_friction == BaseFriction::Seed) apply_seed_friction();
+  apply_propulsion();
+  auto t2 = Clock::now();
+  timings_.propulsion_friction_s += std::chrono::duration<double>(t2 - t1).count();
+  world_->world.Step(static_cast<float>(config_.dt_s), config_.velocity_iterations, config_.position_iterations);
+  auto t3 = Clock::now();
+  timings_.box2d_s += std::chrono::duration<double>(t3 - t2).count();
+  read_back();
+  timings_.readback_s += seconds_since(t3);
+}
+
+StopReason Simulation::stop_reason() const {
+  if (!instability_.empty()) return StopReason::Unstable;
+  const double t = state_.time_s;
+  if (t >= config_.t_max_s) return StopReason::TimeLimit;
+  if (propelled()) return StopReason::None;
+  // Every grain asleep: nothing moves and the forces on each grain are those it sleeps
+  // under, so no later step can change the state.
+  if (sleeping_enabled() && awake_count() == 0) return StopReason::AtRest;
+  if (t < config_.min_time_s) return StopReason::None;
+  if (kinetic_energy_J_ < config_.ke_threshold_fwd * units::kWeight_N * units::kD_m) return StopReason::KineticEnergy;
+  return StopReason::None;
+}
+
+std::vector<std::pair<int, int>> Simulation::touching_pairs() const {
+  std::vector<std::pair<int, int>> pairs;
+  for (const b2Contact* c = world_->world.GetContactList(); c; c = c->GetNext()) {
+    if (!c->IsTouching()) continue;
+    int a = grain_of(c->GetFixtureA()), b = grain_of(c->GetFixtureB());
+    if (a < 0 || b < 0) continue;
+    if (a > b) std::swap(a, b);
+    pairs.emplace_back(a, b);
+  }
+  return pairs;
+}
+
+}  // namespace mg::physics

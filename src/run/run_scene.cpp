@@ -1,0 +1,146 @@
+#include "run/run_scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/analysis_json.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "io/xyz.hpp"
+#include "scene/placement.hpp"
+
+namespace mg::run {
+namespace {
+
+io::GrainLabels labels_of(const analysis::Analysis& a) { return {a.cluster, a.degree}; }
+
+// Streams trajectory frames to a temporary file, renamed into place when the run ends.
+class TrajectoryWriter {
+ public:
+  TrajectoryWriter(const std::filesystem::path& path, int every) : path_(path), every_(every) {
+    if (path.empty() || every <= 0) return;
+    tmp_ = temporary_path_for(path);
+    out_.open(tmp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw RuntimeFailure("cannot write " + path.string());
+  }
+  void maybe_write(const State& s) {
+    if (out_.is_open() && s.step % every_ == 0) io::write_xyz_frame(out_, s);
+  }
+  void close() {
+    if (!out_.is_open()) return;
+    out_.close();
+    if (!out_) throw RuntimeFailure("cannot write " + path_.string());
+    std::error_code ec;
+    std::filesystem::rename(tmp_, path_, ec);
+    if (ec) throw RuntimeFailure("cannot write " + path_.string() + ": " + ec.message());
+  }
+  ~TrajectoryWriter() {
+    if (out_.is_open()) {
+      out_.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp_, ec);
+    }
+  }
+
+ private:
+  std::filesystem::path path_, tmp_;
+  int every_;
+  std::ofstream out_;
+};
+
+}  // namespace
+
+RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
+  RunResult r;
+  r.config = config;
+  r.initial_state = initial_state(config);
+  physics::Simulation sim(config, r.initial_state);
+  TrajectoryWriter trajectory(options.trajectory_path, config.trajectory_every_steps);
+  trajectory.maybe_write(sim.state());
+
+  Progress progress(options.label, "steps", options.progress);
+  const double fw_d = units::kWeight_N * units::kD_m;
+  const double t_expect = std::max(config.t_off_s, config.min_time_s);
+  r.outcome = physics::run_until_stop(
+      sim,
+      [&](const physics::Simulation& s) {
+        trajectory.maybe_write(s.state());
+        if (options.on_step) options.on_step(s);
+        if (options.progress && s.state().step % 100 == 0) {
+          char buf[128];
+          std::snprintf(buf, sizeof buf, "t %.2f s, %s, KE %.3g F_w d", s.state().time_s,
+                        s.propelled() ? "propelled" : "relaxing", s.kinetic_energy_J() / fw_d);
+          // Until t_off the length of the run is known; after, the energy decides.
+          progress.update(static_cast<double>(s.state().step),
+                          s.propelled() ? t_expect / config.dt_s : 0.0, buf);
+        }
+      },
+      options.interrupt);
+  trajectory.close();
+  r.final_state = sim.state();
+  r.timings = sim.timings();
+  r.final_kinetic_energy_J = sim.kinetic_energy_J();
+  r.analysis = analysis::analyse(r.final_state);
+
+  // Box2D's touching contacts against the geometric graph (docs/analysis.md).
+  auto box2d = analysis::graph_from_edges(static_cast<int>(r.final_state.grains.size()), sim.touching_pairs());
+  r.box2d_edges = static_cast<int>(box2d.edges.size());
+  const auto& geo = r.analysis.graph.edges;
+  std::vector<std::pair<int, int>> diff;
+  std::set_difference(box2d.edges.begin(), box2d.edges.end(), geo.begin(), geo.end(), std::back_inserter(diff));
+  r.box2d_edges_not_geometric = static_cast<int>(diff.size());
+  diff.clear();
+  std::set_difference(geo.begin(), geo.end(), box2d.edges.begin(), box2d.edges.end(), std::back_inserter(diff));
+  r.geometric_edges_not_box2d = static_cast<int>(diff.size());
+
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s at t = %.2f s (%lld steps), <k_1> = %.3f, %d clusters",
+                physics::stop_reason_name(r.outcome.reason).c_str(), r.final_state.time_s,
+                static_cast<long long>(r.final_state.step), r.analysis.mean_degree_type1, r.analysis.cluster_count);
+  progress.finish(buf);
+  return r;
+}
+
+std::string summary_json(const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["magrains_version"] = MAGRAINS_VERSION;
+  j["mixture"] = r.config.mixture;
+  j["mix_ratio"] = r.config.mix_ratio;
+  j["dipole_ratio"] = r.config.dipole_ratio;
+  j["seed"] = r.config.seed;
+  j["base_friction"] = std::string(base_friction_name(r.config.base_friction));
+  j["n_grains"] = r.final_state.grains.size();
+  j["n_type1"] = r.config.n_type1();
+  j["packing_fraction"] = r.config.packing_fraction();
+  j["steps"] = r.final_state.step;
+  j["simulated_time_s"] = r.final_state.time_s;
+  j["stop_reason"] = physics::stop_reason_name(r.outcome.reason);
+  if (!r.outcome.message.empty()) j["instability"] = r.outcome.message;
+  j["final_kinetic_energy_J"] = r.final_kinetic_energy_J;
+  j["final_kinetic_energy_fwd"] = r.final_kinetic_energy_J / (units::kWeight_N * units::kD_m);
+  j["wall_seconds"] = r.outcome.wall_s;
+  j["steps_per_second"] = r.outcome.wall_s > 0 ? r.final_state.step / r.outcome.wall_s : 0.0;
+  j["timings_s"] = {{"box2d_step", r.timings.box2d_s},
+                    {"magnetic", r.timings.magnetic_s},
+                    {"propulsion_friction", r.timings.propulsion_friction_s},
+                    {"readback", r.timings.readback_s}};
+  j["contacts"] = {{"box2d_touching_edges", r.box2d_edges},
+                   {"box2d_not_geometric", r.box2d_edges_not_geometric},
+                   {"geometric_not_box2d", r.geometric_edges_not_box2d}};
+  j["analysis"] = analysis::to_json(r.analysis);
+  return j.dump(2) + "\n";
+}
+
+void write_run_folder(const std::filesystem::path& dir, const RunResult& r) {
+  ensure_directory(dir);
+  write_file_atomically(dir / "config.toml", to_toml(r.config));
+  io::write_xyz_file(dir / "final.xyz", r.final_state, labels_of(r.analysis));
+  write_file_atomically(dir / "summary.json", summary_json(r));
+}
+
+}  // namespace mg::run

@@ -1,0 +1,46 @@
+#pragma once
+// One scene from config to analysed final state, and the run folder that records it.
+// Every command that simulates (run, render, panel, movie, sweep, check) goes through here.
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "analysis/analysis.hpp"
+#include "physics/runner.hpp"
+#include "scene/config.hpp"
+
+namespace mg::run {
+
+struct RunOptions {
+  bool progress = true;                  // progress line on stderr
+  std::string label = "run";             // starts the progress line
+  const std::atomic<bool>* interrupt = nullptr;
+  std::function<void(const physics::Simulation&)> on_step;  // after every step
+  std::filesystem::path trajectory_path;  // non-empty with output.trajectory_every_steps > 0
+};
+
+struct RunResult {
+  SceneConfig config;
+  State initial_state, final_state;
+  analysis::Analysis analysis;           // of the final state, geometric contacts
+  physics::RunOutcome outcome;
+  physics::StepTimings timings;
+  double final_kinetic_energy_J = 0;
+  int box2d_edges = 0;                   // touching Box2D contacts between grains at the end
+  int box2d_edges_not_geometric = 0;     // of those, edges the geometric graph lacks
+  int geometric_edges_not_box2d = 0;     // and the other way round
+};
+
+RunResult run_scene(const SceneConfig& config, const RunOptions& options = {});
+
+// Writes config.toml, final.xyz and, last, summary.json (its presence marks a finished run).
+// Each file is written atomically; throws RuntimeFailure on an unwritable folder.
+void write_run_folder(const std::filesystem::path& dir, const RunResult& r);
+
+// The summary as JSON (every figure of the analysis, steps, time, stop reason, energies,
+// timings, wall seconds).
+std::string summary_json(const RunResult& r);
+
+}  // namespace mg::run

@@ -1,0 +1,364 @@
+#include "scene/config.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/embedded.hpp"
+#include "core/error.hpp"
+
+namespace mg {
+
+std::string_view base_friction_name(BaseFriction m) {
+  switch (m) {
+    case BaseFriction::Coulomb: return "coulomb";
+    case BaseFriction::Seed: return "seed";
+    case BaseFriction::None: return "none";
+  }
+  return "?";
+}
+std::string_view force_precision_name(ForcePrecision p) {
+  return p == ForcePrecision::Double ? "double" : "float";
+}
+std::string_view propulsion_frame_name(PropulsionFrame f) {
+  return f == PropulsionFrame::Body ? "body" : "lab";
+}
+
+Shape SceneConfig::shape_of_type(int type) const {
+  return mixture[type == 1 ? 0 : 1] == 'D' ? Shape::Disk : Shape::Triangle;
+}
+double SceneConfig::signed_dipole_of_type(int type) const {
+  return type == 1 ? dipole_ratio : -dipole_type2;
+}
+int SceneConfig::n_type1() const {
+  if (!grains.empty()) {
+    int n = 0;
+    for (const auto& g : grains) n += g.type == 1;
+    return n;
+  }
+  return static_cast<int>(std::lround(n_grains * mix_ratio / (1.0 + mix_ratio)));
+}
+Arena SceneConfig::arena() const { return Arena{arena_sides, arena_diameter_d / 2.0}; }
+double SceneConfig::packing_fraction() const {
+  return total_grains() * units::kGrainArea_m2 / arena().area_d2();
+}
+bool SceneConfig::has_dipoles() const {
+  if (magnetic_prefactor == 0) return false;
+  const int n1 = n_type1(), n2 = total_grains() - n1;
+  // A force needs two grains with dipoles.
+  const int with_dipole = (dipole_ratio != 0 ? n1 : 0) + (dipole_type2 != 0 ? n2 : 0);
+  return with_dipole >= 2;
+}
+
+namespace {
+
+std::string fmt_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a TOML float
+  return s;
+}
+std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+// Where a value came from, for messages: "file:line" or "--set key".
+struct Origin {
+  std::string source;
+  const std::map<std::string, std::string>* overridden;
+  std::string at(const std::string& key, const toml::node& n) const {
+    auto it = overridden->find(key);
+    if (it != overridden->end()) return it->second;
+    const auto line = n.source().begin.line;
+    return line > 0 ? source + ":" + std::to_string(line) : source;
+  }
+};
+
+[[noreturn]] void fail(const Origin& o, const std::string& key, const toml::node& n, const std::string& what) {
+  throw InputError(o.at(key, n) + ": " + key + ": " + what);
+}
+
+std::string node_text(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&](auto&& v) { os << v; });
+  return os.str();
+}
+
+double read_number(const Origin& o, const std::string& key, const toml::node& n) {
+  if (auto v = n.value_exact<double>()) return *v;
+  if (auto v = n.value_exact<std::int64_t>()) return static_cast<double>(*v);
+  fail(o, key, n, "must be a number (got " + node_text(n) + ")");
+}
+
+// One TOML key of the scene: how to read it into the config and how to write it back.
+struct Field {
+  std::string key;  // "section.name"
+  std::function<void(SceneConfig&, const toml::node&, const Origin&)> read;
+  std::function<std::string(const SceneConfig&)> write;
+};
+
+Field real(std::string key, double SceneConfig::*m, double lo, double hi, bool lo_open = false) {
+  return {key,
+          [=](SceneConfig& c, const toml::node& n, const Origin& o) {
+            const double v = read_number(o, key, n);
+            const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+            if (!ok) {
+              std::ostringstream os;
+              os << "must be " << (lo_open ? "> " : ">= ") << lo << " and <= " << hi << " (got " << v << ")";
+              fail(o, key, n, os.str());
+            }
+            c.*m = v;
+          },
+          [=](const SceneConfig& c) { return fmt_double(c.*m); }};
+}
+
+template <class Int>
+Field integer(std::string key, Int SceneConfig::*m, std::int64_t lo, std::int64_t hi) {
+  return {key,
+          [=](SceneConfig& c, const toml::node& n, const Origin& o) {
+            auto v = n.value_exact<std::int64_t>();
+            if (!v) fail(o, key, n, "must be an integer (got " + node_text(n) + ")");
+            if (*v < lo || *v > hi)
+              fail(o, key, n, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                                  " (got " + std::to_string(*v) + ")");
+            c.*m = static_cast<Int>(*v);
+          },
+          [=](const SceneConfig& c) { return std::to_string(c.*m); }};
+}
+
+Field boolean(std::string key, bool SceneConfig::*m) {
+  return {key,
+          [=](SceneConfig& c, const toml::node& n, const Origin& o) {
+            auto v = n.value_exact<bool>();
+            if (!v) fail(o, key, n, "must be true or false (got " + node_text(n) + ")");
+            c.*m = *v;
+          },
+          [=](const SceneConfig& c) { return std::string(c.*m ? "true" : "false"); }};
+}
+
+template <class Enum>
+Field choice(std::string key, Enum SceneConfig::*m, std::vector<std::pair<std::string, Enum>> names) {
+  return {key,
+          [=](SceneConfig& c, const toml::node& n, const Origin& o) {
+            std::string allowed;
+            for (auto& [s, e] : names) allowed += (allowed.empty() ? "" : ", ") + quote(s);
+            auto v = n.value_exact<std::string>();
+            if (v)
+              for (auto& [s, e] : names)
+                if (*v == s) { c.*m = e; return; }
+            fail(o, key, n, "must be one of " + allowed + " (got " + node_text(n) + ")");
+          },
+          [=](const SceneConfig& c) {
+            for (auto& [s, e] : names)
+              if (c.*m == e) return quote(s);
+            return std::string("\"?\"");
+          }};
+}
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = [] {
+    using C = SceneConfig;
+    std::vector<Field> f;
+    f.push_back({"scene.mixture",
+                 [](C& c, const toml::node& n, const Origin& o) {
+                   auto v = n.value_exact<std::string>();
+                   if (!v || !(*v == "DD" || *v == "TT" || *v == "DT" || *v == "TD"))
+                     fail(o, "scene.mixture", n, "must be one of \"DD\", \"TT\", \"DT\", \"TD\" (got " + node_text(n) + ")");
+                   c.mixture = *v;
+                 },
+                 [](const C& c) { return quote(c.mixture); }});
+    f.push_back(integer("scene.n_grains", &C::n_grains, 1, 5000));
+    f.push_back(real("scene.mix_ratio", &C::mix_ratio, 0, 1e6, true));
+    f.push_back(real("scene.dipole_ratio", &C::dipole_ratio, 0, 100));
+    f.push_back(real("scene.dipole_type2", &C::dipole_type2, 0, 100));
+    f.push_back(integer("scene.seed", &C::seed, 0, std::int64_t{1} << 62));
+    f.push_back(integer("scene.arena_sides", &C::arena_sides, 3, 1000));
+    f.push_back(real("scene.arena_diameter_d", &C::arena_diameter_d, 2, 1000));
+    f.push_back(real("physics.dt_s", &C::dt_s, 0, 0.01, true));
+    f.push_back(integer("physics.velocity_iterations", &C::velocity_iterations, 1, 500));
+    f.push_back(integer("physics.position_iterations", &C::position_iterations, 0, 500));
+    f.push_back(choice("physics.base_friction", &C::base_friction,
+                       {{"coulomb", BaseFriction::Coulomb}, {"seed", BaseFriction::Seed}, {"none", BaseFriction::None}}));
+    f.push_back(real("physics.base_friction_coefficient", &C::base_friction_coefficient, 0, 10));
+    f.push_back(real("physics.grain_friction", &C::grain_friction, 0, 10));
+    f.push_back(real("physics.grain_restitution", &C::grain_restitution, 0, 1));
+    f.push_back(real("physics.wall_friction", &C::wall_friction, 0, 10));
+    f.push_back(real("physics.wall_restitution", &C::wall_restitution, 0, 1));
+    f.push_back(real("physics.restitution_threshold_mps", &C::restitution_threshold_mps, 0, 100));
+    f.push_back(real("physics.magnetic_prefactor", &C::magnetic_prefactor, 0, 1e4));
+    f.push_back(real("physics.magnetic_cutoff_d", &C::magnetic_cutoff_d, 0, 1e4));
+    f.push_back(boolean("physics.cell_list", &C::cell_list));
+    f.push_back(choice("physics.force_precision", &C::force_precision,
+                       {{"double", ForcePrecision::Double}, {"float", ForcePrecision::Float}}));
+    f.push_back(boolean("physics.sleep", &C::sleep));
+    f.push_back(boolean("physics.bullets", &C::bullets));
+    f.push_back(real("propulsion.impulse_force_fw", &C::impulse_force_fw, 0, 1e4));
+    f.push_back(integer("propulsion.period_steps", &C::period_steps, 1, 1000000));
+    f.push_back(real("propulsion.t_off_s", &C::t_off_s, 0, 1e6));
+    f.push_back(boolean("propulsion.reverse_type1", &C::reverse_type1));
+    f.push_back(boolean("propulsion.reverse_type2", &C::reverse_type2));
+    f.push_back(choice("propulsion.frame", &C::frame,
+                       {{"body", PropulsionFrame::Body}, {"lab", PropulsionFrame::Lab}}));
+    f.push_back(real("propulsion.lab_direction_rad", &C::lab_direction_rad, -10, 10));
+    f.push_back(real("stop.ke_threshold_fwd", &C::ke_threshold_fwd, 0, 1e6));
+    f.push_back(real("stop.t_max_s", &C::t_max_s, 0, 1e7, true));
+    f.push_back(real("stop.min_time_s", &C::min_time_s, 0, 1e7));
+    f.push_back(integer("output.trajectory_every_steps", &C::trajectory_every_steps, 0, 100000000));
+    return f;
+  }();
+  return table;
+}
+
+const char* kGrainKeys[] = {"type", "x_d", "y_d", "angle_rad", "vx_dps", "vy_dps", "omega_radps"};
+
+void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
+  const auto* arr = n.as_array();
+  if (!arr || !arr->is_array_of_tables()) fail(o, "grains", n, "must be an array of tables ([[grains]])");
+  int index = 0;
+  for (const toml::node& item : *arr) {
+    const auto& t = *item.as_table();
+    const std::string prefix = "grains[" + std::to_string(index++) + "]";
+    GrainSpec g;
+    for (auto&& [k, v] : t) {
+      const std::string key = prefix + "." + std::string(k.str());
+      const std::string_view name = k.str();
+      if (name == "type") {
+        auto ty = v.value_exact<std::int64_t>();
+        if (!ty || (*ty != 1 && *ty != 2)) fail(o, key, v, "must be 1 or 2 (got " + node_text(v) + ")");
+        g.type = static_cast<int>(*ty);
+      } else if (name == "x_d") g.x_d = read_number(o, key, v);
+      else if (name == "y_d") g.y_d = read_number(o, key, v);
+      else if (name == "angle_rad") g.angle_rad = read_number(o, key, v);
+      else if (name == "vx_dps") g.vx_dps = read_number(o, key, v);
+      else if (name == "vy_dps") g.vy_dps = read_number(o, key, v);
+      else if (name == "omega_radps") g.omega_radps = read_number(o, key, v);
+      else {
+        std::string allowed;
+        for (const char* a : kGrainKeys) allowed += (allowed.empty() ? "" : ", ") + std::string(a);
+        fail(o, key, v, "unknown key (allowed: " + allowed + ")");
+      }
+      if (name != "type" && !std::isfinite(read_number(o, key, v))) fail(o, key, v, "must be finite");
+    }
+    if (!t.contains("type")) fail(o, prefix + ".type", item, "missing (1 or 2)");
+    c.grains.push_back(g);
+  }
+  if (c.grains.empty()) fail(o, "grains", n, "lists no grains");
+}
+
+void apply_override(toml::table& root, const std::string& assignment,
+                    std::map<std::string, std::string>& overridden) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected key=value, e.g. --set physics.dt_s=0.002");
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  const auto dot = key.find('.');
+  if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos)
+    throw InputError("--set " + assignment + ": key must be section.name, e.g. physics.dt_s");
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};  // a bare word is a string: --set scene.mixture=TT
+  }
+  const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+  if (!root.contains(section)) root.insert(section, toml::table{});
+  auto* sec = root[section].as_table();
+  if (!sec) throw InputError("--set " + assignment + ": " + section + " is not a table");
+  sec->insert_or_assign(name, *parsed["v"].node());
+  overridden[key] = "--set " + key;
+}
+
+}  // namespace
+
+SceneConfig parse_config(std::string_view text, const std::string& source,
+                         const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  std::map<std::string, std::string> overridden;
+  for (const auto& o : overrides) apply_override(root, o, overridden);
+  const Origin origin{source, &overridden};
+
+  std::map<std::string, const Field*> by_key;
+  std::set<std::string> sections;
+  for (const Field& f : fields()) {
+    by_key[f.key] = &f;
+    sections.insert(f.key.substr(0, f.key.find('.')));
+  }
+  SceneConfig c;
+  for (auto&& [sk, sv] : root) {
+    const std::string section(sk.str());
+    if (section == "grains") {
+      read_grains(c, sv, origin);
+      continue;
+    }
+    if (!sections.count(section)) {
+      fail(origin, section, sv, "unknown section (allowed: scene, physics, propulsion, stop, output, [[grains]])");
+    }
+    const auto* table = sv.as_table();
+    if (!table) fail(origin, section, sv, "must be a table");
+    for (auto&& [k, v] : *table) {
+      const std::string key = section + "." + std::string(k.str());
+      auto it = by_key.find(key);
+      if (it == by_key.end()) {
+        std::string allowed;
+        for (const Field& f : fields())
+          if (f.key.rfind(section + ".", 0) == 0) allowed += (allowed.empty() ? "" : ", ") + f.key.substr(section.size() + 1);
+        fail(origin, key, v, "unknown key (allowed in [" + section + "]: " + allowed + ")");
+      }
+      it->second->read(c, v, origin);
+    }
+  }
+  // Checks that involve several keys.
+  if (c.min_time_s > c.t_max_s)
+    throw InputError(source + ": stop.min_time_s: must not exceed stop.t_max_s (" + fmt_double(c.min_time_s) +
+                     " > " + fmt_double(c.t_max_s) + ")");
+  if (c.grains.empty()) {
+    const int n1 = c.n_type1();
+    if (n1 < 0 || n1 > c.n_grains)
+      throw InputError(source + ": scene.mix_ratio: gives no valid N_1 for n_grains = " + std::to_string(c.n_grains));
+  }
+  return c;
+}
+
+SceneConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open config file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_config(ss.str(), path, overrides);
+}
+
+SceneConfig default_config(const std::vector<std::string>& overrides) {
+  return parse_config(embedded::file("default.toml"), "default", overrides);
+}
+
+std::string to_toml(const SceneConfig& c) {
+  std::ostringstream os;
+  os << "# magrains resolved scene: `magrains run` on this file reruns it exactly.\n";
+  std::string section;
+  for (const Field& f : fields()) {
+    const std::string s = f.key.substr(0, f.key.find('.'));
+    if (s != section) {
+      os << (section.empty() ? "" : "\n") << "[" << s << "]\n";
+      section = s;
+    }
+    os << f.key.substr(s.size() + 1) << " = " << f.write(c) << "\n";
+  }
+  for (const GrainSpec& g : c.grains) {
+    os << "\n[[grains]]\ntype = " << g.type << "\nx_d = " << fmt_double(g.x_d) << "\ny_d = " << fmt_double(g.y_d)
+       << "\nangle_rad = " << fmt_double(g.angle_rad) << "\nvx_dps = " << fmt_double(g.vx_dps)
+       << "\nvy_dps = " << fmt_double(g.vy_dps) << "\nomega_radps = " << fmt_double(g.omega_radps) << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace mg

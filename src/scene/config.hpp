@@ -1,0 +1,99 @@
+#pragma once
+// A scene: everything that determines a run, read from TOML and validated strictly.
+// Every field's comment gives its unit and its TOML key; configs/default.toml documents them.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene/state.hpp"
+
+namespace mg {
+
+enum class BaseFriction { Coulomb, Seed, None };
+enum class ForcePrecision { Double, Float };
+enum class PropulsionFrame { Body, Lab };
+
+std::string_view base_friction_name(BaseFriction m);
+std::string_view force_precision_name(ForcePrecision p);
+std::string_view propulsion_frame_name(PropulsionFrame f);
+
+// An explicitly listed grain ([[grains]] in TOML).
+struct GrainSpec {
+  int type = 1;
+  double x_d = 0, y_d = 0, angle_rad = 0;
+  double vx_dps = 0, vy_dps = 0, omega_radps = 0;
+};
+
+struct SceneConfig {
+  // [scene]
+  std::string mixture = "DD";   // scene.mixture: type-1 shape then type-2 shape, D or T
+  int n_grains = 300;           // scene.n_grains (ignored when [[grains]] lists them)
+  double mix_ratio = 1.0;       // scene.mix_ratio: phi_1/phi_2 = N_1/N_2
+  double dipole_ratio = 1.0;    // scene.dipole_ratio: mu_1/mu_2 (mu_2 = 1); 0 turns dipoles off
+  double dipole_type2 = 1.0;    // scene.dipole_type2: |mu_2| in units of mu_2 (0 turns it off)
+  std::uint64_t seed = 1;       // scene.seed: random placement and angles
+  int arena_sides = 40;         // scene.arena_sides
+  double arena_diameter_d = 45; // scene.arena_diameter_d: diameter of the circumscribed circle
+  std::vector<GrainSpec> grains;  // [[grains]]: explicit grains instead of random placement
+
+  // [physics]
+  double dt_s = 0.001;              // physics.dt_s: time step
+  int velocity_iterations = 8;      // physics.velocity_iterations (Box2D)
+  int position_iterations = 3;      // physics.position_iterations (Box2D)
+  BaseFriction base_friction = BaseFriction::Coulomb;  // physics.base_friction
+  double base_friction_coefficient = 0.5;  // physics.base_friction_coefficient: nu (static = dynamic)
+  double grain_friction = 0.5;      // physics.grain_friction
+  double grain_restitution = 0.1;   // physics.grain_restitution
+  double wall_friction = 0.5;       // physics.wall_friction
+  double wall_restitution = 0.1;    // physics.wall_restitution
+  double restitution_threshold_mps = 0.01;  // physics.restitution_threshold_mps (Box2D's default 1 m/s)
+  double magnetic_prefactor = 1.62; // physics.magnetic_prefactor: F = k F_w mu_a mu_b r/|r|^5 (r in d)
+  double magnetic_cutoff_d = 0;     // physics.magnetic_cutoff_d: 0 = exact all pairs
+  bool cell_list = false;           // physics.cell_list: cell list for the cut-off force
+  ForcePrecision force_precision = ForcePrecision::Double;  // physics.force_precision
+  bool sleep = true;                // physics.sleep: grains held at rest are not stepped
+  bool bullets = false;             // physics.bullets: continuous collision for every grain
+
+  // [propulsion]
+  double impulse_force_fw = 5.41;   // propulsion.impulse_force_fw: F_imp in F_w; impulse = F_imp dt
+  int period_steps = 10;            // propulsion.period_steps: P, one impulse every P steps
+  double t_off_s = 10.0;            // propulsion.t_off_s: impulses stop after this time
+  bool reverse_type1 = false;       // propulsion.reverse_type1: push type 1 along body -x
+  bool reverse_type2 = false;       // propulsion.reverse_type2
+  PropulsionFrame frame = PropulsionFrame::Body;  // propulsion.frame: body axis or a fixed lab direction
+  double lab_direction_rad = 0;     // propulsion.lab_direction_rad: direction when frame = "lab"
+
+  // [stop]
+  double ke_threshold_fwd = 0.135;  // stop.ke_threshold_fwd: kinetic energy in F_w d
+  double t_max_s = 1000;            // stop.t_max_s
+  double min_time_s = 0;            // stop.min_time_s: no energy test before this (authors: 100 s)
+
+  // [output]
+  int trajectory_every_steps = 0;   // output.trajectory_every_steps: 0 = no trajectory.xyz
+
+  // Derived quantities.
+  Shape shape_of_type(int type) const;
+  double signed_dipole_of_type(int type) const;  // +mu_1/mu_2 for type 1, -dipole_type2 for type 2
+  int n_type1() const;  // N_1 = round(N r / (1 + r)) for random placement; counted when explicit
+  int total_grains() const { return grains.empty() ? n_grains : static_cast<int>(grains.size()); }
+  Arena arena() const;
+  double packing_fraction() const;
+  bool has_dipoles() const;
+};
+
+// Parses and validates TOML text. `source` names it in messages (a file path, or "default").
+// `overrides` are "key.path=value" strings (from --set), applied before validation.
+// Throws InputError: "<source>:<line>: <key>: <what is wrong>".
+SceneConfig parse_config(std::string_view text, const std::string& source,
+                         const std::vector<std::string>& overrides = {});
+SceneConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
+// The default scene, embedded from configs/default.toml.
+SceneConfig default_config(const std::vector<std::string>& overrides = {});
+
+// The fully resolved scene as TOML: parse_config(to_toml(c)) reproduces c exactly.
+std::string to_toml(const SceneConfig& c);
+
+}  // namespace mg

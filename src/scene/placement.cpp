@@ -1,0 +1,103 @@
+#include "scene/placement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+
+namespace mg {
+namespace {
+
+Grain make_grain(const SceneConfig& c, int type) {
+  Grain g;
+  g.type = type;
+  g.shape = c.shape_of_type(type);
+  g.mu = c.signed_dipole_of_type(type);
+  return g;
+}
+
+// Uniform grid of cells holding grain indices, for the overlap test of the placement.
+class PlacementGrid {
+ public:
+  PlacementGrid(double half_extent_d, double cell_d)
+      : origin_(-half_extent_d), cell_(cell_d), n_(static_cast<int>(std::ceil(2 * half_extent_d / cell_d)) + 1),
+        cells_(static_cast<std::size_t>(n_) * n_) {}
+  void add(int index, double x, double y) { cells_[slot(x, y)].push_back(index); }
+  template <class F>
+  bool any_near(double x, double y, F&& overlaps) const {
+    const int cx = coord(x), cy = coord(y);
+    for (int i = std::max(cx - 1, 0); i <= std::min(cx + 1, n_ - 1); ++i)
+      for (int j = std::max(cy - 1, 0); j <= std::min(cy + 1, n_ - 1); ++j)
+        for (int k : cells_[static_cast<std::size_t>(i) * n_ + j])
+          if (overlaps(k)) return true;
+    return false;
+  }
+
+ private:
+  int coord(double v) const { return std::clamp(static_cast<int>((v - origin_) / cell_), 0, n_ - 1); }
+  std::size_t slot(double x, double y) const { return static_cast<std::size_t>(coord(x)) * n_ + coord(y); }
+  double origin_, cell_;
+  int n_;
+  std::vector<std::vector<int>> cells_;
+};
+
+}  // namespace
+
+State initial_state(const SceneConfig& c) {
+  State s;
+  s.arena = c.arena();
+  if (!c.grains.empty()) {
+    for (std::size_t i = 0; i < c.grains.size(); ++i) {
+      const GrainSpec& spec = c.grains[i];
+      Grain g = make_grain(c, spec.type);
+      g.x_d = spec.x_d, g.y_d = spec.y_d, g.angle_rad = spec.angle_rad;
+      g.vx_dps = spec.vx_dps, g.vy_dps = spec.vy_dps, g.omega_radps = spec.omega_radps;
+      if (!std::isfinite(g.x_d) || !std::isfinite(g.y_d) || s.arena.distance_inside_d(g.x_d, g.y_d) <= 0)
+        throw InputError("grains[" + std::to_string(i) + "]: centre (" + std::to_string(g.x_d) + ", " +
+                         std::to_string(g.y_d) + ") lies outside the arena");
+      s.grains.push_back(g);
+    }
+    return s;
+  }
+
+  const int n = c.n_grains, n1 = c.n_type1();
+  Rng rng(c.seed);
+  const double rmax = std::max(geometry::bounding_radius_d(c.shape_of_type(1)),
+                               geometry::bounding_radius_d(c.shape_of_type(2)));
+  const double R = s.arena.circumradius_d;
+  PlacementGrid grid(R, 2 * rmax + kPlacementGap_d);
+  s.grains.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    Grain g = make_grain(c, i < n1 ? 1 : 2);
+    const double r = geometry::bounding_radius_d(g.shape);
+    bool placed = false;
+    for (int attempt = 0; attempt < kPlacementTriesPerGrain && !placed; ++attempt) {
+      const double x = rng.uniform(-R, R), y = rng.uniform(-R, R);
+      if (s.arena.distance_inside_d(x, y) < r + kPlacementGap_d) continue;
+      const bool blocked = grid.any_near(x, y, [&](int k) {
+        const Grain& o = s.grains[k];
+        const double min = r + geometry::bounding_radius_d(o.shape) + kPlacementGap_d;
+        const double dx = x - o.x_d, dy = y - o.y_d;
+        return dx * dx + dy * dy < min * min;
+      });
+      if (blocked) continue;
+      g.x_d = x, g.y_d = y;
+      placed = true;
+    }
+    if (!placed) {
+      std::ostringstream os;
+      os << "scene.n_grains: cannot place " << n << " grains without overlap (packing fraction "
+         << c.packing_fraction() << "): grain " << i << " found no free spot in " << kPlacementTriesPerGrain
+         << " tries; use fewer grains or a larger arena";
+      throw InputError(os.str());
+    }
+    g.angle_rad = rng.uniform(-units::kPi, units::kPi);
+    grid.add(i, g.x_d, g.y_d);
+    s.grains.push_back(g);
+  }
+  return s;
+}
+
+}  // namespace mg
