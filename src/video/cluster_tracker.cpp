@@ -1,0 +1,64 @@
+#include "video/cluster_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace mg::video {
+
+std::vector<int> ClusterTracker::update(const std::vector<int>& cluster_of_grain) {
+  const int n = static_cast<int>(cluster_of_grain.size());
+  int n_clusters = 0;
+  for (int c : cluster_of_grain) n_clusters = std::max(n_clusters, c + 1);
+  if (static_cast<int>(grain_identity_.size()) != n) grain_identity_.assign(n, -1);
+
+  // overlap[c][identity] = grains of cluster c that carried `identity` last frame.
+  std::vector<std::map<int, int>> overlap(n_clusters);
+  for (int g = 0; g < n; ++g)
+    if (grain_identity_[g] >= 0) ++overlap[cluster_of_grain[g]][grain_identity_[g]];
+
+  struct Claim {
+    int count, identity, cluster;
+  };
+  std::vector<Claim> claims;
+  for (int c = 0; c < n_clusters; ++c)
+    for (const auto& [identity, count] : overlap[c]) claims.push_back({count, identity, c});
+  std::sort(claims.begin(), claims.end(), [](const Claim& a, const Claim& b) {
+    return std::tie(b.count, a.identity, a.cluster) < std::tie(a.count, b.identity, b.cluster);
+  });
+
+  std::vector<int> identity_of(n_clusters, -1);
+  std::vector<char> taken(next_identity_, 0);
+  for (const Claim& k : claims) {
+    if (identity_of[k.cluster] >= 0 || taken[k.identity]) continue;
+    identity_of[k.cluster] = k.identity;
+    taken[k.identity] = 1;
+  }
+  for (int c = 0; c < n_clusters; ++c)
+    if (identity_of[c] < 0) identity_of[c] = next_identity_++;
+
+  for (int g = 0; g < n; ++g) grain_identity_[g] = identity_of[cluster_of_grain[g]];
+  return identity_of;
+}
+
+std::array<float, 3> identity_colour(int identity) {
+  const double golden = 0.6180339887498949;
+  const double h = std::fmod(0.07 + identity * golden, 1.0) * 6.0;  // hue sector in [0, 6)
+  const double s = identity % 2 ? 0.55 : 0.75, v = identity % 3 == 1 ? 0.80 : 0.95;
+  const int sector = static_cast<int>(h);
+  const double f = h - sector;
+  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  double r, g, b;
+  switch (sector) {
+    case 0: r = v, g = t, b = p; break;
+    case 1: r = q, g = v, b = p; break;
+    case 2: r = p, g = v, b = t; break;
+    case 3: r = p, g = q, b = v; break;
+    case 4: r = t, g = p, b = v; break;
+    default: r = v, g = p, b = q; break;
+  }
+  return {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)};
+}
+
+}  // namespace mg::video

@@ -1,0 +1,39 @@
+#pragma once
+// Stable cluster identities (and so colours) across the frames of a movie.
+//
+// Rule (docs/video.md "Cluster colours"): each cluster of the new frame inherits the
+// identity that holds the most of its grains in the previous frame, so
+//  - a cluster that grows (grains join it) keeps its identity;
+//  - a merged cluster takes the identity of its larger part (ties: the older identity,
+//    i.e. the smaller number);
+//  - when a cluster splits, its largest fragment keeps the identity, the others get new ones.
+// Conflicts are settled greedily by overlap (largest first), then older identity, then
+// lower cluster index: the result depends only on the inputs. Pure C++, no GL.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mg::video {
+
+class ClusterTracker {
+ public:
+  // `cluster_of_grain[g]` is grain g's cluster index in this frame (0..n_clusters-1,
+  // e.g. analysis::Analysis::cluster). Returns the identity of each cluster index.
+  // A change in the number of grains starts afresh.
+  std::vector<int> update(const std::vector<int>& cluster_of_grain);
+
+  // Identity per grain after the last update().
+  const std::vector<int>& grain_identity() const { return grain_identity_; }
+  int identities_issued() const { return next_identity_; }
+
+ private:
+  std::vector<int> grain_identity_;
+  int next_identity_ = 0;
+};
+
+// A colour per identity: hues spread by the golden angle so that consecutive identities
+// differ strongly; saturated and bright enough to read on a dark arena. RGB in [0, 1].
+std::array<float, 3> identity_colour(int identity);
+
+}  // namespace mg::video
