@@ -82,6 +82,8 @@ Analysis analyse(const State& s, const ContactGraph& g) {
     else ++a.mixed_contacts;
   }
 
+  a.mean_strength = n > 0 ? 2.0 * (a.same_type_contacts - a.mixed_contacts) / n : 0.0;
+
   const auto psi4 = local_bond_order(s, adj, 4);
   const auto psi6 = local_bond_order(s, adj, 6);
   std::vector<std::vector<int>> comps = connected_components(adj);

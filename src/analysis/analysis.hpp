@@ -49,6 +49,9 @@ struct Analysis {
   double psi4_local = 0, psi6_local = 0;  // mean |psi_n(i)| over grains with degree >= 1
   int n_type1 = 0, n_type2 = 0;           // grains of each type
   std::vector<int> degree_histogram;      // degree_histogram[k] = grains with degree k
+  // The authors' "strength": each contact weighs +1 same-type, -1 mixed; the mean over all
+  // grains of the summed weights, 2 (same_type_contacts - mixed_contacts) / N.
+  double mean_strength = 0;
 };
 
 // Analyses `s` with the given contact graph (geometric or Box2D).

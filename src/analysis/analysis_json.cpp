@@ -37,6 +37,7 @@ nlohmann::json to_json(const Analysis& a) {
       {"mean_degree_type2", a.mean_degree_type2},
       {"mixed_contacts", a.mixed_contacts},
       {"same_type_contacts", a.same_type_contacts},
+      {"mean_strength", a.mean_strength},
       {"degree_histogram", a.degree_histogram},
       {"cluster_count", a.cluster_count},
       {"largest_cluster", a.largest_cluster},

@@ -74,7 +74,6 @@ ContactGraph geometric_contacts(const State& s, double gap_tolerance_d) {
   std::vector<std::pair<int, int>> edges;
   for (int i = 0; i < n; ++i) {
     const Grain& a = s.grains[i];
-    const double ra = geometry::bounding_radius_d(a.shape);
     const auto [cx, cy] = cell_of(a);
     for (int y = std::max(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y) {
       for (int x = std::max(0, cx - 1); x <= std::min(nx - 1, cx + 1); ++x) {
@@ -82,12 +81,7 @@ ContactGraph geometric_contacts(const State& s, double gap_tolerance_d) {
         for (int k = start[c]; k < start[c + 1]; ++k) {
           const int j = order[k];
           if (j <= i) continue;
-          const Grain& b = s.grains[j];
-          // Early out: bounding circles further apart than the tolerance cannot touch.
-          const double reach = ra + geometry::bounding_radius_d(b.shape) + gap_tolerance_d;
-          const double dx = a.x_d - b.x_d, dy = a.y_d - b.y_d;
-          if (dx * dx + dy * dy > reach * reach) continue;
-          if (surface_gap_d(a, b) <= gap_tolerance_d) edges.emplace_back(i, j);
+          if (grains_touch(a, s.grains[j], gap_tolerance_d)) edges.emplace_back(i, j);
         }
       }
     }

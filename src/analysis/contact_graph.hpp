@@ -24,6 +24,10 @@ struct ContactGraph {
 // Surface gap between two grains in d (negative when they overlap).
 double surface_gap_d(const Grain& a, const Grain& b);
 
+// surface_gap_d(a, b) <= gap_tolerance_d, skipping the exact gap when the bounding circles
+// are already further apart than the tolerance.
+bool grains_touch(const Grain& a, const Grain& b, double gap_tolerance_d = kDefaultGapTolerance_d);
+
 // Edges between grains whose surface gap is <= gap_tolerance_d.
 ContactGraph geometric_contacts(const State& s, double gap_tolerance_d = kDefaultGapTolerance_d);
 

@@ -92,4 +92,11 @@ double surface_gap_d(const Grain& a, const Grain& b) {
   return triangle_triangle_gap(vertices(a), vertices(b));
 }
 
+bool grains_touch(const Grain& a, const Grain& b, double gap_tolerance_d) {
+  const double reach = geometry::bounding_radius_d(a.shape) + geometry::bounding_radius_d(b.shape) + gap_tolerance_d;
+  const double dx = a.x_d - b.x_d, dy = a.y_d - b.y_d;
+  if (dx * dx + dy * dy > reach * reach) return false;
+  return surface_gap_d(a, b) <= gap_tolerance_d;
+}
+
 }  // namespace mg::analysis

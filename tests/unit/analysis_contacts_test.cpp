@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "analysis/contact_graph.hpp"
 #include "analysis_states.hpp"
 #include "core/error.hpp"
@@ -76,6 +78,26 @@ TEST(AnalysisContacts, NonFinitePositionIsAnInputErrorNamingTheGrain) {
     EXPECT_NE(std::string(e.what()).find("grain 1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(geometric_contacts(state_of({disk(0, 0)}), -0.1), InputError);
+}
+
+// grains_touch is exactly surface_gap_d <= tol (its bounding-circle early out never changes
+// the answer): 5000 random disk/triangle pairs at centre distances 0 to 2 d, tol 0.02 and 0.3.
+TEST(AnalysisContacts, GrainsTouchEqualsGapBelowToleranceOnRandomPairs) {
+  Rng rng(3);
+  int touching = 0;
+  for (int t = 0; t < 5000; ++t) {
+    const double r = rng.uniform(0, 2), phi = rng.uniform(-3.2, 3.2);
+    const Grain a = rng.below(2) ? disk(0, 0) : triangle(0, 0, rng.uniform(-3.2, 3.2));
+    const Grain b = rng.below(2) ? disk(r * std::cos(phi), r * std::sin(phi))
+                                 : triangle(r * std::cos(phi), r * std::sin(phi), rng.uniform(-3.2, 3.2));
+    for (double tol : {0.02, 0.3}) {
+      const bool expected = surface_gap_d(a, b) <= tol;
+      EXPECT_EQ(grains_touch(a, b, tol), expected) << t;
+      touching += expected;
+    }
+  }
+  EXPECT_GT(touching, 1000);
+  EXPECT_LT(touching, 9000);
 }
 
 // graph_from_edges orients each pair i < j, sorts and removes duplicates; a self-contact or

@@ -27,6 +27,7 @@ TEST(AnalysisDegree, SmallMixedStateMatchesHandCount) {
   EXPECT_NEAR(a.mean_degree, 8.0 / 7.0, 1e-15);
   EXPECT_EQ(a.mixed_contacts, 3);
   EXPECT_EQ(a.same_type_contacts, 1);
+  EXPECT_NEAR(a.mean_strength, 2.0 * (1 - 3) / 7.0, 1e-15);  // per grain: -3 -1 -1 -1 0 +1 +1
   EXPECT_EQ(a.n_type1, 2);
   EXPECT_EQ(a.n_type2, 5);
   EXPECT_EQ(a.cluster_count, 3);

@@ -24,6 +24,7 @@ TEST(AnalysisJson, StateLevelKeysAndClusterArrayMatchTheAnalysisExactly) {
   EXPECT_EQ(j.at("mean_degree_type2").get<double>(), a.mean_degree_type2);
   EXPECT_EQ(j.at("mixed_contacts"), a.mixed_contacts);
   EXPECT_EQ(j.at("same_type_contacts"), a.same_type_contacts);
+  EXPECT_EQ(j.at("mean_strength").get<double>(), a.mean_strength);
   EXPECT_EQ(j.at("cluster_count"), 3);
   EXPECT_EQ(j.at("largest_cluster"), 9);
   EXPECT_EQ(j.at("monomer_fraction").get<double>(), 1.0 / 3.0);
