@@ -14,6 +14,8 @@ namespace mg::analysis {
 
 // Default surface-gap tolerance, in d. Box2D keeps polygons 2 linear slops (0.01 m) apart
 // and resolves overlaps to within a slop, so touching grains sit within about 0.01 d.
+// 0.02 d is Box2D's own touching threshold for two polygons (two skins), the largest of its
+// per-shape thresholds (docs/analysis.md "Touching").
 inline constexpr double kDefaultGapTolerance_d = 0.02;
 
 struct ContactGraph {
