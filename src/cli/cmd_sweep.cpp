@@ -1,0 +1,72 @@
+// magrains sweep SWEEP.toml [--jobs N] [--out DIR] [--shard I/N]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "core/progress.hpp"
+#include "sweep/results_table.hpp"
+#include "sweep/run_record.hpp"
+#include "sweep/sweep_points.hpp"
+#include "sweep/sweep_runner.hpp"
+#include "sweep/sweep_spec.hpp"
+
+namespace mg::cli {
+
+void add_sweep_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("sweep", "Run every point of a sweep file in parallel; resumable and shardable");
+  struct Args {
+    std::string file, out = "out/sweep", shard;
+    int jobs = 0;
+    bool dry_run = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("sweep", a->file, "Sweep file (TOML, docs/sweeps.md)")->required();
+  cmd->add_option("--out", a->out, "Output folder: one run folder per point, results.csv, aggregate.csv")
+      ->capture_default_str();
+  cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)");
+  cmd->add_option("--shard", a->shard, "Run only shard I of N (I/N, 1 <= I <= N); merge with `magrains collect`");
+  cmd->add_flag("--dry-run", a->dry_run, "List the run folders of the points and exit");
+  cmd->callback([a, &exit_code] {
+    const sweep::SweepSpec spec = sweep::load_sweep_file(a->file);
+    std::vector<sweep::SweepPoint> points = sweep::expand_points(spec);
+    const bool sharded = !a->shard.empty();
+    if (sharded) points = sweep::select_shard(points, sweep::parse_shard(a->shard));
+    if (a->jobs < 0) throw InputError("--jobs " + std::to_string(a->jobs) + ": must be at least 1");
+    const int jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
+    if (a->dry_run) {
+      for (const auto& p : points) std::printf("%s\n", p.name.c_str());
+      exit_code = 0;
+      return;
+    }
+    install_interrupt_handler();
+    sweep::SweepOptions opt;
+    opt.jobs = jobs;
+    opt.interrupt = interrupt_flag();
+    std::fprintf(stderr, "magrains: sweep %s: %zu runs%s into %s, %d jobs\n", a->file.c_str(), points.size(),
+                 sharded ? (" (shard " + a->shard + ")").c_str() : "", a->out.c_str(), jobs);
+    const sweep::SweepOutcome o = sweep::run_sweep(points, a->out, opt);
+    if (o.ran > 0)
+      std::fprintf(stderr, "magrains: %d runs in %s wall, %.2f s per run on one core, %.2f runs/min\n", o.ran,
+                   Progress::format_duration(o.wall_s).c_str(), o.run_cpu_s / o.ran, o.ran / (o.wall_s / 60));
+    if (o.unstable > 0)
+      std::fprintf(stderr, "magrains: warning: %d runs stopped unstable (left out of aggregate.csv)\n", o.unstable);
+    if (sharded) {
+      std::fprintf(stderr, "magrains: shard %s done; merge the shards with `magrains collect %s`\n", a->shard.c_str(),
+                   a->out.c_str());
+    } else {
+      std::vector<sweep::RunRecord> records;
+      for (const auto& p : points)
+        if (auto r = sweep::read_run_record(std::filesystem::path(a->out) / p.name)) records.push_back(std::move(*r));
+      sweep::write_tables(a->out, records);
+      std::fprintf(stderr, "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv} (%zu of %zu runs)\n",
+                   a->out.c_str(), records.size(), points.size());
+    }
+    exit_code = o.interrupted ? kExitInterrupted : 0;
+  });
+}
+
+}  // namespace mg::cli

@@ -1,0 +1,21 @@
+#include "sweep/config_hash.hpp"
+
+#include <cstdint>
+#include <cstdio>
+
+namespace mg::sweep {
+
+std::string fnv1a_hex(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string config_hash(const SceneConfig& c) { return fnv1a_hex(to_toml(c)); }
+
+}  // namespace mg::sweep

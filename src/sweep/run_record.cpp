@@ -1,0 +1,102 @@
+#include "sweep/run_record.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "sweep/config_hash.hpp"
+
+namespace mg::sweep {
+namespace fs = std::filesystem;
+namespace {
+
+std::optional<std::string> read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+bool run_finished(const fs::path& dir, const std::string& hash) {
+  const auto stored = read_text(dir / kHashFile);
+  return stored && trim(*stored) == hash && fs::exists(dir / "summary.json") && fs::exists(dir / kPointFile);
+}
+
+void clear_run_markers(const fs::path& dir) {
+  std::error_code ec;
+  fs::remove(dir / kHashFile, ec);
+  fs::remove(dir / "summary.json", ec);
+}
+
+std::string point_json(const SweepPoint& p) {
+  nlohmann::ordered_json j;
+  j["point"] = p.group;
+  j["run"] = p.name;
+  j["index"] = p.index;
+  j["seed"] = p.seed;
+  nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+  for (const auto& [k, v] : p.axes) axes.push_back({k, v});
+  j["axes"] = axes;
+  j["config_hash"] = p.hash;
+  j["point_hash"] = p.group_hash;
+  return j.dump(2) + "\n";
+}
+
+std::optional<RunRecord> read_run_record(const fs::path& dir) {
+  const auto hash = read_text(dir / kHashFile);
+  const auto config = read_text(dir / "config.toml");
+  const auto point = read_text(dir / kPointFile);
+  const auto summary = read_text(dir / "summary.json");
+  if (!hash || !config || !point || !summary) return std::nullopt;
+  if (trim(*hash) != fnv1a_hex(*config)) return std::nullopt;  // config.toml changed since the run
+  RunRecord r;
+  r.dir = dir;
+  r.hash = trim(*hash);
+  try {
+    const auto pj = nlohmann::json::parse(*point);
+    const auto sj = nlohmann::json::parse(*summary);
+    if (pj.at("config_hash").get<std::string>() != r.hash) return std::nullopt;
+    r.group = pj.at("point").get<std::string>();
+    r.group_hash = pj.at("point_hash").get<std::string>();
+    r.seed = pj.at("seed").get<std::uint64_t>();
+    for (const auto& kv : pj.at("axes")) r.axes.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+    r.mixture = sj.at("mixture").get<std::string>();
+    r.dipole_ratio = sj.at("dipole_ratio").get<double>();
+    r.mix_ratio = sj.at("mix_ratio").get<double>();
+    r.n_grains = sj.at("n_grains").get<int>();
+    r.n_type1 = sj.at("n_type1").get<int>();
+    r.steps = sj.at("steps").get<long long>();
+    r.simulated_time_s = sj.at("simulated_time_s").get<double>();
+    r.stop_reason = sj.at("stop_reason").get<std::string>();
+    r.wall_seconds = sj.at("wall_seconds").get<double>();
+    const auto& a = sj.at("analysis");
+    r.k = a.at("mean_degree").get<double>();
+    r.k1 = a.at("mean_degree_type1").get<double>();
+    r.k2 = a.at("mean_degree_type2").get<double>();
+    r.contacts = a.at("edge_count").get<int>();
+    r.mixed_contacts = a.at("mixed_contacts").get<int>();
+    r.cluster_count = a.at("cluster_count").get<int>();
+    r.largest_cluster = a.at("largest_cluster").get<int>();
+    r.monomer_fraction = a.at("monomer_fraction").get<double>();
+    r.dimer_fraction = a.at("dimer_fraction").get<double>();
+    for (int c = 0; c < 5; ++c) r.shape_counts[c] = a.at("shape_counts").at(kShapeNames[c]).get<int>();
+    r.psi4 = a.at("psi4").get<double>();
+    r.psi6 = a.at("psi6").get<double>();
+    r.size_histogram = a.at("size_histogram").get<std::vector<int>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError((dir / "summary.json").string() + ": unreadable run record (" + e.what() + ")");
+  }
+  return r;
+}
+
+}  // namespace mg::sweep

@@ -1,0 +1,38 @@
+#pragma once
+// Runs the points of a sweep on N worker threads, one single-threaded run each, skipping
+// finished run folders. An interrupt stops taking new runs and abandons the running ones
+// (their folders stay unfinished and are redone next time).
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sweep/sweep_points.hpp"
+
+namespace mg::sweep {
+
+struct SweepOptions {
+  int jobs = 1;                                  // worker threads
+  bool progress = true;                          // progress line on stderr
+  const std::atomic<bool>* interrupt = nullptr;  // stop cleanly when it becomes true
+  // Called (under a lock) after each run is written, with its point; for tests.
+  std::function<void(const SweepPoint&)> on_run_done;
+};
+
+struct SweepOutcome {
+  int total = 0;       // points given
+  int skipped = 0;     // already finished before this call
+  int ran = 0;         // finished by this call
+  int abandoned = 0;   // started but interrupted: left unfinished
+  int unstable = 0;    // finished with stop reason "unstable"
+  bool interrupted = false;
+  double wall_s = 0;
+  double run_cpu_s = 0;  // sum of the wall seconds of the runs done (one core each)
+};
+
+SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesystem::path& out_dir,
+                       const SweepOptions& options);
+
+}  // namespace mg::sweep
