@@ -1,10 +1,54 @@
-// magrains plot AGGREGATE.csv [--out FILE.png]
+// magrains plot AGGREGATE.csv [--out FILE.png] [--band sd|se] [--clusters FILE.png]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "sweep/csv_table.hpp"
+#include "sweep/figures.hpp"
+#include "sweep/gnuplot.hpp"
 
 namespace mg::cli {
+
 void add_plot_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("plot", "Figure 3 of the paper from aggregate.csv (gnuplot)");
-  cmd->callback([&exit_code] { exit_code = 1; });
+  auto* cmd = app.add_subcommand("plot", "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv");
+  struct Args {
+    std::string aggregate, out = "fig3.png", band = "sd", clusters;
+    bool no_clusters = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("aggregate", a->aggregate, "aggregate.csv written by `magrains sweep` or `collect`")->required();
+  cmd->add_option("--out", a->out, "Figure 3 PNG (its .dat and .gp are written beside it)")->capture_default_str();
+  cmd->add_option("--band", a->band, "Shaded band: sd (over seeds) or se (standard error of the mean)")
+      ->check(CLI::IsMember({"sd", "se"}))
+      ->capture_default_str();
+  cmd->add_option("--clusters", a->clusters,
+                  "Cluster-size PNG, from cluster_sizes.csv beside AGGREGATE (default: cluster-sizes.png beside --out)");
+  cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
+  cmd->callback([a, &exit_code] {
+    namespace fs = std::filesystem;
+    const sweep::CsvTable agg = sweep::load_csv(a->aggregate);
+    const sweep::Band band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
+    sweep::render_with_gnuplot(a->out, [&](const std::string& data, const std::string& png) {
+      return sweep::figure3(agg, band, data, png);
+    });
+    std::fprintf(stderr, "magrains: wrote %s (band: %s)\n", a->out.c_str(), a->band.c_str());
+    if (!a->no_clusters) {
+      const fs::path sizes = fs::path(a->aggregate).parent_path() / "cluster_sizes.csv";
+      if (!fs::exists(sizes)) {
+        if (!a->clusters.empty()) throw InputError(sizes.string() + ": missing (needed for --clusters)");
+      } else {
+        const fs::path png = a->clusters.empty() ? fs::path(a->out).parent_path() / "cluster-sizes.png" : fs::path(a->clusters);
+        const sweep::CsvTable table = sweep::load_csv(sizes.string());
+        sweep::render_with_gnuplot(png, [&](const std::string& data, const std::string& name) {
+          return sweep::cluster_size_figure(table, data, name);
+        });
+        std::fprintf(stderr, "magrains: wrote %s\n", png.string().c_str());
+      }
+    }
+    exit_code = 0;
+  });
 }
+
 }  // namespace mg::cli

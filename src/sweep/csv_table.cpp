@@ -1,0 +1,81 @@
+#include "sweep/csv_table.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace mg::sweep {
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  throw InputError(source + ": missing column " + name);
+}
+
+bool CsvTable::has_column(const std::string& name) const {
+  for (const auto& h : header)
+    if (h == name) return true;
+  return false;
+}
+
+double CsvTable::number(std::size_t row, int col) const {
+  const std::string& s = rows.at(row).at(static_cast<std::size_t>(col));
+  if (s.empty() || s == "nan") return NAN;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" + s + ")");
+}
+
+CsvTable parse_csv(std::string_view text, const std::string& source) {
+  CsvTable t;
+  t.source = source;
+  std::vector<std::string> row;
+  std::string cell;
+  bool quoted = false, any = false;
+  int line = 1;
+  auto end_row = [&] {
+    row.push_back(cell);
+    cell.clear();
+    if (t.header.empty()) t.header = row;
+    else if (row.size() != t.header.size())
+      throw InputError(source + ":" + std::to_string(line) + ": expected " + std::to_string(t.header.size()) +
+                       " cells, found " + std::to_string(row.size()));
+    else t.rows.push_back(row);
+    row.clear();
+    any = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') cell += '"', ++i;
+      else if (c == '"') quoted = false;
+      else cell += c;
+      continue;
+    }
+    if (c == '"') quoted = true, any = true;
+    else if (c == ',') row.push_back(cell), cell.clear(), any = true;
+    else if (c == '\n') {
+      if (any || !cell.empty()) end_row();
+      ++line;
+    } else if (c != '\r') cell += c, any = true;
+  }
+  if (any || !cell.empty()) end_row();
+  if (t.header.empty()) throw InputError(source + ": empty table");
+  return t;
+}
+
+CsvTable load_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open table");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_csv(ss.str(), path);
+}
+
+}  // namespace mg::sweep

@@ -1,0 +1,24 @@
+#pragma once
+// A small CSV reader for the tables the sweep writes (header row, quoted cells allowed).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mg::sweep {
+
+struct CsvTable {
+  std::string source;                     // file path, for messages
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  // Index of column `name`; throws InputError "<source>: missing column <name>".
+  int column(const std::string& name) const;
+  bool has_column(const std::string& name) const;
+  // The cell as a number (NaN for "nan" or empty); throws InputError naming row and column.
+  double number(std::size_t row, int col) const;
+};
+
+CsvTable parse_csv(std::string_view text, const std::string& source);
+CsvTable load_csv(const std::string& path);
+
+}  // namespace mg::sweep

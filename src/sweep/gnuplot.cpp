@@ -1,0 +1,73 @@
+#include "sweep/gnuplot.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace mg::sweep {
+namespace fs = std::filesystem;
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs `command`, returning its exit status and its output (stdout and stderr).
+int run_capture(const std::string& command, std::string& output) {
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) output += buf;
+  const int status = ::pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string first_line(const std::string& s) {
+  std::string line;
+  for (char c : s) {
+    if (c == '\n') {
+      if (line.find_first_not_of(" \t^") != std::string::npos) return line;
+      line.clear();
+    } else line += c;
+  }
+  return line;
+}
+
+}  // namespace
+
+void render_with_gnuplot(const fs::path& png,
+                         const std::function<GnuplotFigure(const std::string&, const std::string&)>& make) {
+  std::string out;
+  if (run_capture("command -v gnuplot", out) != 0)
+    throw RuntimeFailure("gnuplot not found: `magrains plot` needs gnuplot with the pngcairo terminal "
+                         "(Debian/Ubuntu: apt-get install gnuplot-nox)");
+  out.clear();
+  if (run_capture("gnuplot -e 'set terminal pngcairo'", out) != 0)
+    throw RuntimeFailure("gnuplot has no pngcairo terminal: " + first_line(out) +
+                         " (Debian/Ubuntu: gnuplot-nox provides it)");
+  const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
+  ensure_directory(dir);
+  const std::string stem = png.stem().string();
+  const fs::path data = dir / (stem + ".dat"), script = dir / (stem + ".gp");
+  // The saved script names its neighbours by file name (run it from that folder).
+  const GnuplotFigure saved = make(data.filename().string(), png.filename().string());
+  write_file_atomically(data, saved.data);
+  write_file_atomically(script, saved.script);
+  produce_file_atomically(png, [&](const fs::path& tmp) {
+    const GnuplotFigure run = make(data.string(), tmp.string());
+    const fs::path run_script = temporary_path_for(dir / (stem + ".run.gp"));
+    write_file_atomically(run_script, run.script);
+    std::string log;
+    const int status = run_capture("gnuplot " + shell_quote(run_script.string()), log);
+    std::error_code ec;
+    fs::remove(run_script, ec);
+    if (status != 0 || !fs::exists(tmp))
+      throw RuntimeFailure("gnuplot failed on " + script.string() + ": " + first_line(log));
+  });
+}
+
+}  // namespace mg::sweep
