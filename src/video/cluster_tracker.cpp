@@ -39,7 +39,43 @@ std::vector<int> ClusterTracker::update(const std::vector<int>& cluster_of_grain
     if (identity_of[c] < 0) identity_of[c] = next_identity_++;
 
   for (int g = 0; g < n; ++g) grain_identity_[g] = identity_of[cluster_of_grain[g]];
+  cluster_identity_ = identity_of;
+  cluster_size_.assign(n_clusters, 0);
+  for (int c : cluster_of_grain) ++cluster_size_[c];
   return identity_of;
+}
+
+std::vector<int> ClusterTracker::color_slots(int n_slots) {
+  if (n_slots < 1) n_slots = 1;
+  if (n_slots != slots_palette_) slot_of_identity_.clear();  // another palette: start over
+  slots_palette_ = n_slots;
+  if (static_cast<int>(slot_of_identity_.size()) < next_identity_)
+    slot_of_identity_.resize(next_identity_, -1);
+  const int n_clusters = static_cast<int>(cluster_identity_.size());
+  std::vector<int> use(n_slots, 0);
+  for (int c = 0; c < n_clusters; ++c) {
+    const int slot = slot_of_identity_[cluster_identity_[c]];
+    if (cluster_size_[c] >= 2 && slot >= 0) ++use[slot];
+  }
+  // New clusters in order of identity (older first), so the choice does not depend on
+  // the cluster numbering of the analysis.
+  std::vector<int> fresh;
+  for (int c = 0; c < n_clusters; ++c)
+    if (cluster_size_[c] >= 2 && slot_of_identity_[cluster_identity_[c]] < 0) fresh.push_back(c);
+  std::sort(fresh.begin(), fresh.end(),
+            [&](int a, int b) { return cluster_identity_[a] < cluster_identity_[b]; });
+  for (int c : fresh) {
+    const int slot = static_cast<int>(std::min_element(use.begin(), use.end()) - use.begin());
+    slot_of_identity_[cluster_identity_[c]] = slot;
+    ++use[slot];
+  }
+  // Monomers are grey, even when their identity once had a slot (a fragment split off).
+  std::vector<int> size_of_identity(next_identity_, 0);
+  for (int c = 0; c < n_clusters; ++c) size_of_identity[cluster_identity_[c]] = cluster_size_[c];
+  std::vector<int> per_grain(grain_identity_.size(), -1);
+  for (std::size_t g = 0; g < grain_identity_.size(); ++g)
+    if (size_of_identity[grain_identity_[g]] >= 2) per_grain[g] = slot_of_identity_[grain_identity_[g]];
+  return per_grain;
 }
 
 std::array<float, 3> identity_colour(int identity) {

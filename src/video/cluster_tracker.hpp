@@ -27,8 +27,18 @@ class ClusterTracker {
   const std::vector<int>& grain_identity() const { return grain_identity_; }
   int identities_issued() const { return next_identity_; }
 
+  // Palette slot per grain after the last update(), for a palette of `n_slots` colours
+  // (render::RenderOptions::color_slot): -1 for monomers; a cluster of two or more grains
+  // gets a slot when it first forms and keeps it with its identity. A new cluster takes
+  // the slot least used by the clusters present (ties: the lowest), so neighbours rarely
+  // share a colour while fewer than n_slots clusters exist.
+  std::vector<int> color_slots(int n_slots);
+
  private:
   std::vector<int> grain_identity_;
+  std::vector<int> cluster_identity_, cluster_size_;  // of the last update, per cluster index
+  std::vector<int> slot_of_identity_;                  // -1 = none yet
+  int slots_palette_ = 0;                              // n_slots the slots were chosen for
   int next_identity_ = 0;
 };
 

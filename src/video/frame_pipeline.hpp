@@ -7,7 +7,7 @@
 // the producer free; on the producer it takes ~2-4 ms per 1080p frame off the encoder
 // thread, which is the bottleneck with one x264 thread. The benchmark measures both.
 //
-// Interrupts: the caller checks its own flag (video/interrupt.hpp) between frames and calls
+// Interrupts: the caller polls mg::interrupt_requested() (core/interrupt.hpp) between frames and calls
 // finish(); the file then holds every frame pushed so far and is playable.
 // Errors on the consumer thread are rethrown by the next push() or by finish().
 

@@ -75,3 +75,31 @@ TEST(VideoClusterTracker, NewGrainCountRestartsAndColoursOfNeighbouringIdentitie
     EXPECT_GT(dmax, 0.2f) << i;
   }
 }
+
+// Palette slots: monomers -1; the first clusters take distinct slots; a cluster keeps its
+// slot while it grows and after other clusters appear; a merged cluster keeps the slot of
+// its larger part.
+TEST(VideoClusterTracker, ColourSlotsStableThroughGrowthAndMergeMonomersGrey) {
+  ClusterTracker t;
+  // grains 0-2 cluster A, 3-4 cluster B, 5-7 monomers
+  t.update({0, 0, 0, 1, 1, 2, 3, 4});
+  auto s1 = t.color_slots(12);
+  EXPECT_EQ(s1[5], -1);
+  EXPECT_EQ(s1[7], -1);
+  EXPECT_GE(s1[0], 0);
+  EXPECT_NE(s1[0], s1[3]);
+  EXPECT_EQ(s1[0], s1[2]);
+  // grain 5 joins A; grains 6 and 7 form a dimer C (new slot, distinct from A's and B's)
+  t.update({1, 1, 1, 0, 0, 1, 2, 2});
+  auto s2 = t.color_slots(12);
+  EXPECT_EQ(s2[0], s1[0]);
+  EXPECT_EQ(s2[5], s1[0]);
+  EXPECT_EQ(s2[3], s1[3]);
+  EXPECT_NE(s2[6], s2[0]);
+  EXPECT_NE(s2[6], s2[3]);
+  // A (4 grains) and B (2 grains) merge: the slot of A
+  t.update({0, 0, 0, 0, 0, 0, 1, 1});
+  auto s3 = t.color_slots(12);
+  for (int g = 0; g < 6; ++g) EXPECT_EQ(s3[g], s1[0]) << g;
+  EXPECT_EQ(s3[6], s2[6]);
+}

@@ -1,11 +1,10 @@
 // The two-thread frame pipeline: every pushed frame reaches the file, in order.
 #include <gtest/gtest.h>
 
-#include <csignal>
+#include <atomic>
 
 #include "core/error.hpp"
 #include "video/frame_pipeline.hpp"
-#include "video/interrupt.hpp"
 #include "video/mp4_decoder.hpp"
 #include "video_test_support.hpp"
 
@@ -32,31 +31,21 @@ TEST(VideoPipeline, AllFramesArriveInOrderAtLeast35dBForBothConversionSides) {
   }
 }
 
-// Ctrl-C: the loop checks the flag, stops after frame k = 7 and finishes; the file is
-// playable with exactly 7 frames.
+// Ctrl-C: the movie loop polls an atomic flag (core/interrupt.hpp sets it from SIGINT;
+// a local one here, so the process-wide flag stays clear), stops after frame k = 7 and
+// finishes: the file is playable with exactly 7 frames.
 TEST(VideoPipeline, InterruptFlagStopsLoopAndFileHasFramesSoFar) {
   TempDir dir("video_pipe_int");
   const fs::path out = dir.path / "interrupted.mp4";
-  install_interrupt_flag();
+  std::atomic<bool> interrupted{false};
   FramePipeline pipe(std::make_unique<Mp4Encoder>(out, 64, 48, EncoderSettings{}));
-  for (int i = 0; i < 100 && !interrupted(); ++i) {
+  for (int i = 0; i < 100 && !interrupted.load(); ++i) {
     pipe.push(synthetic_frame(i, 64, 48));
-    if (i == 6) raise_interrupt_flag();
+    if (i == 6) interrupted = true;  // as the signal handler would
   }
-  EXPECT_TRUE(interrupted());
   pipe.finish();
-  remove_interrupt_flag();
+  EXPECT_EQ(pipe.frames_pushed(), 7);
   EXPECT_EQ(probe_mp4(out).frame_count, 7);
-}
-
-// A real SIGINT sets the flag (and does not kill the process).
-TEST(VideoPipeline, SigintSetsTheInterruptFlag) {
-  install_interrupt_flag();
-  EXPECT_FALSE(interrupted());
-  std::raise(SIGINT);
-  EXPECT_TRUE(interrupted());
-  remove_interrupt_flag();
-  EXPECT_FALSE(interrupted());
 }
 
 // Abort, or destruction without finish, leaves no file; a wrong-sized frame is refused.

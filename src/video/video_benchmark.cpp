@@ -1,0 +1,162 @@
+#include "video/video_benchmark.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "video/color_convert.hpp"
+#include "video/frame_pipeline.hpp"
+#include "video/mp4_encoder.hpp"
+#include "video/synthetic_scene.hpp"
+
+namespace mg::video {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Keeps the CPU busy for `ms` (a stand-in for rendering on the producer thread).
+void spin_ms(double ms) {
+  const auto until = Clock::now() + std::chrono::duration<double, std::milli>(ms);
+  volatile double x = 1;
+  while (Clock::now() < until)
+    for (int i = 0; i < 200; ++i) x = x * 1.0000001 + 1e-9;
+}
+
+std::filesystem::path movie_path(const VideoBenchmarkOptions& o, const std::string& name) {
+  const std::filesystem::path dir = o.out_dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(o.out_dir);
+  return dir / ("magrains_bench_" + std::to_string(::getpid()) + "_" + name + ".mp4");
+}
+
+void print_row(std::ostream& out, const VideoBenchmarkRow& r) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "| %-8s | %4dx%-4d | %-9s | %-13s | %7.1f | %6.2f | %6.2f | %6.2f | %s |\n",
+                r.what.c_str(), r.width, r.height, r.preset.c_str(), r.threads.c_str(), r.fps,
+                r.ms_per_frame_render, r.ms_per_frame_convert, r.ms_per_frame_encode,
+                r.of_encoder > 0 ? (std::to_string(static_cast<int>(100 * r.of_encoder + 0.5)) + "%").c_str() : "");
+  out << buf << std::flush;
+}
+
+VideoBenchmarkRow bench_convert(int w, int h, const VideoBenchmarkOptions& o) {
+  SyntheticScene scene(w, h, o.grains);
+  RgbaToYuv420 conv(w, h);
+  std::vector<std::uint8_t> rgba;
+  Yuv420Image yuv;
+  double t = 0;
+  for (int i = 0; i < o.frames; ++i) {
+    scene.next(rgba);
+    const auto t0 = Clock::now();
+    conv.convert(rgba.data(), yuv);
+    t += since_s(t0);
+  }
+  VideoBenchmarkRow r{"convert", w, h, "", "1", o.frames / t, 0, 1e3 * t / o.frames, 0, 0};
+  return r;
+}
+
+// The encoder alone: frames converted beforehand (a ring of 24 played forwards and
+// backwards, so the motion stays continuous), wall time of all add_frame() and finish().
+VideoBenchmarkRow bench_encode(int w, int h, const std::string& preset, int threads,
+                               const VideoBenchmarkOptions& o) {
+  SyntheticScene scene(w, h, o.grains);
+  RgbaToYuv420 conv(w, h);
+  std::vector<std::uint8_t> rgba;
+  std::vector<Yuv420Image> ring(24);
+  for (Yuv420Image& yuv : ring) {
+    scene.next(rgba);
+    conv.convert(rgba.data(), yuv);
+  }
+  EncoderSettings s;
+  s.crf = o.crf;
+  s.preset = preset;
+  s.threads = threads;
+  const auto path = movie_path(o, "encode");
+  Mp4Encoder enc(path, w, h, s);
+  const int period = 2 * static_cast<int>(ring.size()) - 2;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < o.frames; ++i) {
+    const int k = i % period;
+    enc.add_frame(ring[k < static_cast<int>(ring.size()) ? k : period - k]);
+  }
+  enc.finish();
+  const double t = since_s(t0);
+  std::filesystem::remove(path);
+  return {"encode", w, h, preset, threads ? std::to_string(threads) : "auto", o.frames / t, 0, 0,
+          1e3 * t / o.frames, 0};
+}
+
+VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int threads,
+                                 ConvertOn side, const VideoBenchmarkOptions& o) {
+  SyntheticScene scene(w, h, o.grains);
+  const double render_ms = o.render_ms_1080p * (double(w) * h) / (1920.0 * 1080.0);
+  EncoderSettings s;
+  s.crf = o.crf;
+  s.preset = preset;
+  s.threads = threads;
+  const auto path = movie_path(o, "pipeline");
+  const auto t_start = Clock::now();
+  FramePipeline pipe(std::make_unique<Mp4Encoder>(path, w, h, s), side);
+  double render_s = 0;
+  for (int i = 0; i < o.frames; ++i) {
+    const auto t0 = Clock::now();
+    std::vector<std::uint8_t> rgba;
+    scene.next(rgba);
+    spin_ms(render_ms);
+    render_s += since_s(t0);
+    pipe.push(std::move(rgba));
+  }
+  pipe.finish();
+  const double wall = since_s(t_start);
+  std::filesystem::remove(path);
+  const PipelineStats st = pipe.stats();
+  std::string where = (threads ? std::to_string(threads) : std::string("auto")) +
+                      (side == ConvertOn::Producer ? ", conv prod" : ", conv cons");
+  return {"pipeline", w, h, preset, where, o.frames / wall, 1e3 * render_s / o.frames,
+          1e3 * st.convert_s / o.frames, 1e3 * st.encode_s / o.frames, 0};
+}
+
+}  // namespace
+
+std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out, const VideoBenchmarkOptions& o) {
+  out << "| stage    | size      | preset    | threads       |   fps   | render | conv   | encode | of encoder |\n"
+      << "|----------|-----------|-----------|---------------|---------|--------|--------|--------|------------|\n";
+  std::vector<VideoBenchmarkRow> rows;
+  auto add = [&](VideoBenchmarkRow r) {
+    print_row(out, r);
+    rows.push_back(std::move(r));
+  };
+  for (auto [w, h] : o.sizes) {
+    add(bench_convert(w, h, o));
+    for (const std::string& preset : o.presets) {
+      std::map<int, double> encoder_fps;
+      for (int threads : {1, 0}) {
+        VideoBenchmarkRow r = bench_encode(w, h, preset, threads, o);
+        encoder_fps[threads] = r.fps;
+        add(r);
+      }
+      for (int threads : {1, 0})
+        for (ConvertOn side : {ConvertOn::Producer, ConvertOn::Consumer}) {
+          VideoBenchmarkRow r = bench_pipeline(w, h, preset, threads, side, o);
+          r.of_encoder = r.fps / encoder_fps[threads];
+          add(r);
+        }
+    }
+  }
+  return rows;
+}
+
+std::string benchmark_csv(const std::vector<VideoBenchmarkRow>& rows) {
+  std::ostringstream s;
+  s << "stage,width,height,preset,threads,fps,render_ms,convert_ms,encode_ms,of_encoder\n";
+  for (const auto& r : rows)
+    s << r.what << ',' << r.width << ',' << r.height << ',' << r.preset << ",\"" << r.threads << "\","
+      << r.fps << ',' << r.ms_per_frame_render << ',' << r.ms_per_frame_convert << ','
+      << r.ms_per_frame_encode << ',' << r.of_encoder << '\n';
+  return s.str();
+}
+
+}  // namespace mg::video

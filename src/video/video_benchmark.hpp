@@ -1,0 +1,42 @@
+#pragma once
+// The video benchmark behind `magrains bench-video` (docs/video.md "Speed"): frames per
+// second of colour conversion alone, of the encoder alone (one thread and automatic
+// threads) and of the whole two-thread pipeline with a stand-in renderer, at each size.
+
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mg::video {
+
+struct VideoBenchmarkOptions {
+  std::vector<std::pair<int, int>> sizes = {{1280, 720}, {1920, 1080}};
+  std::vector<std::string> presets = {"veryfast", "ultrafast"};
+  int frames = 120;            // frames per measurement
+  int crf = 18;
+  int grains = 600;            // disks in the synthetic scene
+  // Stand-in renderer cost per frame at 1920x1080, in ms of busy CPU on the producer thread
+  // (scaled by pixel count for other sizes): the OSMesa renderer takes ~5-10 ms there.
+  double render_ms_1080p = 7.5;
+  std::string out_dir;         // where the temporary movies go; empty = system temp dir
+};
+
+struct VideoBenchmarkRow {
+  std::string what;            // "convert", "encode", "pipeline"
+  int width = 0, height = 0;
+  std::string preset;          // empty for "convert"
+  std::string threads;         // "1" or "auto"; for pipeline also where conversion ran
+  double fps = 0;              // frames per wall second
+  double ms_per_frame_render = 0, ms_per_frame_convert = 0, ms_per_frame_encode = 0;
+  double of_encoder = 0;       // pipeline fps / encoder-alone fps at the same settings
+};
+
+// Runs everything, prints a Markdown table to `out` as it goes, returns the rows.
+std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out,
+                                                   const VideoBenchmarkOptions& options = {});
+
+// The rows as CSV (header line first).
+std::string benchmark_csv(const std::vector<VideoBenchmarkRow>& rows);
+
+}  // namespace mg::video
