@@ -1,0 +1,43 @@
+// Anti-aliased grain: the shape's signed distance (px, positive inside) gives coverage,
+// an inner outline ring and an optional upright dipole-sign marker (+ or -).
+in vec2 v_local_px;
+flat in vec4 v_fill;
+flat in vec4 v_outline;
+flat in vec4 v_params;  // outline width (px), marker, marker half length (px), disk radius (px)
+#ifdef TRIANGLE
+in vec3 v_edge_px;
+#endif
+
+out vec4 o_color;
+
+// Signed distance to an axis-aligned box of half extents b, negative inside.
+float box_distance(vec2 p, vec2 b) {
+  vec2 q = abs(p) - b;
+  return length(max(q, 0.0)) + min(max(q.x, q.y), 0.0);
+}
+
+void main() {
+#ifdef DISK
+  float radius = length(v_local_px);
+  float inside_px = v_params.w - radius;
+#endif
+#ifdef TRIANGLE
+  float inside_px = min(v_edge_px.x, min(v_edge_px.y, v_edge_px.z));
+#endif
+  float aa = max(fwidth(inside_px), 1e-3);
+  float coverage = smoothstep(-0.5 * aa, 0.5 * aa, inside_px);
+  if (coverage <= 0.0) discard;
+  float outline_px = v_params.x;
+  vec4 color = mix(v_outline, v_fill, smoothstep(outline_px - 0.5 * aa, outline_px + 0.5 * aa, inside_px));
+
+  float marker = v_params.y;
+  if (marker != 0.0) {
+    float half_len = v_params.z;
+    float half_thick = max(0.2 * half_len, 0.6);
+    float d = box_distance(v_local_px, vec2(half_len, half_thick));
+    if (marker > 0.0) d = min(d, box_distance(v_local_px, vec2(half_thick, half_len)));
+    float ink = 1.0 - smoothstep(-0.5, 0.5, d);
+    color.rgb = mix(color.rgb, vec3(1.0), 0.92 * ink);
+  }
+  o_color = vec4(color.rgb, color.a * coverage);
+}

@@ -1,0 +1,87 @@
+#pragma once
+// What the renderer draws, as plain data in canvas pixels (origin top-left, y down): grains
+// (disks, triangles), line segments, filled triangles and glyphs, drawn in the order they
+// were added. Scenes, legends, panels and galleries are built as draw lists (GL-free, so
+// their layout can be tested without a context), and the Renderer turns one into pixels.
+
+#include <vector>
+
+#include "render/color.hpp"
+
+namespace mg::render {
+
+struct GrainInstance {
+  float x_px = 0, y_px = 0;
+  float size_px = 0;      // disk: radius; triangle: circumradius
+  float angle_rad = 0;    // screen angle of vertex 0 (y down: world angle negated)
+  Rgba fill, outline;
+  float outline_px = 0;   // width of the outline ring, inside the shape
+  float marker = 0;       // dipole-sign marker: +1 draws "+", -1 draws "-", 0 nothing
+};
+
+struct SegmentInstance {
+  float x0_px = 0, y0_px = 0, x1_px = 0, y1_px = 0;
+  Rgba color;
+  float half_width_px = 0.5f;  // round caps of this radius at both ends
+};
+
+struct SolidVertex {
+  float x_px = 0, y_px = 0;
+  Rgba color;
+};
+
+struct GlyphInstance {
+  float x0_px = 0, y0_px = 0, x1_px = 0, y1_px = 0;  // quad on the canvas
+  float u0 = 0, v0 = 0, u1 = 0, v1 = 0;              // its bitmap in the font atlas
+  Rgba color;
+};
+
+struct Rect {
+  float x = 0, y = 0, w = 0, h = 0;  // in canvas pixels
+  float right() const { return x + w; }
+  float bottom() const { return y + h; }
+};
+
+class DrawList {
+ public:
+  enum class Kind { Disk, Triangle, Segment, Solid, Glyph };
+  struct Command {
+    Kind kind;
+    int first, count;  // a run of instances (vertices for Solid) of one kind
+  };
+
+  void add_disk(const GrainInstance& g) { push(Kind::Disk, disks_, g); }
+  void add_triangle(const GrainInstance& g) { push(Kind::Triangle, triangles_, g); }
+  void add_segment(const SegmentInstance& s) { push(Kind::Segment, segments_, s); }
+  void add_glyph(const GlyphInstance& g) { push(Kind::Glyph, glyphs_, g); }
+  void add_solid_triangle(const SolidVertex& a, const SolidVertex& b, const SolidVertex& c);
+  void add_rect(const Rect& r, const Rgba& color);
+  // A rectangle shaded from `left` to `right` colour.
+  void add_gradient_rect(const Rect& r, const Rgba& left, const Rgba& right);
+  // A convex polygon filled as a fan.
+  void add_convex_polygon(const std::vector<SolidVertex>& vertices);
+
+  const std::vector<GrainInstance>& disks() const { return disks_; }
+  const std::vector<GrainInstance>& triangles() const { return triangles_; }
+  const std::vector<SegmentInstance>& segments() const { return segments_; }
+  const std::vector<SolidVertex>& solids() const { return solids_; }
+  const std::vector<GlyphInstance>& glyphs() const { return glyphs_; }
+  const std::vector<Command>& commands() const { return commands_; }
+  void clear();
+
+ private:
+  template <class T>
+  void push(Kind kind, std::vector<T>& v, const T& item) {
+    if (commands_.empty() || commands_.back().kind != kind)
+      commands_.push_back({kind, static_cast<int>(v.size()), 0});
+    v.push_back(item);
+    commands_.back().count += 1;
+  }
+  std::vector<GrainInstance> disks_, triangles_;
+  std::vector<SegmentInstance> segments_;
+  std::vector<SolidVertex> solids_;
+  std::vector<GlyphInstance> glyphs_;
+  std::vector<Command> commands_;
+};
+
+}  // namespace mg::render

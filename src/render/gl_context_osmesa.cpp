@@ -1,0 +1,68 @@
+// The OSMesa backend of GlContext: Mesa's llvmpipe on the CPU, core profile.
+#include <GL/osmesa.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "render/gl.hpp"
+#include "render/gl_context.hpp"
+
+namespace mg::render {
+namespace {
+
+class OsMesaContext final : public GlContext {
+ public:
+  OsMesaContext(OSMesaContext ctx, int major, int minor)
+      : ctx_(ctx), buffer_(static_cast<std::size_t>(kSize) * kSize * 4), major_(major), minor_(minor) {
+    make_current();
+  }
+  ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
+  OsMesaContext(const OsMesaContext&) = delete;
+  OsMesaContext& operator=(const OsMesaContext&) = delete;
+
+  void make_current() override {
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize))
+      throw RuntimeFailure("OSMesa: cannot make the OpenGL " + std::to_string(major_) + "." +
+                           std::to_string(minor_) + " context current");
+  }
+  int width() const override { return kSize; }
+  int height() const override { return kSize; }
+  std::string description() const override {
+    auto str = [](GLenum e) {
+      const auto* s = reinterpret_cast<const char*>(glGetString(e));
+      return std::string(s ? s : "?");
+    };
+    return str(GL_VERSION) + " / " + str(GL_RENDERER);
+  }
+
+ private:
+  static constexpr int kSize = 16;  // the default framebuffer is unused: we draw into FBOs
+  OSMesaContext ctx_;
+  std::vector<unsigned char> buffer_;
+  int major_, minor_;
+};
+
+OSMesaContext try_create(int major, int minor) {
+  const std::array<int, 15> attribs = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                                       OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+                                       OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                                       OSMESA_CONTEXT_MAJOR_VERSION, major,
+                                       OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
+  return OSMesaCreateContextAttribs(attribs.data(), nullptr);
+}
+
+}  // namespace
+
+std::unique_ptr<GlContext> create_offscreen_context() {
+  for (auto [major, minor] : {std::pair{4, 5}, std::pair{3, 3}}) {
+    if (OSMesaContext ctx = try_create(major, minor))
+      return std::make_unique<OsMesaContext>(ctx, major, minor);
+  }
+  throw RuntimeFailure(
+      "OSMesa refused an OpenGL 4.5 and a 3.3 core-profile context (is libosmesa6 Mesa's "
+      "llvmpipe build installed?)");
+}
+
+}  // namespace mg::render

@@ -1,0 +1,70 @@
+#include "render/image.hpp"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace mg::render {
+
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    throw RuntimeFailure("write_png " + path.string() + ": the image has no pixels");
+  produce_file_atomically(path, [&](const std::filesystem::path& tmp) {
+    std::vector<std::uint8_t> rgb;
+    const void* buffer = image.rgba.data();
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = static_cast<png_uint_32>(image.width);
+    png.height = static_cast<png_uint_32>(image.height);
+    png.format = PNG_FORMAT_RGBA;
+    if (!options.keep_alpha) {
+      rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+      for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
+        std::memcpy(&rgb[i * 3], &image.rgba[i * 4], 3);
+      buffer = rgb.data();
+      png.format = PNG_FORMAT_RGB;
+    }
+    // The simplified API writes an sRGB chunk for non-linear 8-bit formats.
+    if (options.fast) png.flags |= PNG_IMAGE_FLAG_FAST;
+    if (!png_image_write_to_file(&png, tmp.c_str(), 0, buffer, 0, nullptr)) {
+      std::string why = png.message;
+      png_image_free(&png);
+      throw RuntimeFailure("cannot write PNG " + path.string() + ": " + why);
+    }
+  });
+}
+
+Image read_png(const std::filesystem::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    std::string why = png.message;
+    png_image_free(&png);
+    throw InputError(path.string() + ": not a readable PNG (" + why + ")");
+  }
+  png.format = PNG_FORMAT_RGBA;
+  Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
+    std::string why = png.message;
+    png_image_free(&png);
+    throw InputError(path.string() + ": damaged PNG (" + why + ")");
+  }
+  return image;
+}
+
+Image crop(const Image& src, int x, int y, int w, int h) {
+  const int x0 = std::clamp(x, 0, src.width), y0 = std::clamp(y, 0, src.height);
+  const int x1 = std::clamp(x + w, 0, src.width), y1 = std::clamp(y + h, 0, src.height);
+  Image out(x1 - x0, y1 - y0);
+  for (int row = y0; row < y1; ++row)
+    std::memcpy(out.pixel(0, row - y0), src.pixel(x0, row), static_cast<std::size_t>(x1 - x0) * 4);
+  return out;
+}
+
+}  // namespace mg::render

@@ -1,0 +1,162 @@
+#include "render/scene_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "render/grain_colors.hpp"
+#include "render/legend.hpp"
+#include "scene/geometry.hpp"
+
+namespace mg::render {
+namespace {
+
+// Distance from a point to an axis-aligned box (0 inside).
+double distance_to_box(double px, double py, const Rect& r) {
+  const double dx = std::max({r.x - px, 0.0, px - r.right()});
+  const double dy = std::max({r.y - py, 0.0, py - r.bottom()});
+  return std::hypot(dx, dy);
+}
+
+std::vector<int> visible_grains(const State& s, const RenderOptions& o) {
+  std::vector<int> ids;
+  if (o.subset.empty()) {
+    ids.resize(s.grains.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
+    return ids;
+  }
+  for (int i : o.subset)
+    if (i < 0 || static_cast<std::size_t>(i) >= s.grains.size())
+      throw std::invalid_argument("RenderOptions::subset names grain " + std::to_string(i) +
+                                  " of " + std::to_string(s.grains.size()));
+  return o.subset;
+}
+
+void add_arena(DrawList& out, const Arena& arena, const WorldView& view) {
+  std::vector<SolidVertex> floor;
+  const Rgba floor_color = palette::arena_floor();
+  for (int i = 0; i < arena.sides; ++i) {
+    const auto v = arena.vertex(i);
+    floor.push_back({static_cast<float>(view.to_x_px(v.x)), static_cast<float>(view.to_y_px(v.y)), floor_color});
+  }
+  out.add_convex_polygon(floor);
+  const float hw = static_cast<float>(std::clamp(0.07 * view.px_per_d, 0.8, 4.0));
+  for (int i = 0; i < arena.sides; ++i) {
+    const SolidVertex& a = floor[static_cast<std::size_t>(i)];
+    const SolidVertex& b = floor[static_cast<std::size_t>((i + 1) % arena.sides)];
+    out.add_segment({a.x_px, a.y_px, b.x_px, b.y_px, palette::arena_wall(), hw});
+  }
+}
+
+void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
+                const std::vector<Rgba>& fills, const RenderOptions& o, const WorldView& view) {
+  const double scale = view.px_per_d;
+  const float outline_px = static_cast<float>(std::clamp(0.05 * scale, 0.7, 3.0));
+  const bool markers = o.dipole_markers && geometry::kDiskRadius_d * scale >= 5.0;
+  for (int i : ids) {
+    const Grain& g = s.grains[static_cast<std::size_t>(i)];
+    GrainInstance inst;
+    inst.x_px = static_cast<float>(view.to_x_px(g.x_d));
+    inst.y_px = static_cast<float>(view.to_y_px(g.y_d));
+    inst.angle_rad = static_cast<float>(WorldView::to_screen_angle(g.angle_rad));
+    inst.fill = fills[static_cast<std::size_t>(i)];
+    inst.outline = darker(inst.fill, 0.62f);
+    inst.outline_px = outline_px;
+    inst.marker = markers ? static_cast<float>(g.mu > 0 ? 1 : g.mu < 0 ? -1 : 0) : 0.0f;
+    if (g.shape == Shape::Disk) {
+      inst.size_px = static_cast<float>(geometry::kDiskRadius_d * scale);
+      out.add_disk(inst);
+    } else {
+      inst.size_px = static_cast<float>(geometry::kTriangleCircumradius_d * scale);
+      out.add_triangle(inst);
+    }
+  }
+}
+
+void add_contacts(DrawList& out, const State& s, const analysis::Analysis& a,
+                  const std::vector<int>& ids, const WorldView& view) {
+  std::vector<char> shown(s.grains.size(), 0);
+  for (int i : ids) shown[static_cast<std::size_t>(i)] = 1;
+  const float hw = static_cast<float>(std::clamp(0.055 * view.px_per_d, 0.6, 3.0));
+  const Rgba ink = with_alpha(palette::ink(), 0.9f);
+  for (auto [i, j] : a.graph.edges) {
+    if (!shown[static_cast<std::size_t>(i)] || !shown[static_cast<std::size_t>(j)]) continue;
+    const Grain& p = s.grains[static_cast<std::size_t>(i)];
+    const Grain& q = s.grains[static_cast<std::size_t>(j)];
+    out.add_segment({static_cast<float>(view.to_x_px(p.x_d)), static_cast<float>(view.to_y_px(p.y_d)),
+                     static_cast<float>(view.to_x_px(q.x_d)), static_cast<float>(view.to_y_px(q.y_d)),
+                     ink, hw});
+  }
+}
+
+}  // namespace
+
+float cell_text_px(const Rect& cell, double font_scale) {
+  return static_cast<float>(std::max(10.0, 0.024 * std::min(cell.w, cell.h)) * font_scale);
+}
+
+WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
+                    const RenderOptions& o, const Rect& cell) {
+  if (o.contacts && !a) throw std::invalid_argument("the contact overlay needs an Analysis");
+  const float text_px = cell_text_px(cell, o.font_scale);
+  const float margin = std::max(4.0f, 0.03f * std::min(cell.w, cell.h));
+
+  // Title band at the top.
+  TextStyle title;
+  title.size_px = 1.2f * text_px;
+  title.face = FontFace::Bold;
+  float title_band = 0;
+  if (!o.title.empty()) title_band = std::round(fonts.line_height(title));
+
+  // What is shown: the window or the whole arena (wall included).
+  double cx_d = 0, cy_d = 0, half_d = s.arena.circumradius_d + 0.15;
+  if (o.window) cx_d = o.window->center_x_d, cy_d = o.window->center_y_d, half_d = o.window->half_extent_d;
+  const Rect avail{cell.x + margin, cell.y + margin + title_band, cell.w - 2 * margin,
+                   cell.h - 2 * margin - title_band};
+  WorldView view = fit_view(avail, cx_d, cy_d, half_d);
+
+  // Corner boxes: legend top right, scale bar bottom left, caption bottom right.
+  std::vector<Rect> corners;
+  BoxSize legend{};
+  if (o.legend) {
+    legend = add_legend(nullptr, fonts, s, a, o, 0, 0, text_px);
+    corners.push_back({cell.right() - margin - legend.w, cell.y + margin, legend.w, legend.h});
+  }
+  TextStyle caption;
+  caption.size_px = text_px;
+  caption.color = palette::muted_ink();
+  caption.align = Align::Right;
+  if (!o.caption.empty()) {
+    const float w = fonts.measure(o.caption, caption), h = fonts.line_height(caption);
+    corners.push_back({cell.right() - margin - w, cell.bottom() - margin - h, w, h});
+  }
+  // Shrink the view until the arena's circle clears every corner box.
+  if (o.scale_bar) {
+    const BoxSize bar = add_scale_bar(nullptr, fonts, view.px_per_d, 0, 0, text_px);
+    corners.push_back({cell.x + margin, cell.bottom() - margin - bar.h, bar.w, bar.h});
+  }
+  const double gap = 0.5 * text_px;
+  for (int iter = 0; iter < 40; ++iter) {
+    const double radius_px = (o.window ? half_d : s.arena.circumradius_d) * view.px_per_d;
+    bool clear = true;
+    for (const Rect& r : corners)
+      if (distance_to_box(view.center_x_px, view.center_y_px, r) < radius_px + gap) clear = false;
+    if (clear) break;
+    view.px_per_d *= 0.97;
+  }
+
+  if (o.arena) add_arena(out, s.arena, view);
+  const std::vector<int> ids = visible_grains(s, o);
+  const std::vector<Rgba> fills = grain_fill_colors(s, a, o);
+  add_grains(out, s, ids, fills, o, view);
+  if (o.contacts) add_contacts(out, s, *a, ids, view);
+
+  if (!o.title.empty())
+    fonts.add_text(out, o.title, cell.x + margin, cell.y + margin + fonts.cap_height(title), title);
+  if (o.legend) add_legend(&out, fonts, s, a, o, cell.right() - margin - legend.w, cell.y + margin, text_px);
+  if (!o.caption.empty()) fonts.add_text(out, o.caption, cell.right() - margin, cell.bottom() - margin, caption);
+  if (o.scale_bar) add_scale_bar(&out, fonts, view.px_per_d, cell.x + margin, cell.bottom() - margin, text_px);
+  return view;
+}
+
+}  // namespace mg::render
