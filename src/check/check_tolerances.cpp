@@ -1,0 +1,120 @@
+#include "check/check_tolerances.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace mg::check {
+namespace {
+
+std::string at(const std::string& source, const toml::node& n) {
+  return source + ":" + std::to_string(n.source().begin.line);
+}
+
+[[noreturn]] void fail(const std::string& source, const toml::node& n, std::string_view key,
+                       const std::string& what) {
+  throw InputError(at(source, n) + ": " + std::string(key) + ": " + what);
+}
+
+double read_number(const std::string& source, const toml::node& n, std::string_view key, double lo,
+                   double hi) {
+  std::optional<double> v;
+  if (n.is_floating_point()) v = n.as_floating_point()->get();
+  if (n.is_integer()) v = static_cast<double>(n.as_integer()->get());
+  if (!v) fail(source, n, key, "expected a number");
+  if (!std::isfinite(*v) || *v < lo || *v > hi) {
+    std::ostringstream os;
+    os << "must be in [" << lo << ", " << hi << "], got " << *v;
+    fail(source, n, key, os.str());
+  }
+  return *v;
+}
+
+int read_int(const std::string& source, const toml::node& n, std::string_view key, int lo, int hi) {
+  if (!n.is_integer()) fail(source, n, key, "expected an integer");
+  const auto v = n.as_integer()->get();
+  if (v < lo || v > hi)
+    fail(source, n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                             std::to_string(v));
+  return static_cast<int>(v);
+}
+
+bool read_bool(const std::string& source, const toml::node& n, std::string_view key) {
+  if (!n.is_boolean()) fail(source, n, key, "expected true or false");
+  return n.as_boolean()->get();
+}
+
+struct Key {
+  std::string_view name;
+  std::function<void(Tolerances&, const std::string&, const toml::node&)> read;
+};
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> k = {
+      {"image_size_px", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.image_size_px = read_int(s, n, "image_size_px", 64, 4096); }},
+      {"yiq_threshold", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.yiq_threshold = read_number(s, n, "yiq_threshold", 0, 1); }},
+      {"max_diff_fraction", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.max_diff_fraction = read_number(s, n, "max_diff_fraction", 0, 1); }},
+      {"include_antialiasing", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.include_antialiasing = read_bool(s, n, "include_antialiasing"); }},
+      {"k1_abs", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.k1_abs = read_number(s, n, "k1_abs", 0, 1e6); }},
+      {"k2_abs", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.k2_abs = read_number(s, n, "k2_abs", 0, 1e6); }},
+      {"cluster_count_abs", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.cluster_count_abs = read_int(s, n, "cluster_count_abs", 0, 1000000); }},
+      {"largest_cluster_abs", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.largest_cluster_abs = read_int(s, n, "largest_cluster_abs", 0, 1000000); }},
+      {"shape_count_abs", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.shape_count_abs = read_int(s, n, "shape_count_abs", 0, 1000000); }},
+  };
+  return k;
+}
+
+std::string known_keys() {
+  std::string s;
+  for (const Key& k : keys()) s += (s.empty() ? "" : ", ") + std::string(k.name);
+  return s;
+}
+
+}  // namespace
+
+Tolerances parse_tolerances(std::string_view text, const std::string& source) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ": " +
+                     std::string(e.description()));
+  }
+  Tolerances t;
+  for (const auto& [name, node] : table) {
+    const Key* key = nullptr;
+    for (const Key& k : keys())
+      if (k.name == name.str()) key = &k;
+    if (!key) fail(source, node, name.str(), "not a tolerance of magrains check (known: " + known_keys() + ")");
+    key->read(t, source, node);
+  }
+  return t;
+}
+
+Tolerances load_tolerances(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / kToleranceFileName;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return {};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open tolerance file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_tolerances(text.str(), path.string());
+}
+
+}  // namespace mg::check
