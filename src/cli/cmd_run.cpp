@@ -23,7 +23,6 @@ void add_run_command(CLI::App& app, int& exit_code) {
     run::RunOptions opt;
     opt.interrupt = interrupt_flag();
     opt.trajectory_path = std::filesystem::path(*out) / "trajectory.xyz";
-    ensure_directory(*out);
     const run::RunResult r = run::run_scene(config, opt);
     run::write_run_folder(*out, r);
     std::fprintf(stderr, "magrains: wrote %s/{config.toml,summary.json,final.xyz}\n", out->c_str());

@@ -24,6 +24,7 @@ class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::filesystem::path& path, int every) : path_(path), every_(every) {
     if (path.empty() || every <= 0) return;
+    ensure_directory(path.parent_path().empty() ? "." : path.parent_path());
     tmp_ = temporary_path_for(path);
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
     if (!out_) throw RuntimeFailure("cannot write " + path.string());

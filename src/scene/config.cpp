@@ -84,6 +84,7 @@ struct Origin {
 }
 
 std::string node_text(const toml::node& n) {
+  if (auto s = n.value_exact<std::string>()) return "\"" + *s + "\"";
   std::ostringstream os;
   n.visit([&](auto&& v) { os << v; });
   return os.str();

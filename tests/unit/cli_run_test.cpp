@@ -1,0 +1,99 @@
+// magrains run end to end: outputs, determinism, and bad input at the command line.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int status;
+  std::string err;
+};
+Result run(const std::string& args) {
+  const std::string errfile = (fs::temp_directory_path() / ("mg_cli_err_" + std::to_string(::getpid()))).string();
+  const int rc = std::system((std::string(MAGRAINS_BINARY) + " " + args + " 2>" + errfile + " >/dev/null").c_str());
+  std::ifstream in(errfile);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(errfile);
+  return {WEXITSTATUS(rc), ss.str()};
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("mg_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+// A short scene: 60 grains in a 20 d arena, propelled for 1 s.
+const char* kShort =
+    " --set scene.n_grains=60 --set scene.arena_diameter_d=20.0 --set propulsion.t_off_s=1.0"
+    " --set scene.dipole_ratio=3.0";
+}  // namespace
+
+// Two runs of one config and seed give byte-identical final.xyz and identical summaries
+// (but for the wall-clock figures).
+TEST(CliRun, SameConfigAndSeedGiveIdenticalResults) {
+  const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  ASSERT_EQ(run(std::string("run --seed 4 --out ") + a.string() + kShort).status, 0);
+  ASSERT_EQ(run(std::string("run --seed 4 --out ") + b.string() + kShort).status, 0);
+  EXPECT_EQ(slurp(a / "final.xyz"), slurp(b / "final.xyz"));
+  EXPECT_EQ(slurp(a / "config.toml"), slurp(b / "config.toml"));
+  auto strip_timing = [](std::string s) {
+    std::string out;
+    std::istringstream in(s);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("wall_seconds") == std::string::npos && line.find("steps_per_second") == std::string::npos &&
+          line.find("box2d_step\"") == std::string::npos && line.find("\"magnetic\"") == std::string::npos &&
+          line.find("propulsion_friction") == std::string::npos && line.find("readback") == std::string::npos)
+        out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(strip_timing(slurp(a / "summary.json")), strip_timing(slurp(b / "summary.json")));
+  EXPECT_NE(slurp(a / "summary.json").find("\"stop_reason\""), std::string::npos);
+  // The resolved config reruns the scene exactly.
+  const fs::path c = fresh_dir("det_c");
+  ASSERT_EQ(run("run " + (a / "config.toml").string() + " --out " + c.string()).status, 0);
+  EXPECT_EQ(slurp(a / "final.xyz"), slurp(c / "final.xyz"));
+  fs::remove_all(a), fs::remove_all(b), fs::remove_all(c);
+}
+
+// Every class of bad config or flag: one line on stderr naming the problem, exit 2, and no
+// output folder.
+TEST(CliRun, BadInputGivesOneLineExitTwoAndNoOutput) {
+  const fs::path bad = fs::temp_directory_path() / "mg_cli_bad.toml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[scene]\nn_grains = 0\n", "scene.n_grains: must be between 1 and 5000 (got 0)"},
+      {"[scene]\nunknown = 1\n", "scene.unknown: unknown key"},
+      {"[physics]\ndt_s = \"fast\"\n", "physics.dt_s: must be a number"},
+      {"[scene]\nn_grains = 2000\n", "cannot place 2000 grains"},
+      {"[[grains]]\ntype = 1\nx_d = 100.0\n", "grains[0]: centre (100.000000, 0.000000) lies outside the arena"},
+      {"not toml at all [", "mg_cli_bad.toml:1:"},
+  };
+  for (const auto& [text, expected] : cases) {
+    std::ofstream(bad) << text;
+    const fs::path out = fresh_dir("bad");
+    const Result r = run("run " + bad.string() + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << text;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << text;
+  }
+  const fs::path out = fresh_dir("badflag");
+  for (const std::string& flags : {std::string("--set physics.dt_s=-1"), std::string("--seed banana"),
+                                   std::string("/no/such/config.toml")}) {
+    const Result r = run("run " + flags + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << flags;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  fs::remove(bad);
+}
