@@ -38,24 +38,38 @@ void FramePipeline::push(std::vector<std::uint8_t> rgba) {
   if (rgba.size() != expected)
     throw InputError("movie " + encoder_->path().string() + ": frame of " +
                      std::to_string(rgba.size()) + " bytes, expected " + std::to_string(expected));
+  if (convert_on_ == ConvertOn::Producer) return push(rgba.data());
   rethrow_consumer_error();
   Item item;
-  if (convert_on_ == ConvertOn::Producer) {
-    {
-      std::lock_guard lock(mutex_);
-      if (!spare_yuv_.empty()) {
-        item.yuv = std::move(spare_yuv_.back());
-        spare_yuv_.pop_back();
-      }
+  item.rgba = std::move(rgba);
+  enqueue(std::move(item));
+}
+
+void FramePipeline::push(const std::uint8_t* rgba) {
+  rethrow_consumer_error();
+  Item item;
+  if (convert_on_ == ConvertOn::Consumer) {
+    item.rgba.assign(rgba, rgba + static_cast<std::size_t>(encoder_->width()) * encoder_->height() * 4);
+    return enqueue(std::move(item));
+  }
+  {
+    std::lock_guard lock(mutex_);
+    if (!spare_yuv_.empty()) {
+      item.yuv = std::move(spare_yuv_.back());
+      spare_yuv_.pop_back();
     }
-    const auto t0 = Clock::now();
-    producer_converter_.convert(rgba.data(), item.yuv);
-    const double dt = seconds_since(t0);
+  }
+  const auto t0 = Clock::now();
+  producer_converter_.convert(rgba, item.yuv);
+  const double dt = seconds_since(t0);
+  {
     std::lock_guard lock(mutex_);
     stats_.convert_s += dt;
-  } else {
-    item.rgba = std::move(rgba);
   }
+  enqueue(std::move(item));
+}
+
+void FramePipeline::enqueue(Item item) {
   {
     std::unique_lock lock(mutex_);
     const auto t0 = Clock::now();

@@ -47,6 +47,9 @@ class FramePipeline {
 
   // Queues one frame (width*height*4 bytes, top-down), blocking while the queue is full.
   void push(std::vector<std::uint8_t> rgba);
+  // The same from a buffer the caller keeps (e.g. a reused render target): converted at
+  // once with ConvertOn::Producer, copied with ConvertOn::Consumer.
+  void push(const std::uint8_t* rgba);
   // Encodes what is queued, then finishes the file (Mp4Encoder::finish()).
   void finish();
   // Drops the queue, stops the consumer and removes the temporary file. Never throws.
@@ -61,6 +64,7 @@ class FramePipeline {
     std::vector<std::uint8_t> rgba;  // ConvertOn::Consumer
     Yuv420Image yuv;                 // ConvertOn::Producer
   };
+  void enqueue(Item item);
   void consume();
   void stop_consumer() noexcept;
   void rethrow_consumer_error();
