@@ -21,6 +21,7 @@ nlohmann::json to_json(const Analysis& a) {
         {"max_degree", c.max_degree},
         {"branch_points", c.n_branch_points},
         {"long_arms", c.n_long_arms},
+        {"backbone_grains", c.backbone_grains},
         {"psi4", c.psi4},
         {"psi6", c.psi6},
         {"psi4_local", c.psi4_local},

@@ -74,6 +74,20 @@ TEST(AnalysisShapes, ChainWithOneSideGrainIsLinear) {
   EXPECT_EQ(c.shape, ShapeClass::Linear);
 }
 
+// A chain of 9 with a kink where grain 4 touches both neighbours and 3 touches 5 (a small
+// loop, so not a tree) is still linear: its backbone of 8 grains exceeds both 2/3 of 9 and
+// the 2 sqrt(9) = 6 grains on the longest path of a compact patch of 9.
+TEST(AnalysisShapes, ChainWithSmallLoopIsLinearByBackbone) {
+  std::vector<Grain> g;
+  for (int i = 0; i < 4; ++i) g.push_back(disk(i, 0));
+  g.push_back(disk(3.5, std::sqrt(0.75)));
+  for (int i = 4; i < 8; ++i) g.push_back(disk(i, 0));
+  const Cluster c = only_cluster(state_of(g));
+  EXPECT_EQ(c.n_contacts, 9);  // 7 along the row, 2 to the raised grain
+  EXPECT_EQ(c.backbone_grains, 8);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+}
+
 // Compact patches are globular: a hexagonal patch of 2 rings (19 disks) and a 4 x 4 square
 // patch (asphericity 0 to 1e-12 by symmetry, many cycles, no long arms).
 TEST(AnalysisShapes, CompactHexAndSquarePatchesAreGlobular) {
@@ -148,6 +162,9 @@ TEST(AnalysisShapes, ClassifierAppliesDocumentedThresholdsAtTheirBoundaries) {
   EXPECT_EQ(classify_shape({10, 9, 3, 6, 0.9}), ShapeClass::Branched);
   EXPECT_EQ(classify_shape({6, 5, 2, 4, 0.1}), ShapeClass::Linear);    // tree, backbone 4/6 = 2/3
   EXPECT_EQ(classify_shape({6, 5, 0, 3, 0.1}), ShapeClass::Globular);  // tree, backbone 1/2
+  EXPECT_EQ(classify_shape({9, 9, 0, 6, 0.1}), ShapeClass::Linear);    // cycle, 6 >= 2 sqrt 9
+  EXPECT_EQ(classify_shape({9, 9, 0, 5, 0.1}), ShapeClass::Globular);  // cycle, 5 < 6
+  EXPECT_EQ(classify_shape({4, 4, 0, 3, 0.0}), ShapeClass::Globular);  // 2 x 2 square: 3 < 2 sqrt 4
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity}), ShapeClass::Linear);
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity - 1e-6}), ShapeClass::Globular);
   EXPECT_EQ(shape_class_name(ShapeClass::Branched), "branched");
