@@ -1,0 +1,67 @@
+#pragma once
+// Helpers for the sweep tests: tiny sweep files (6 grains, 0.05 s of propulsion: a run
+// takes about a millisecond) in a fresh temporary folder, and running the binary.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace mg::sweep::test {
+
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("magrains-" + name + "-" + std::to_string(std::random_device{}()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// 2 mixtures x 2 dipole ratios x 1 mix ratio x 3 seeds = 12 runs of a 6-grain scene.
+inline const char* kTinySweep = R"([sweep]
+mixture = ["DD", "TD"]
+dipole_ratio = [1, 5]
+mix_ratio = [1.0]
+seeds = 3
+[scene]
+n_grains = 6
+arena_diameter_d = 8.0
+[propulsion]
+t_off_s = 0.05
+)";
+
+struct Exec {
+  int status = -1;
+  std::string err;  // stderr
+};
+
+// Runs MAGRAINS_BINARY with `args` (shell words), capturing stderr.
+inline Exec run_binary(const std::string& args) {
+  Exec e;
+  const std::string cmd = std::string("'") + MAGRAINS_BINARY + "' " + args + " 2>&1 >/dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return e;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) e.err += buf;
+  const int st = ::pclose(p);
+  e.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return e;
+}
+
+inline int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace mg::sweep::test
