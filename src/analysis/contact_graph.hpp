@@ -12,11 +12,11 @@
 
 namespace mg::analysis {
 
-// Default surface-gap tolerance, in d. Box2D keeps polygons 2 linear slops (0.01 m) apart
-// and resolves overlaps to within a slop, so touching grains sit within about 0.01 d.
-// 0.02 d is Box2D's own touching threshold for two polygons (two skins), the largest of its
-// per-shape thresholds (docs/analysis.md "Touching").
-inline constexpr double kDefaultGapTolerance_d = 0.02;
+// Default surface-gap tolerance, in d. Box2D counts two polygons as touching up to a gap of
+// two skins (2 b2_polygonRadius = 0.02 d) and leaves resting triangle contacts right at that
+// gap (measured: 0.0178 to 0.0201 d), so the tolerance must sit clearly above it: two skins
+// plus two linear slops, 0.03 d (docs/analysis.md "Touching" has the measurements).
+inline constexpr double kDefaultGapTolerance_d = 0.03;
 
 struct ContactGraph {
   int n = 0;                                  // number of grains (nodes)

@@ -58,12 +58,15 @@ TEST(AnalysisContacts, CellGridEqualsBruteForceOnWidelySpreadStateExactly) {
   EXPECT_EQ(grid.edges.back(), (std::pair<int, int>{200, 201}));
 }
 
-// Touching means gap <= tolerance: two disks 0.015 d apart touch at the default 0.02 d
-// (Box2D skin), 0.025 d apart do not; no grains, no edges.
-TEST(AnalysisContacts, DefaultToleranceIsTwoHundredthsOfD) {
-  EXPECT_EQ(geometric_contacts(state_of({disk(0, 0), disk(1.015, 0)})).edges.size(), 1u);
-  EXPECT_EQ(geometric_contacts(state_of({disk(0, 0), disk(1.025, 0)})).edges.size(), 0u);
-  EXPECT_EQ(geometric_contacts(state_of({disk(0, 0), disk(1.025, 0)}), 0.03).edges.size(), 1u);
+// Touching means gap <= tolerance: at the default 0.03 d, triangles resting face to face at
+// Box2D's two skins (0.02 d) touch, and so do disks 0.025 d apart; disks 0.035 d apart do not;
+// no grains, no edges.
+TEST(AnalysisContacts, DefaultToleranceIsThreeHundredthsOfD) {
+  const double rin = geometry::kTriangleInradius_d, pi = units::kPi;
+  EXPECT_EQ(geometric_contacts(state_of({triangle(0, 0, pi), triangle(2 * rin + 0.0201, 0, 0)})).edges.size(), 1u);
+  EXPECT_EQ(geometric_contacts(state_of({disk(0, 0), disk(1.025, 0)})).edges.size(), 1u);
+  EXPECT_EQ(geometric_contacts(state_of({disk(0, 0), disk(1.035, 0)})).edges.size(), 0u);
+  EXPECT_EQ(geometric_contacts(state_of({disk(0, 0), disk(1.035, 0)}), 0.04).edges.size(), 1u);
   EXPECT_EQ(geometric_contacts(State{}).n, 0);
   EXPECT_TRUE(geometric_contacts(State{}).edges.empty());
 }

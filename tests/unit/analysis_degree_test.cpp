@@ -81,11 +81,11 @@ TEST(AnalysisDegree, GivenContactGraphIsUsedAsIsAndMustMatchGrainCount) {
 
 // Triangles touch face to face at 2 r_in and a disk touches a face at r_in + 0.5 d. A
 // triangle at angle pi has face normals at 0, 120 and 240 degrees: a second triangle on the
-// +x face and a disk on the 120-degree face give 2 contacts; moved 0.03 d further out
-// (beyond the 0.02 d tolerance) they give none.
+// +x face and a disk on the 120-degree face give 2 contacts; moved 0.04 d further out
+// (beyond the 0.03 d tolerance) they give none.
 TEST(AnalysisDegree, TriangleAndDiskContactsUseTheExactGap) {
   const double rin = geometry::kTriangleInradius_d, pi = units::kPi;
-  for (double extra : {0.0, 0.03}) {
+  for (double extra : {0.0, 0.04}) {
     const double rd = rin + 0.5 + extra;
     const State s = state_of({triangle(0, 0, pi, 1), triangle(2 * rin + extra, 0, 0, 2),
                               disk(rd * std::cos(2 * pi / 3), rd * std::sin(2 * pi / 3), 2)});
