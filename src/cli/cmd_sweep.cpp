@@ -19,7 +19,7 @@ namespace mg::cli {
 void add_sweep_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("sweep", "Run every point of a sweep file in parallel; resumable and shardable");
   struct Args {
-    std::string file, out = "out/sweep", shard;
+    std::string file, out = "out/sweep", shard, tables;
     int jobs = 0;
     bool dry_run = false;
   };
@@ -29,6 +29,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)");
   cmd->add_option("--shard", a->shard, "Run only shard I of N (I/N, 1 <= I <= N); merge with `magrains collect`");
+  cmd->add_option("--tables", a->tables,
+                  "Where to write results.csv, aggregate.csv, cluster_sizes.csv (default: --out; use it when several "
+                  "sweeps share one run folder)");
   cmd->add_flag("--dry-run", a->dry_run, "List the run folders of the points and exit");
   cmd->callback([a, &exit_code] {
     const sweep::SweepSpec spec = sweep::load_sweep_file(a->file);
@@ -50,7 +53,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                  sharded ? (" (shard " + a->shard + ")").c_str() : "", a->out.c_str(), jobs);
     const sweep::SweepOutcome o = sweep::run_sweep(points, a->out, opt);
     if (o.ran > 0)
-      std::fprintf(stderr, "magrains: %d runs in %s wall, %.2f s per run on one core, %.2f runs/min\n", o.ran,
+      std::fprintf(stderr, "magrains: %d runs in %s wall, mean run wall time %.2f s (one thread each), %.2f runs/min\n", o.ran,
                    Progress::format_duration(o.wall_s).c_str(), o.run_cpu_s / o.ran, o.ran / (o.wall_s / 60));
     if (o.unstable > 0)
       std::fprintf(stderr, "magrains: warning: %d runs stopped unstable (left out of aggregate.csv)\n", o.unstable);
@@ -61,9 +64,10 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       std::vector<sweep::RunRecord> records;
       for (const auto& p : points)
         if (auto r = sweep::read_run_record(std::filesystem::path(a->out) / p.name)) records.push_back(std::move(*r));
-      sweep::write_tables(a->out, records);
+      const std::string tables = a->tables.empty() ? a->out : a->tables;
+      sweep::write_tables(tables, records);
       std::fprintf(stderr, "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv} (%zu of %zu runs)\n",
-                   a->out.c_str(), records.size(), points.size());
+                   tables.c_str(), records.size(), points.size());
     }
     exit_code = o.interrupted ? kExitInterrupted : 0;
   });

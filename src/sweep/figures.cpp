@@ -29,11 +29,16 @@ std::string mixture_color(const std::string& m) {
   return "#7f7f7f";
 }
 
-// Extra-axis columns: those between mix_ratio and point_hash.
+// Extra-axis columns (those between mix_ratio and point_hash) that take more than one
+// value: a one-value axis labels nothing.
 std::vector<int> extra_columns(const CsvTable& t) {
   std::vector<int> cols;
   const int first = t.column("mix_ratio") + 1, last = t.column("point_hash");
-  for (int c = first; c < last; ++c) cols.push_back(c);
+  for (int c = first; c < last; ++c) {
+    bool varies = false;
+    for (const auto& row : t.rows) varies = varies || row[c] != t.rows.front()[c];
+    if (varies) cols.push_back(c);
+  }
   return cols;
 }
 

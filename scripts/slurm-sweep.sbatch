@@ -1,0 +1,28 @@
+#!/bin/bash
+# Spreads one magrains sweep over a Slurm job array: task I of N runs shard I/N.
+# Usage (from the repository, after building build/magrains):
+#   sbatch --array=1-16 scripts/slurm-sweep.sbatch configs/sweeps/fig3.toml out/fig3
+# then, when every task has finished (e.g. sbatch --dependency=afterok:<jobid> ...):
+#   build/magrains collect out/fig3 && build/magrains plot out/fig3/aggregate.csv --out out/fig3/fig3.png
+# Every task writes its run folders into the one shared OUT folder (distinct names); a task
+# that is killed or preempted is simply resubmitted: finished runs are recognised by their
+# config hash and skipped, unfinished ones redone.
+#SBATCH --job-name=magrains-sweep
+#SBATCH --cpus-per-task=8
+#SBATCH --mem-per-cpu=500M
+#SBATCH --time=02:00:00
+#SBATCH --output=slurm-%A_%a.out
+#SBATCH --signal=B:INT@120
+set -euo pipefail
+SWEEP=${1:?usage: sbatch --array=1-N scripts/slurm-sweep.sbatch SWEEP.toml OUT}
+OUT=${2:?usage: sbatch --array=1-N scripts/slurm-sweep.sbatch SWEEP.toml OUT}
+BIN=${MAGRAINS:-build/magrains}
+: "${SLURM_ARRAY_TASK_ID:?submit as a job array: sbatch --array=1-N ...}"
+N=${SLURM_ARRAY_TASK_COUNT:-$SLURM_ARRAY_TASK_MAX}
+# --signal=B:INT@120 sends Ctrl-C to this script 2 minutes before the time limit; pass it
+# on so the sweep stops cleanly (finished runs kept, running ones abandoned).
+"$BIN" sweep "$SWEEP" --out "$OUT" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
+  --shard "${SLURM_ARRAY_TASK_ID}/${N}" &
+PID=$!
+trap 'kill -INT $PID' INT TERM
+wait $PID || wait $PID
