@@ -2,6 +2,7 @@
 
 #include "analysis/shape_class.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mg::analysis {
@@ -21,11 +22,12 @@ ShapeClass classify_shape(const ShapeFeatures& f) {
   if (f.size <= 1) return ShapeClass::Monomer;
   if (f.size == 2) return ShapeClass::Dimer;
   if (f.long_arms >= kBranchedMinArms) return ShapeClass::Branched;
-  const bool acyclic = f.contacts == f.size - 1;
-  const double eps = 1e-9;  // so that exact boundary values (2/3 of 6 grains) count
-  const bool long_backbone = f.backbone_grains >= kChainBackboneFraction * f.size - eps;
-  const bool beyond_compact = f.backbone_grains >= kCompactBackbonePerSqrtN * std::sqrt(f.size) - eps;
-  if (long_backbone && (acyclic || beyond_compact)) return ShapeClass::Linear;
+  const double eps = 1e-9;  // so that exact boundary values count as documented
+  const double cycles_per_grain = static_cast<double>(f.contacts - f.size + 1) / f.size;
+  const bool thin = cycles_per_grain < kThinMaxCyclesPerGrain - eps;
+  const double chain_backbone =
+      std::min(kChainBackboneFraction * f.size, kCompactBackbonePerSqrtN * std::sqrt(f.size));
+  if (thin && f.backbone_grains >= chain_backbone - eps) return ShapeClass::Linear;
   if (f.asphericity >= kElongatedAsphericity) return ShapeClass::Linear;
   return ShapeClass::Globular;
 }

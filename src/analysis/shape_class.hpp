@@ -10,12 +10,16 @@ namespace mg::analysis {
 inline constexpr int kMinArmGrains = 2;
 // A cluster with at least this many long arms is branched (a chain has two ends).
 inline constexpr int kBranchedMinArms = 3;
-// A cluster whose longest path holds at least this fraction of its grains is a (possibly
-// curved) chain with at most a few side grains ...
+// A cluster is one grain thick ("thin") when it has fewer independent cycles
+// (contacts - size + 1) per grain than this. The sparsest compact patch, a 2 x 2 square, has
+// exactly 1 per 4 grains (an n x n square patch (n - 1)^2 per n^2, a hexagonal one about 2 per
+// grain); a chain only gets a cycle where a grain touches two grains that touch each other.
+inline constexpr double kThinMaxCyclesPerGrain = 0.25;
+// A thin cluster is a chain when its backbone holds at least 2/3 of its grains (a chain
+// with a few side grains), or at least kCompactBackbonePerSqrtN sqrt(N) grains: more than the
+// longest path through a compact patch of N grains (2 n - 1 for an n x n square patch, fewer
+// for a hexagonal one), which for large N admits chains with many side grains and loops.
 inline constexpr double kChainBackboneFraction = 2.0 / 3.0;
-// ... provided, when it has cycles, that this path is also longer than the longest path
-// through a compact patch of as many grains: kCompactBackbonePerSqrtN sqrt(N) grains (a
-// square patch of n x n grains has 2 n - 1 on its longest path, a hexagonal one fewer).
 inline constexpr double kCompactBackbonePerSqrtN = 2.0;
 // Gyration ellipse aspect ratio sqrt(l1 / l2) >= 3, i.e. asphericity ((9 - 1)/(9 + 1))^2,
 // makes any other cluster (a ribbon several grains thick, a chain with stubs) linear.

@@ -53,7 +53,7 @@ TEST(AnalysisShapes, StraightChainHasInnerDegreeTwoAndIsLinear) {
 
 // A chain bent along 250 degrees of a circle (14 disks, radius 3 d, touching neighbours) is
 // linear although its asphericity is far below the elongation threshold: the criterion for
-// one-grain-thick chains is topological (acyclic, backbone >= 2/3 of the grains).
+// one-grain-thick chains is topological (no cycles, backbone of all 14 grains).
 TEST(AnalysisShapes, CurvedChainIsLinearByTopologyNotByAsphericity) {
   const double R = 3.0, step = 2 * std::asin(1.0 / (2 * R));
   std::vector<Grain> g;
@@ -75,8 +75,8 @@ TEST(AnalysisShapes, ChainWithOneSideGrainIsLinear) {
 }
 
 // A chain of 9 with a kink where grain 4 touches both neighbours and 3 touches 5 (a small
-// loop, so not a tree) is still linear: its backbone of 8 grains exceeds both 2/3 of 9 and
-// the 2 sqrt(9) = 6 grains on the longest path of a compact patch of 9.
+// loop, so not a tree) is still linear: 1 cycle per 9 grains is thin (< 1/4), and its
+// backbone of 8 grains exceeds the 2 sqrt(9) = 6 on the longest path of a compact patch.
 TEST(AnalysisShapes, ChainWithSmallLoopIsLinearByBackbone) {
   std::vector<Grain> g;
   for (int i = 0; i < 4; ++i) g.push_back(disk(i, 0));
@@ -86,6 +86,19 @@ TEST(AnalysisShapes, ChainWithSmallLoopIsLinearByBackbone) {
   EXPECT_EQ(c.n_contacts, 9);  // 7 along the row, 2 to the raised grain
   EXPECT_EQ(c.backbone_grains, 8);
   EXPECT_EQ(c.shape, ShapeClass::Linear);
+}
+
+// A closed ring is thin (1 cycle); a ring of 16 disks has a backbone of 9 >= 2 sqrt 16 and is
+// a closed chain: linear. A ring of 8 (backbone 5, below both 2/3 of 8 and 2 sqrt 8) is not.
+TEST(AnalysisShapes, LargeRingIsLinearRingOfEightIsGlobular) {
+  for (int n : {16, 8}) {
+    const double R = 0.5 / std::sin(kPi / n);  // neighbours exactly 1 d apart
+    std::vector<Grain> g;
+    for (int i = 0; i < n; ++i) g.push_back(disk(R * std::cos(2 * kPi * i / n), R * std::sin(2 * kPi * i / n)));
+    const Cluster c = only_cluster(state_of(g));
+    EXPECT_EQ(c.n_contacts, n);
+    EXPECT_EQ(c.shape, n == 16 ? ShapeClass::Linear : ShapeClass::Globular) << n;
+  }
 }
 
 // Compact patches are globular: a hexagonal patch of 2 rings (19 disks) and a 4 x 4 square
@@ -146,7 +159,8 @@ TEST(AnalysisShapes, HexCoreWithThreeLongArmsIsBranched) {
 }
 
 // One grain with four single grains around it (a "flower", the paper's type-1 grain
-// surrounded by type-2 grains) has no long arm and no elongation: globular, not branched.
+// surrounded by type-2 grains) has no long arm, a backbone of 3 (< 2/3 of 5 and < 2 sqrt 5)
+// and no elongation: globular, neither branched nor linear.
 TEST(AnalysisShapes, GrainSurroundedBySingleGrainsIsGlobular) {
   std::vector<Grain> g{disk(0, 0)};
   for (const Grain& a : arms(0, 0, {0, kPi / 2, kPi, 3 * kPi / 2}, 1)) g.push_back(a);
@@ -160,11 +174,15 @@ TEST(AnalysisShapes, ClassifierAppliesDocumentedThresholdsAtTheirBoundaries) {
   EXPECT_EQ(classify_shape({1, 0, 0, 1, 0.0}), ShapeClass::Monomer);
   EXPECT_EQ(classify_shape({2, 1, 2, 2, 1.0}), ShapeClass::Dimer);
   EXPECT_EQ(classify_shape({10, 9, 3, 6, 0.9}), ShapeClass::Branched);
-  EXPECT_EQ(classify_shape({6, 5, 2, 4, 0.1}), ShapeClass::Linear);    // tree, backbone 4/6 = 2/3
-  EXPECT_EQ(classify_shape({6, 5, 0, 3, 0.1}), ShapeClass::Globular);  // tree, backbone 1/2
-  EXPECT_EQ(classify_shape({9, 9, 0, 6, 0.1}), ShapeClass::Linear);    // cycle, 6 >= 2 sqrt 9
-  EXPECT_EQ(classify_shape({9, 9, 0, 5, 0.1}), ShapeClass::Globular);  // cycle, 5 < 6
-  EXPECT_EQ(classify_shape({4, 4, 0, 3, 0.0}), ShapeClass::Globular);  // 2 x 2 square: 3 < 2 sqrt 4
+  EXPECT_EQ(classify_shape({16, 15, 2, 8, 0.1}), ShapeClass::Linear);   // tree, backbone 8 = 2 sqrt 16
+  EXPECT_EQ(classify_shape({16, 15, 2, 7, 0.1}), ShapeClass::Globular); // tree, backbone 7 < 8
+  EXPECT_EQ(classify_shape({6, 5, 2, 4, 0.1}), ShapeClass::Linear);     // tree, backbone 4 = 2/3 of 6
+  EXPECT_EQ(classify_shape({6, 5, 0, 3, 0.1}), ShapeClass::Globular);   // tree, backbone 3 < 4
+  EXPECT_EQ(classify_shape({9, 10, 0, 6, 0.1}), ShapeClass::Linear);    // 2 cycles / 9 grains: thin
+  EXPECT_EQ(classify_shape({8, 9, 0, 8, 0.1}), ShapeClass::Globular);   // 2 cycles / 8 grains: not thin
+  EXPECT_EQ(classify_shape({3, 2, 2, 3, 0.5}), ShapeClass::Linear);     // a bent chain of 3
+  EXPECT_EQ(classify_shape({3, 3, 0, 2, 0.0}), ShapeClass::Globular);   // three grains in a triangle
+  EXPECT_EQ(classify_shape({4, 4, 0, 3, 0.0}), ShapeClass::Globular);   // 2 x 2 square
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity}), ShapeClass::Linear);
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity - 1e-6}), ShapeClass::Globular);
   EXPECT_EQ(shape_class_name(ShapeClass::Branched), "branched");
