@@ -33,11 +33,15 @@ void main() {
   float marker = v_params.y;
   if (marker != 0.0) {
     float half_len = v_params.z;
-    float half_thick = max(0.2 * half_len, 0.6);
+    float half_thick = max(0.17 * half_len, 0.6);
     float d = box_distance(v_local_px, vec2(half_len, half_thick));
     if (marker > 0.0) d = min(d, box_distance(v_local_px, vec2(half_thick, half_len)));
     float ink = 1.0 - smoothstep(-0.5, 0.5, d);
-    color.rgb = mix(color.rgb, vec3(1.0), 0.92 * ink);
+    // White on dark fills, near-black on light ones (the top of viridis). Alpha too: a
+    // marker-only overlay (transparent fill, rgb kept) still shows its sign.
+    float luma = dot(v_fill.rgb, vec3(0.299, 0.587, 0.114));
+    vec4 sign_color = luma > 0.62 ? vec4(0.12, 0.12, 0.12, 1.0) : vec4(1.0);
+    color = mix(color, sign_color, 0.92 * ink);
   }
   o_color = vec4(color.rgb, color.a * coverage);
 }

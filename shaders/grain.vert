@@ -31,7 +31,7 @@ void main() {
 #ifdef DISK
   vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
   v_local_px = corner * (size + kAaMarginPx);
-  v_params = vec4(a_outline_marker, 0.42 * size, size);
+  v_params = vec4(a_outline_marker, 0.38 * size, size);
 #endif
 #ifdef TRIANGLE
   // Vertex j of the grain lies at angle - 2 pi j / 3 in screen space (the y flip reverses
@@ -44,7 +44,7 @@ void main() {
     float ak = angle - 2.0943951 * float(k);
     v_edge_px[k] = inradius + dot(v_local_px, vec2(cos(ak), sin(ak)));
   }
-  v_params = vec4(a_outline_marker, 0.55 * inradius, 0.0);
+  v_params = vec4(a_outline_marker, 0.5 * inradius, 0.0);
 #endif
   gl_Position = to_clip(center + v_local_px);
 }

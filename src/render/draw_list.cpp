@@ -21,7 +21,15 @@ void DrawList::add_convex_polygon(const std::vector<SolidVertex>& v) {
   for (std::size_t i = 1; i + 1 < v.size(); ++i) add_solid_triangle(v[0], v[i], v[i + 1]);
 }
 
+void DrawList::set_clip(const Rect& r) {
+  commands_.push_back({Kind::Clip, static_cast<int>(clips_.size()), 1});
+  clips_.push_back(r);
+}
+
+void DrawList::reset_clip() { set_clip(Rect{0, 0, -1, -1}); }
+
 void DrawList::clear() {
+  clips_.clear();
   disks_.clear();
   triangles_.clear();
   segments_.clear();

@@ -44,7 +44,7 @@ struct Rect {
 
 class DrawList {
  public:
-  enum class Kind { Disk, Triangle, Segment, Solid, Glyph };
+  enum class Kind { Disk, Triangle, Segment, Solid, Glyph, Clip };
   struct Command {
     Kind kind;
     int first, count;  // a run of instances (vertices for Solid) of one kind
@@ -58,6 +58,9 @@ class DrawList {
   void add_rect(const Rect& r, const Rgba& color);
   // A rectangle shaded from `left` to `right` colour.
   void add_gradient_rect(const Rect& r, const Rgba& left, const Rgba& right);
+  // Everything added after this is clipped to `r` (whole pixels), until reset_clip().
+  void set_clip(const Rect& r);
+  void reset_clip();
   // A convex polygon filled as a fan.
   void add_convex_polygon(const std::vector<SolidVertex>& vertices);
 
@@ -66,6 +69,7 @@ class DrawList {
   const std::vector<SegmentInstance>& segments() const { return segments_; }
   const std::vector<SolidVertex>& solids() const { return solids_; }
   const std::vector<GlyphInstance>& glyphs() const { return glyphs_; }
+  const std::vector<Rect>& clips() const { return clips_; }  // w < 0: no clipping
   const std::vector<Command>& commands() const { return commands_; }
   void clear();
 
@@ -81,6 +85,7 @@ class DrawList {
   std::vector<SegmentInstance> segments_;
   std::vector<SolidVertex> solids_;
   std::vector<GlyphInstance> glyphs_;
+  std::vector<Rect> clips_;
   std::vector<Command> commands_;
 };
 

@@ -46,7 +46,7 @@ std::string count_text(int n, const char* one, const char* many) {
 }  // namespace
 
 BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
-                   const RenderOptions& options, float x, float y, float text_px) {
+                   const RenderOptions& options, float x, float y, float text_px, bool with_counts) {
   const TextStyle text = label_style(text_px);
   const float row_h = std::round(1.55f * text_px);
   const float swatch = std::round(1.05f * text_px);
@@ -66,18 +66,23 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
   switch (options.color) {
     case ColorMode::Type: {
       for (int type : {1, 2}) {
-        int count = 0;
-        Shape shape = Shape::Disk;
-        double mu = type == 1 ? 1 : -1;
+        int disks = 0, triangles = 0;
         for (const Grain& g : s.grains)
-          if (g.type == type) {
-            if (count++ == 0) shape = g.shape, mu = g.mu;
-          }
-        if (count == 0) continue;
-        const char* noun = shape == Shape::Disk ? (count == 1 ? "disk" : "disks")
-                                                : (count == 1 ? "triangle" : "triangles");
-        const std::string label = std::string(type == 1 ? "type 1  +μ₁" : "type 2  −μ₂") +
-                                  "   " + std::to_string(count) + " " + noun;
+          if (g.type == type) (g.shape == Shape::Disk ? disks : triangles)++;
+        if (!with_counts) disks = 1, triangles = 0;
+        if (disks + triangles == 0) continue;
+        const Shape shape = disks >= triangles ? Shape::Disk : Shape::Triangle;
+        const double mu = type == 1 ? 1 : -1;
+        auto counted = [](int n, const char* one, const char* many) {
+          return std::to_string(n) + " " + (n == 1 ? one : many);
+        };
+        std::string label = type == 1 ? "type 1  +μ₁" : "type 2  −μ₂";
+        if (with_counts) {
+          label += "   ";
+          if (disks) label += counted(disks, "disk", "disks");
+          if (disks && triangles) label += ", ";
+          if (triangles) label += counted(triangles, "triangle", "triangles");
+        }
         const Rgba fill = palette::type_color(type);
         row(swatch, label, [&](float sx, float cy) {
           add_swatch(*out, shape, fill, sx + 0.5f * swatch, cy, swatch,
@@ -88,17 +93,18 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
     }
     case ColorMode::Cluster: {
       int clusters = 0, monomers = 0;
-      if (a) {
+      if (a && with_counts) {
         for (const auto& c : a->clusters) (c.members.size() >= 2 ? clusters : monomers)++;
       }
       const float dot = std::round(0.8f * swatch);
-      row(4 * dot, a ? count_text(clusters, "cluster", "clusters") : std::string("clusters"),
+      const bool counted = a && with_counts;
+      row(4 * dot, counted ? count_text(clusters, "cluster", "clusters") : std::string("clusters"),
           [&](float sx, float cy) {
             for (int k = 0; k < 4; ++k)
               add_swatch(*out, Shape::Disk, palette::cluster_color(k), sx + (k + 0.5f) * dot, cy,
                          0.92f * dot, 0);
           });
-      row(4 * dot, a ? count_text(monomers, "monomer", "monomers") : std::string("monomers"),
+      row(4 * dot, counted ? count_text(monomers, "monomer", "monomers") : std::string("monomers"),
           [&](float sx, float cy) {
             add_swatch(*out, Shape::Disk, palette::monomer_color(), sx + 0.5f * dot, cy, 0.92f * dot, 0);
           });

@@ -15,9 +15,12 @@ struct BoxSize {
 };
 
 // Draws the legend of options.color with its top-left corner at (x, y), text of `text_px`,
-// into `out` (nullptr: only measures). Returns its size.
+// into `out` (nullptr: only measures). Returns its size. Without counts (panels, where
+// cells differ), the type key reads "type 1  +μ₁" with a disk swatch and the cluster key
+// gives no numbers.
 BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
-                   const RenderOptions& options, float x_px, float y_px, float text_px);
+                   const RenderOptions& options, float x_px, float y_px, float text_px,
+                   bool with_counts = true);
 
 // A scale bar of the largest of 1, 2, 5, 10 d that stays short (1 d whenever d is at least
 // 12 px), labelled "d" or "5 d" beneath; its bottom-left corner at (x, y).

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -180,6 +181,7 @@ struct Renderer::Impl {
     const bool transparent = bg.a < 1.0f;
     // Premultiplied clear colour (a transparent background is cleared to its colour x alpha).
     glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+    glDisable(GL_SCISSOR_TEST);
     glClear(GL_COLOR_BUFFER_BIT);
 
     disks.upload(list.disks().data(), list.disks().size() * sizeof(GrainInstance));
@@ -232,6 +234,19 @@ struct Renderer::Impl {
                            {{0, 2, offsetof(SolidVertex, x_px)}, {1, 4, offsetof(SolidVertex, color)}}, 0);
           glDrawArrays(GL_TRIANGLES, c.first, c.count);
           break;
+        case DrawList::Kind::Clip: {
+          const Rect& r = list.clips()[first];
+          if (r.w < 0) {
+            glDisable(GL_SCISSOR_TEST);
+          } else {
+            // Canvas rows are GL rows (see to_clip in the shaders): no flip.
+            const auto x0 = static_cast<GLint>(std::lround(r.x)), y0 = static_cast<GLint>(std::lround(r.y));
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(x0, y0, static_cast<GLsizei>(std::lround(r.right())) - x0,
+                      static_cast<GLsizei>(std::lround(r.bottom())) - y0);
+          }
+          break;
+        }
         case DrawList::Kind::Glyph:
           text->use();
           point_attributes(glyphs, sizeof(GlyphInstance), first,
@@ -244,6 +259,7 @@ struct Renderer::Impl {
       }
     }
 
+    glDisable(GL_SCISSOR_TEST);
     if (fbo.multisampled()) {
       glBindFramebuffer(GL_FRAMEBUFFER, fbo.resolved());
       glDisable(GL_BLEND);

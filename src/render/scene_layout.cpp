@@ -48,11 +48,12 @@ void add_arena(DrawList& out, const Arena& arena, const WorldView& view) {
   }
 }
 
+// Grain bodies, or (markers_only) just their dipole signs over a transparent body: the
+// overlay that keeps the signs readable above the contact network.
 void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
-                const std::vector<Rgba>& fills, const RenderOptions& o, const WorldView& view) {
+                const std::vector<Rgba>& fills, bool markers, bool markers_only, const WorldView& view) {
   const double scale = view.px_per_d;
   const float outline_px = static_cast<float>(std::clamp(0.05 * scale, 0.7, 3.0));
-  const bool markers = o.dipole_markers && geometry::kDiskRadius_d * scale >= 5.0;
   for (int i : ids) {
     const Grain& g = s.grains[static_cast<std::size_t>(i)];
     GrainInstance inst;
@@ -61,6 +62,7 @@ void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
     inst.angle_rad = static_cast<float>(WorldView::to_screen_angle(g.angle_rad));
     inst.fill = fills[static_cast<std::size_t>(i)];
     inst.outline = darker(inst.fill, 0.62f);
+    if (markers_only) inst.fill.a = inst.outline.a = 0;
     inst.outline_px = outline_px;
     inst.marker = markers ? static_cast<float>(g.mu > 0 ? 1 : g.mu < 0 ? -1 : 0) : 0.0f;
     if (g.shape == Shape::Disk) {
@@ -77,8 +79,8 @@ void add_contacts(DrawList& out, const State& s, const analysis::Analysis& a,
                   const std::vector<int>& ids, const WorldView& view) {
   std::vector<char> shown(s.grains.size(), 0);
   for (int i : ids) shown[static_cast<std::size_t>(i)] = 1;
-  const float hw = static_cast<float>(std::clamp(0.055 * view.px_per_d, 0.6, 3.0));
-  const Rgba ink = with_alpha(palette::ink(), 0.9f);
+  const float hw = static_cast<float>(std::clamp(0.045 * view.px_per_d, 0.6, 1.8));
+  const Rgba ink = with_alpha(palette::ink(), 0.85f);
   for (auto [i, j] : a.graph.edges) {
     if (!shown[static_cast<std::size_t>(i)] || !shown[static_cast<std::size_t>(j)]) continue;
     const Grain& p = s.grains[static_cast<std::size_t>(i)];
@@ -92,7 +94,7 @@ void add_contacts(DrawList& out, const State& s, const analysis::Analysis& a,
 }  // namespace
 
 float cell_text_px(const Rect& cell, double font_scale) {
-  return static_cast<float>(std::max(10.0, 0.024 * std::min(cell.w, cell.h)) * font_scale);
+  return static_cast<float>(std::max(11.0, 0.026 * std::min(cell.w, cell.h)) * font_scale);
 }
 
 WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
@@ -145,11 +147,18 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
     view.px_per_d *= 0.97;
   }
 
+  // The world is clipped to the available box (a zoomed window cuts grains at its edge).
+  out.set_clip(o.window ? avail : cell);
   if (o.arena) add_arena(out, s.arena, view);
   const std::vector<int> ids = visible_grains(s, o);
   const std::vector<Rgba> fills = grain_fill_colors(s, a, o);
-  add_grains(out, s, ids, fills, o, view);
-  if (o.contacts) add_contacts(out, s, *a, ids, view);
+  const bool markers = o.dipole_markers && geometry::kDiskRadius_d * view.px_per_d >= 5.0;
+  add_grains(out, s, ids, fills, markers && !o.contacts, false, view);
+  if (o.contacts) {
+    add_contacts(out, s, *a, ids, view);
+    if (markers) add_grains(out, s, ids, fills, true, true, view);
+  }
+  out.reset_clip();
 
   if (!o.title.empty())
     fonts.add_text(out, o.title, cell.x + margin, cell.y + margin + fonts.cap_height(title), title);

@@ -11,7 +11,7 @@
 
 namespace mg::render {
 
-// Text size of a cell's labels: 2.4 % of its smaller side, at least 10 px, times font_scale.
+// Text size of a cell's labels: 2.6 % of its smaller side, at least 11 px, times font_scale.
 float cell_text_px(const Rect& cell, double font_scale);
 
 // Appends the drawing of `s` inside `cell` to `out` and returns the world-to-pixel map used.

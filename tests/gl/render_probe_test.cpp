@@ -100,7 +100,7 @@ TEST(RenderProbe, DipoleMarkerPlusHasAVerticalBarMinusHasNone) {
   o.dipole_markers = true;
   const auto v = view_for(s, o);
   const Image img = shared_renderer().render(s, nullptr, o);
-  // Marker arms are 0.42 r (8 px here) long: 5 px above the centre is on the "+" bar only.
+  // Marker arms are 0.38 r (7 px here) long: 5 px above the centre is on the "+" bar only.
   const auto plus = to_px(v, -1, 0), minus = to_px(v, 1, 0);
   EXPECT_LE(rgb_distance(img, plus.x, plus.y - 5, from_hex("#FFFFFF")), 40);
   EXPECT_LE(rgb_distance(img, minus.x, minus.y - 5, palette::type_color(2)), 2);

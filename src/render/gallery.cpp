@@ -1,0 +1,95 @@
+#include "render/gallery.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "render/legend.hpp"
+#include "render/scene_layout.hpp"
+#include "scene/geometry.hpp"
+
+namespace mg::render {
+
+ViewWindow cluster_window(const State& s, const analysis::Cluster& c) {
+  ViewWindow w;
+  if (c.members.empty()) return w;
+  double cx = 0, cy = 0;
+  for (int i : c.members) {
+    cx += s.grains[static_cast<std::size_t>(i)].x_d;
+    cy += s.grains[static_cast<std::size_t>(i)].y_d;
+  }
+  cx /= static_cast<double>(c.members.size());
+  cy /= static_cast<double>(c.members.size());
+  double half = 0;
+  for (int i : c.members) {
+    const Grain& g = s.grains[static_cast<std::size_t>(i)];
+    const double reach = geometry::bounding_radius_d(g.shape);
+    half = std::max({half, std::abs(g.x_d - cx) + reach, std::abs(g.y_d - cy) + reach});
+  }
+  w.center_x_d = cx;
+  w.center_y_d = cy;
+  w.half_extent_d = half + 1.0;
+  return w;
+}
+
+Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vector<GalleryItem>& items) {
+  if (items.empty()) throw InputError("gallery: no clusters to show");
+  const int cols = std::max(1, std::min(spec.columns, static_cast<int>(items.size())));
+  const int rows = (static_cast<int>(items.size()) + cols - 1) / cols;
+  const float cell = static_cast<float>(spec.cell_px);
+  const float label_px = std::max(12.0f, 0.05f * cell) * static_cast<float>(spec.cell_options.font_scale);
+  const float pad = std::round(0.8f * label_px);
+  TextStyle title;
+  title.size_px = 1.35f * label_px;
+  title.face = FontFace::Bold;
+  title.align = Align::Center;
+  TextStyle caption;
+  caption.size_px = label_px;
+  caption.face = FontFace::Bold;
+  caption.align = Align::Center;
+  TextStyle detail;
+  detail.size_px = 0.85f * label_px;
+  detail.color = palette::muted_ink();
+  detail.align = Align::Center;
+
+  const float title_h = spec.title.empty() ? 0.0f : std::round(fonts.line_height(title) + pad);
+  const float caption_h = std::round(fonts.line_height(caption) + fonts.line_height(detail) + 0.5f * pad);
+  const float pitch_x = cell + pad, pitch_y = cell + caption_h + pad;
+  Canvas canvas;
+  canvas.width = static_cast<int>(pad + cols * pitch_x);
+  canvas.height = static_cast<int>(pad + title_h + rows * pitch_y);
+  DrawList& out = canvas.list;
+  if (!spec.title.empty()) fonts.add_text(out, spec.title, 0.5f * canvas.width, pad + fonts.cap_height(title), title);
+
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const GalleryItem& it = items[k];
+    if (!it.state || !it.analysis || it.cluster < 0 ||
+        static_cast<std::size_t>(it.cluster) >= it.analysis->clusters.size())
+      throw InputError("gallery: item " + std::to_string(k) + " names no cluster");
+    const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
+    const Rect box{pad + c * pitch_x, pad + title_h + r * pitch_y, cell, cell};
+    out.add_rect(box, palette::arena_floor());
+    const analysis::Cluster& cl = it.analysis->clusters[static_cast<std::size_t>(it.cluster)];
+    RenderOptions o = spec.cell_options;
+    o.legend = false;
+    o.arena = false;
+    o.title.clear();
+    o.caption.clear();
+    o.scale_bar = true;
+    o.subset = cl.members;
+    o.window = cluster_window(*it.state, cl);
+    add_scene(out, fonts, *it.state, it.analysis, o, box);
+    const float base = box.bottom() + 0.4f * pad + fonts.cap_height(caption);
+    fonts.add_text(out, it.caption, box.x + 0.5f * cell, base, caption);
+    if (!it.detail.empty())
+      fonts.add_text(out, it.detail, box.x + 0.5f * cell, base + fonts.line_height(detail), detail);
+  }
+  return canvas;
+}
+
+Image render_gallery(Renderer& renderer, const GallerySpec& spec, const std::vector<GalleryItem>& items) {
+  const Canvas canvas = layout_gallery(renderer.fonts(), spec, items);
+  return renderer.draw(canvas.list, canvas.width, canvas.height, spec.cell_options.background);
+}
+
+}  // namespace mg::render

@@ -1,0 +1,39 @@
+#pragma once
+// Labelled grids of states, like the paper's Figs. 1 and 2: a title, column labels on top,
+// row labels on the left, one rendered state per cell, a shared colour key and a scale bar.
+// All cells are drawn in one pass into one canvas.
+
+#include <string>
+#include <vector>
+
+#include "analysis/analysis.hpp"
+#include "render/draw_list.hpp"
+#include "render/renderer.hpp"
+
+namespace mg::render {
+
+struct PanelSpec {
+  std::string title;                        // e.g. "μ₁/μ₂ = 1"
+  std::vector<std::string> row_labels;      // e.g. DD, TT, DT, TD
+  std::vector<std::string> column_labels;   // e.g. "φ₁/φ₂ = 0.053"
+  int cell_px = 440;                        // side of a square cell
+  RenderOptions cell_options;               // colour mode, contacts, markers (legend, title ignored)
+};
+
+struct PanelCell {
+  const State* state = nullptr;             // null: the cell says "no state"
+  const analysis::Analysis* analysis = nullptr;
+  std::string caption;                      // bottom right of the cell, e.g. "t = 600 s"
+};
+
+struct Canvas {
+  DrawList list;
+  int width = 0, height = 0;
+};
+
+// The panel's draw list; `cells` row-major, rows x columns of the labels (InputError when
+// the counts disagree).
+Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<PanelCell>& cells);
+Image render_panel(Renderer& renderer, const PanelSpec& spec, const std::vector<PanelCell>& cells);
+
+}  // namespace mg::render

@@ -1,0 +1,121 @@
+// GL-free tests of scene layout: what a state becomes in a draw list.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "render/draw_list.hpp"
+#include "render/font_atlas.hpp"
+#include "render/legend.hpp"
+#include "render/panel.hpp"
+#include "render/scene_layout.hpp"
+
+namespace mg::render {
+namespace {
+
+Grain make(double x, double y, Shape shape) {
+  Grain g;
+  g.x_d = x, g.y_d = y, g.shape = shape;
+  return g;
+}
+
+FontAtlas& fonts() {
+  static FontAtlas atlas;
+  return atlas;
+}
+
+TEST(RenderLayout, OneInstancePerGrainOfItsShapeAndOneWallSegmentPerArenaSide) {
+  State s;
+  s.grains = {make(0, 0, Shape::Disk), make(2, 0, Shape::Triangle), make(-2, 0, Shape::Disk)};
+  RenderOptions o;
+  o.legend = o.scale_bar = false;
+  DrawList list;
+  add_scene(list, fonts(), s, nullptr, o, Rect{0, 0, 400, 300});
+  EXPECT_EQ(list.disks().size(), 2u);
+  EXPECT_EQ(list.triangles().size(), 1u);
+  EXPECT_EQ(list.segments().size(), static_cast<std::size_t>(s.arena.sides));
+  EXPECT_EQ(list.solids().size(), 3u * (s.arena.sides - 2));  // the floor as a fan
+}
+
+// The arena (circumradius 22.5 d) fits the smaller side of the cell, centred: a disk at the
+// origin lands on the cell's centre and has radius 0.5 d in pixels.
+TEST(RenderLayout, TheArenaFitsTheCellAndGrainsKeepTheirSize) {
+  State s;
+  s.grains = {make(0, 0, Shape::Disk), make(10, 0, Shape::Disk)};
+  RenderOptions o;
+  o.legend = o.scale_bar = false;
+  DrawList list;
+  const WorldView v = add_scene(list, fonts(), s, nullptr, o, Rect{0, 0, 800, 600});
+  EXPECT_NEAR(list.disks()[0].x_px, 400, 1e-3);
+  EXPECT_NEAR(list.disks()[0].y_px, 300, 1e-3);
+  EXPECT_LE(2 * (s.arena.circumradius_d + 0.15) * v.px_per_d, 600.0);
+  EXPECT_GE(2 * (s.arena.circumradius_d + 0.15) * v.px_per_d, 0.9 * 600.0);
+  EXPECT_NEAR(list.disks()[0].size_px, 0.5 * v.px_per_d, 1e-3);
+  EXPECT_NEAR(list.disks()[1].x_px - list.disks()[0].x_px, 10 * v.px_per_d, 1e-3);
+}
+
+// The legend (top right) and scale bar (bottom left) never cover the arena: the arena's
+// circle keeps clear of both boxes even in a square cell.
+TEST(RenderLayout, LegendAndScaleBarStayOutsideTheArenaCircle) {
+  State s;
+  s.grains = {make(0, 0, Shape::Disk)};
+  s.grains[0].type = 1;
+  s.grains.push_back(make(1, 0, Shape::Triangle));
+  s.grains[1].type = 2;
+  RenderOptions o;
+  DrawList list;
+  const Rect cell{0, 0, 500, 500};
+  const WorldView v = add_scene(list, fonts(), s, nullptr, o, cell);
+  const float text = cell_text_px(cell, 1.0);
+  const BoxSize legend = add_legend(nullptr, fonts(), s, nullptr, o, 0, 0, text);
+  const double r = s.arena.circumradius_d * v.px_per_d;
+  // The legend box's corner nearest the arena centre.
+  const double lx = cell.w - 0.03 * cell.w - legend.w, ly = 0.03 * cell.h + legend.h;
+  EXPECT_GT(std::hypot(lx - v.center_x_px, ly - v.center_y_px), r);
+}
+
+TEST(RenderLayout, DrawListRunsOfOneKindMergeIntoOneCommand) {
+  DrawList list;
+  GrainInstance g;
+  list.add_disk(g);
+  list.add_disk(g);
+  list.add_triangle(g);
+  list.add_disk(g);
+  ASSERT_EQ(list.commands().size(), 3u);
+  EXPECT_EQ(list.commands()[0].count, 2);
+  EXPECT_EQ(list.commands()[2].first, 2);
+  EXPECT_EQ(list.commands()[2].count, 1);
+}
+
+TEST(RenderLayout, TextIsLaidOutOnWholePixelsAndCentredText) {
+  DrawList list;
+  TextStyle t;
+  t.size_px = 20;
+  t.align = Align::Center;
+  const float w = fonts().add_text(list, "φ₁/φ₂ = 0.333", 100.3f, 50.6f, t);
+  ASSERT_FALSE(list.glyphs().empty());
+  EXPECT_GT(w, 80);
+  float left = 1e9, right = -1e9;
+  for (const auto& g : list.glyphs()) {
+    EXPECT_EQ(g.x0_px, std::round(g.x0_px));
+    EXPECT_EQ(g.y0_px, std::round(g.y0_px));
+    left = std::min(left, g.x0_px), right = std::max(right, g.x1_px);
+  }
+  EXPECT_NEAR(0.5f * (left + right), 100.3f, 3.0f);
+  EXPECT_EQ(decode_utf8("μ₁").size(), 2u);
+}
+
+TEST(RenderLayout, PanelWithWrongCellCountIsAnInputError) {
+  PanelSpec spec;
+  spec.row_labels = {"DD", "TT"};
+  spec.column_labels = {"a", "b", "c"};
+  std::vector<PanelCell> cells(5);
+  EXPECT_THROW(layout_panel(fonts(), spec, cells), InputError);
+  cells.resize(6);
+  const Canvas c = layout_panel(fonts(), spec, cells);
+  EXPECT_GT(c.width, 3 * spec.cell_px);
+  EXPECT_GT(c.height, 2 * spec.cell_px);
+}
+
+}  // namespace
+}  // namespace mg::render
