@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -20,6 +22,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+double load_average_1min() {
+  double l[1] = {0};
+  return getloadavg(l, 1) == 1 ? l[0] : 0.0;
+}
+
 // Keeps the CPU busy for `ms` (a stand-in for rendering on the producer thread).
 void spin_ms(double ms) {
   const auto until = Clock::now() + std::chrono::duration<double, std::milli>(ms);
@@ -35,10 +48,11 @@ std::filesystem::path movie_path(const VideoBenchmarkOptions& o, const std::stri
 
 void print_row(std::ostream& out, const VideoBenchmarkRow& r) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "| %-8s | %4dx%-4d | %-9s | %-13s | %7.1f | %6.2f | %6.2f | %6.2f | %s |\n",
+  const std::string ratio = r.of_encoder > 0 ? std::to_string(static_cast<int>(100 * r.of_encoder + 0.5)) + "%" : "";
+  std::snprintf(buf, sizeof buf, "| %-8s | %4dx%-4d | %-9s | %-15s | %7.1f | %6.2f | %6.2f | %6.2f | %6.2f | %5s | %4.1f |\n",
                 r.what.c_str(), r.width, r.height, r.preset.c_str(), r.threads.c_str(), r.fps,
                 r.ms_per_frame_render, r.ms_per_frame_convert, r.ms_per_frame_encode,
-                r.of_encoder > 0 ? (std::to_string(static_cast<int>(100 * r.of_encoder + 0.5)) + "%").c_str() : "");
+                r.cpu_ms_per_frame, ratio.c_str(), r.load_average);
   out << buf << std::flush;
 }
 
@@ -47,14 +61,17 @@ VideoBenchmarkRow bench_convert(int w, int h, const VideoBenchmarkOptions& o) {
   RgbaToYuv420 conv(w, h);
   std::vector<std::uint8_t> rgba;
   Yuv420Image yuv;
-  double t = 0;
+  double t = 0, cpu = 0;
   for (int i = 0; i < o.frames; ++i) {
     scene.next(rgba);
     const auto t0 = Clock::now();
+    const double c0 = process_cpu_s();
     conv.convert(rgba.data(), yuv);
+    cpu += process_cpu_s() - c0;
     t += since_s(t0);
   }
   VideoBenchmarkRow r{"convert", w, h, "", "1", o.frames / t, 0, 1e3 * t / o.frames, 0, 0};
+  r.cpu_ms_per_frame = 1e3 * cpu / o.frames;
   return r;
 }
 
@@ -78,15 +95,18 @@ VideoBenchmarkRow bench_encode(int w, int h, const std::string& preset, int thre
   Mp4Encoder enc(path, w, h, s);
   const int period = 2 * static_cast<int>(ring.size()) - 2;
   const auto t0 = Clock::now();
+  const double c0 = process_cpu_s();
   for (int i = 0; i < o.frames; ++i) {
     const int k = i % period;
     enc.add_frame(ring[k < static_cast<int>(ring.size()) ? k : period - k]);
   }
   enc.finish();
-  const double t = since_s(t0);
+  const double t = since_s(t0), cpu = process_cpu_s() - c0;
   std::filesystem::remove(path);
-  return {"encode", w, h, preset, threads ? std::to_string(threads) : "auto", o.frames / t, 0, 0,
-          1e3 * t / o.frames, 0};
+  VideoBenchmarkRow r{"encode", w, h, preset, threads ? std::to_string(threads) : "auto",
+                      o.frames / t, 0, 0, 1e3 * t / o.frames, 0};
+  r.cpu_ms_per_frame = 1e3 * cpu / o.frames;
+  return r;
 }
 
 VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int threads,
@@ -99,6 +119,7 @@ VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int th
   s.threads = threads;
   const auto path = movie_path(o, "pipeline");
   const auto t_start = Clock::now();
+  const double c0 = process_cpu_s();
   FramePipeline pipe(std::make_unique<Mp4Encoder>(path, w, h, s), side);
   double render_s = 0;
   for (int i = 0; i < o.frames; ++i) {
@@ -110,22 +131,25 @@ VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int th
     pipe.push(std::move(rgba));
   }
   pipe.finish();
-  const double wall = since_s(t_start);
+  const double wall = since_s(t_start), cpu = process_cpu_s() - c0;
   std::filesystem::remove(path);
   const PipelineStats st = pipe.stats();
   std::string where = (threads ? std::to_string(threads) : std::string("auto")) +
                       (side == ConvertOn::Producer ? ", conv prod" : ", conv cons");
-  return {"pipeline", w, h, preset, where, o.frames / wall, 1e3 * render_s / o.frames,
-          1e3 * st.convert_s / o.frames, 1e3 * st.encode_s / o.frames, 0};
+  VideoBenchmarkRow r{"pipeline", w, h, preset, where, o.frames / wall, 1e3 * render_s / o.frames,
+                      1e3 * st.convert_s / o.frames, 1e3 * st.encode_s / o.frames, 0};
+  r.cpu_ms_per_frame = 1e3 * cpu / o.frames;
+  return r;
 }
 
 }  // namespace
 
 std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out, const VideoBenchmarkOptions& o) {
-  out << "| stage    | size      | preset    | threads       |   fps   | render | conv   | encode | of encoder |\n"
-      << "|----------|-----------|-----------|---------------|---------|--------|--------|--------|------------|\n";
+  out << "| stage    | size      | preset    | threads         |  fps    | render | conv   | encode | cpu    | of enc | load |\n"
+      << "|----------|-----------|-----------|-----------------|---------|--------|--------|--------|--------|--------|------|\n";
   std::vector<VideoBenchmarkRow> rows;
   auto add = [&](VideoBenchmarkRow r) {
+    r.load_average = load_average_1min();
     print_row(out, r);
     rows.push_back(std::move(r));
   };
@@ -151,11 +175,12 @@ std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out, const Vide
 
 std::string benchmark_csv(const std::vector<VideoBenchmarkRow>& rows) {
   std::ostringstream s;
-  s << "stage,width,height,preset,threads,fps,render_ms,convert_ms,encode_ms,of_encoder\n";
+  s << "stage,width,height,preset,threads,fps,render_ms,convert_ms,encode_ms,cpu_ms,of_encoder,load_average\n";
   for (const auto& r : rows)
     s << r.what << ',' << r.width << ',' << r.height << ',' << r.preset << ",\"" << r.threads << "\","
       << r.fps << ',' << r.ms_per_frame_render << ',' << r.ms_per_frame_convert << ','
-      << r.ms_per_frame_encode << ',' << r.of_encoder << '\n';
+      << r.ms_per_frame_encode << ',' << r.cpu_ms_per_frame << ',' << r.of_encoder << ','
+      << r.load_average << '\n';
   return s.str();
 }
 

@@ -30,6 +30,8 @@ struct VideoBenchmarkRow {
   double fps = 0;              // frames per wall second
   double ms_per_frame_render = 0, ms_per_frame_convert = 0, ms_per_frame_encode = 0;
   double of_encoder = 0;       // pipeline fps / encoder-alone fps at the same settings
+  double cpu_ms_per_frame = 0; // process CPU time per frame (all threads): load-independent
+  double load_average = 0;     // 1-minute load average when the row was measured
 };
 
 // Runs everything, prints a Markdown table to `out` as it goes, returns the rows.
