@@ -36,16 +36,24 @@ int grain_of(const b2Fixture* f) {
 
 // Box2D mixes the friction of two fixtures as sqrt(f1 f2) and restitution as the maximum;
 // this listener sets each new contact's coefficients to the configured pair values instead.
+//
+// Restitution belongs to the impact: the step in which two grains start touching. A contact
+// that was already touching the step before gets restitution 0. Otherwise a resting contact
+// under a dipole load F (approach speed F dt / m per step, 0.05 to 0.2 m/s here, above the
+// 0.01 m/s threshold) would bounce every step and the grains would jitter and creep forever.
 class ContactMaterials : public b2ContactListener {
  public:
   ContactMaterials(const SceneConfig& c) : c_(c) {}
   void BeginContact(b2Contact* contact) override {
-    const bool wall = grain_of(contact->GetFixtureA()) < 0 || grain_of(contact->GetFixtureB()) < 0;
-    contact->SetFriction(static_cast<float>(wall ? c_.wall_friction : c_.grain_friction));
-    contact->SetRestitution(static_cast<float>(wall ? c_.wall_restitution : c_.grain_restitution));
+    contact->SetFriction(static_cast<float>(is_wall(contact) ? c_.wall_friction : c_.grain_friction));
+    contact->SetRestitution(static_cast<float>(is_wall(contact) ? c_.wall_restitution : c_.grain_restitution));
+  }
+  void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override {
+    if (old_manifold->pointCount > 0) contact->SetRestitution(0.0f);
   }
 
  private:
+  static bool is_wall(const b2Contact* c) { return grain_of(c->GetFixtureA()) < 0 || grain_of(c->GetFixtureB()) < 0; }
   const SceneConfig& c_;
 };
 }  // namespace

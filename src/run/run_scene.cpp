@@ -74,8 +74,8 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
         if (options.on_step) options.on_step(s);
         if (options.progress && s.state().step % 100 == 0) {
           char buf[128];
-          std::snprintf(buf, sizeof buf, "t %.2f s, %s, KE %.3g F_w d", s.state().time_s,
-                        s.propelled() ? "propelled" : "relaxing", s.kinetic_energy_J() / fw_d);
+          std::snprintf(buf, sizeof buf, "t %.2f s, %s, KE %.3g F_w d, %d awake", s.state().time_s,
+                        s.propelled() ? "propelled" : "relaxing", s.kinetic_energy_J() / fw_d, s.awake_count());
           // Until t_off the length of the run is known; after, the energy decides.
           progress.update(static_cast<double>(s.state().step),
                           s.propelled() ? t_expect / config.dt_s : 0.0, buf);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "analysis/contact_graph.hpp"
 #include "analysis/overlap.hpp"
 #include "physics/runner.hpp"
 #include "physics_support.hpp"
@@ -149,21 +150,41 @@ TEST(HardCases, FourTimesLargerTimeStepStaysStable) {
   }
 }
 
-// The run-time guard: a pair of huge dipoles 1e-6 d apart blows up; the run stops with a
-// message naming the step and the grain, and state() is the last good state (inside the arena).
-TEST(HardCases, GuardStopsOnGrainOutsideArenaAndKeepsLastGoodState) {
+// The run-time guard: two dipoles at the very same point make a 0/0 force, a NaN; the run
+// stops with a message naming the step and the grain, and state() is the last good state.
+TEST(HardCases, GuardStopsOnNanAndKeepsLastGoodState) {
   SceneConfig c = mg::testing::bare_scene();
   c.arena_diameter_d = 45;
-  c.magnetic_prefactor = 10000;
-  c.dipole_ratio = 100;
-  c.grains = {mg::testing::grain(1, 0, 0), mg::testing::grain(2, 1e-6, 0)};
+  c.magnetic_prefactor = 1.62;
+  c.grains = {mg::testing::grain(1, 0, 0), mg::testing::grain(2, 0, 0)};
   physics::Simulation sim(c, initial_state(c));
   const auto out = physics::run_until_stop(sim);
   ASSERT_EQ(out.reason, physics::StopReason::Unstable);
   EXPECT_NE(out.message.find("step "), std::string::npos) << out.message;
-  EXPECT_NE(out.message.find("grain "), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("grain 0 has a NaN or Inf"), std::string::npos) << out.message;
   for (const Grain& g : sim.state().grains) {
     EXPECT_TRUE(std::isfinite(g.x_d) && std::isfinite(g.vx_dps));
     EXPECT_LT(std::hypot(g.x_d, g.y_d), sim.state().arena.circumradius_d);
   }
+}
+
+// Sleeping changes nothing it should not: 60 grains propelled for 2 s then relaxing until
+// min_time 30 s. With sleeping the run stops "at_rest" once every grain sleeps (about 3 s);
+// without, it steps to 30 s. Final positions agree within 1e-3 d, contact graphs exactly.
+TEST(Sleeping, StoppingAtRestGivesTheStateOfTheFullRelaxation) {
+  SceneConfig c;
+  c.n_grains = 60, c.arena_diameter_d = 20, c.t_off_s = 2, c.dipole_ratio = 3, c.min_time_s = 30;
+  physics::Simulation with(c, initial_state(c));
+  EXPECT_EQ(physics::run_until_stop(with).reason, physics::StopReason::AtRest);
+  EXPECT_LT(with.state().time_s, 10.0);
+  c.sleep = false;
+  physics::Simulation without(c, initial_state(c));
+  EXPECT_EQ(physics::run_until_stop(without).reason, physics::StopReason::KineticEnergy);
+  EXPECT_GE(without.state().time_s, 30.0);
+  ASSERT_EQ(with.state().grains.size(), 60u);
+  for (std::size_t i = 0; i < with.state().grains.size(); ++i) {
+    const Grain &a = with.state().grains[i], &b = without.state().grains[i];
+    EXPECT_LT(std::hypot(a.x_d - b.x_d, a.y_d - b.y_d), 1e-3) << i;
+  }
+  EXPECT_EQ(analysis::geometric_contacts(with.state()).edges, analysis::geometric_contacts(without.state()).edges);
 }
