@@ -18,3 +18,6 @@ if(GL_TESTS)
   add_dependencies(gl_tests magrains)
   gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+# The project's own golden scenes (docs/check.md): every mixture with both friction models.
+add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)

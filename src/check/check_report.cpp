@@ -61,9 +61,10 @@ std::string counts_line(const std::vector<CaseReport>& cases) {
 std::string tolerances_line(const Tolerances& t) {
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "image %dx%d px, yiq_threshold %g, max_diff_fraction %g%s; k1_abs %g, k2_abs %g, "
+                "image %dx%d px, yiq_threshold %g, max_diff_fraction %g, max_diff_grain_fraction %g%s; "
+                "k1_abs %g, k2_abs %g, "
                 "cluster_count_abs %d, largest_cluster_abs %d, shape_count_abs %d",
-                t.image_size_px, t.image_size_px, t.yiq_threshold, t.max_diff_fraction,
+                t.image_size_px, t.image_size_px, t.yiq_threshold, t.max_diff_fraction, t.max_diff_grain_fraction,
                 t.include_antialiasing ? " (anti-aliasing counted)" : "", t.k1_abs, t.k2_abs,
                 t.cluster_count_abs, t.largest_cluster_abs, t.shape_count_abs);
   return buf;

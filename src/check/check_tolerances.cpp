@@ -63,6 +63,8 @@ const std::vector<Key>& keys() {
          t.yiq_threshold = read_number(s, n, "yiq_threshold", 0, 1); }},
       {"max_diff_fraction", [](Tolerances& t, const std::string& s, const toml::node& n) {
          t.max_diff_fraction = read_number(s, n, "max_diff_fraction", 0, 1); }},
+      {"max_diff_grain_fraction", [](Tolerances& t, const std::string& s, const toml::node& n) {
+         t.max_diff_grain_fraction = read_number(s, n, "max_diff_grain_fraction", 0, 1e6); }},
       {"include_antialiasing", [](Tolerances& t, const std::string& s, const toml::node& n) {
          t.include_antialiasing = read_bool(s, n, "include_antialiasing"); }},
       {"k1_abs", [](Tolerances& t, const std::string& s, const toml::node& n) {

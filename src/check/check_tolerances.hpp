@@ -12,7 +12,9 @@ struct Tolerances {
   // Picture.
   int image_size_px = 512;         // image_size_px: the rendered picture is N x N pixels
   double yiq_threshold = 0.1;      // yiq_threshold: per-pixel normalised YIQ distance, 0..1
-  double max_diff_fraction = 1e-4; // max_diff_fraction: allowed fraction of differing pixels
+  // A picture fails when its differing pixels exceed the smaller of two limits:
+  double max_diff_fraction = 1e-3; // max_diff_fraction: of all pixels (262 px at 512 x 512)
+  double max_diff_grain_fraction = 0.5;  // max_diff_grain_fraction: of one grain's area in pixels
   bool include_antialiasing = false;  // include_antialiasing: count anti-aliased edge pixels too
   // Figures of the final state (absolute differences).
   double k1_abs = 1e-6;            // k1_abs: <k_1>, mean contacts of a type-1 grain

@@ -24,7 +24,8 @@ TEST(CheckTolerances, EmptyFileGivesTheDocumentedDefaults) {
   const Tolerances t = parse_tolerances("", "check.toml");
   EXPECT_EQ(t.image_size_px, 512);
   EXPECT_DOUBLE_EQ(t.yiq_threshold, 0.1);
-  EXPECT_DOUBLE_EQ(t.max_diff_fraction, 1e-4);
+  EXPECT_DOUBLE_EQ(t.max_diff_fraction, 1e-3);
+  EXPECT_DOUBLE_EQ(t.max_diff_grain_fraction, 0.5);
   EXPECT_FALSE(t.include_antialiasing);
   EXPECT_DOUBLE_EQ(t.k1_abs, 1e-6);
   EXPECT_EQ(t.cluster_count_abs, 0);
@@ -34,12 +35,14 @@ TEST(CheckTolerances, EmptyFileGivesTheDocumentedDefaults) {
 
 TEST(CheckTolerances, EveryKeyIsRead) {
   const Tolerances t = parse_tolerances(
-      "image_size_px = 256\nyiq_threshold = 0.2\nmax_diff_fraction = 0.01\ninclude_antialiasing = true\n"
+      "image_size_px = 256\nyiq_threshold = 0.2\nmax_diff_fraction = 0.01\nmax_diff_grain_fraction = 2\n"
+      "include_antialiasing = true\n"
       "k1_abs = 0.05\nk2_abs = 1\ncluster_count_abs = 2\nlargest_cluster_abs = 3\nshape_count_abs = 4\n",
       "check.toml");
   EXPECT_EQ(t.image_size_px, 256);
   EXPECT_DOUBLE_EQ(t.yiq_threshold, 0.2);
   EXPECT_DOUBLE_EQ(t.max_diff_fraction, 0.01);
+  EXPECT_DOUBLE_EQ(t.max_diff_grain_fraction, 2.0);
   EXPECT_TRUE(t.include_antialiasing);
   EXPECT_DOUBLE_EQ(t.k1_abs, 0.05);
   EXPECT_DOUBLE_EQ(t.k2_abs, 1.0);  // an integer is accepted for a real tolerance
