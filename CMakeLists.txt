@@ -68,6 +68,9 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+if(MAGRAINS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # The all-pairs dipole sum vectorises only when its additions may be reordered; the order is
 # still fixed at compile time, so results stay bit-for-bit reproducible for a build.
