@@ -12,4 +12,5 @@ void add_collect_command(CLI::App& app, int& exit_code);  // cmd_collect.cpp
 void add_plot_command(CLI::App& app, int& exit_code);     // cmd_plot.cpp
 void add_bench_video_command(CLI::App& app, int& exit_code);  // cmd_bench_video.cpp
 void add_movie_command(CLI::App& app, int& exit_code);        // cmd_movie.cpp
+void add_render_command(CLI::App& app, int& exit_code);       // cmd_render.cpp
 }  // namespace mg::cli

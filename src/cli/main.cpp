@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mg::cli::add_plot_command(app, exit_code);
   mg::cli::add_bench_video_command(app, exit_code);
   mg::cli::add_movie_command(app, exit_code);
+  mg::cli::add_render_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,126 @@
+// magrains render RUN_DIR|STATE.xyz|CONFIG [--color type|cluster|degree] [--contacts]
+//                [--size WxH] [--out FILE.png] [--msaa N] [--title T] [--transparent]
+// magrains render --bench: the renderer benchmark of docs/rendering.md.
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/analysis.hpp"
+#include "bench/render_bench.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_args.hpp"
+#include "cli/scene_args.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+#include "run/run_scene.hpp"
+
+namespace mg::cli {
+namespace {
+
+struct RenderArgs {
+  std::string input;
+  std::string color = "type";
+  bool contacts = false;
+  bool no_markers = false;
+  bool transparent = false;
+  std::string size = "1600x1200";
+  std::string out;
+  std::string title;
+  int msaa = 4;
+  bool bench = false;
+  int bench_frames = 30;
+  SceneArgs scene;  // --seed / --set when INPUT is a config
+};
+
+std::filesystem::path default_out(const std::filesystem::path& input) {
+  if (std::filesystem::is_directory(input)) return input / "final.png";
+  if (input.extension() == ".xyz") return std::filesystem::path(input).replace_extension(".png");
+  return std::filesystem::path(input.stem().string() + ".png");
+}
+
+void run_bench(int frames) {
+  std::vector<bench::RenderBenchResult> results;
+  for (auto [w, h] : {std::pair{640, 360}, std::pair{1280, 720}, std::pair{1920, 1080}, std::pair{3840, 2160}})
+    for (int msaa : {4, 1}) {
+      bench::RenderBenchCase c;
+      c.width = w, c.height = h, c.msaa = msaa;
+      results.push_back(bench::bench_render(c, frames));
+      std::fprintf(stderr, "render bench: %dx%d msaa %d: %.2f ms\n", w, h, msaa, results.back().mean_ms);
+    }
+  std::fputs(bench::render_bench_table(results).c_str(), stdout);
+}
+
+void run_render(const RenderArgs& a) {
+  // Every check that can fail on bad input comes before any simulation or drawing.
+  render::RenderOptions opt;
+  opt.color = render::parse_color_mode(a.color);
+  opt.contacts = a.contacts;
+  opt.dipole_markers = !a.no_markers;
+  if (a.transparent) opt.background = render::with_alpha(render::palette::background(), 0);
+  const auto [w, h] = parse_size(a.size);
+  if (a.input.empty()) throw InputError("render: give a run folder, a state .xyz or a config .toml");
+  const std::filesystem::path input(a.input);
+  const std::filesystem::path out = a.out.empty() ? default_out(input) : std::filesystem::path(a.out);
+  check_output_path(out);
+  if (a.msaa < 1 || a.msaa > 16) throw InputError("--msaa " + std::to_string(a.msaa) + ": expected 1..16");
+
+  State state;
+  std::optional<SceneConfig> config;
+  if (is_saved_state(input)) {
+    LoadedState loaded = load_saved_state(input);
+    state = std::move(loaded.state);
+    config = std::move(loaded.config);
+  } else {
+    SceneArgs scene = a.scene;
+    scene.config_path = a.input;
+    config = resolve_scene(scene);
+    install_interrupt_handler();
+    run::RunOptions ro;
+    ro.interrupt = interrupt_flag();
+    ro.label = "render: simulating";
+    state = run::run_scene(*config, ro).final_state;
+  }
+  const analysis::Analysis analysis = analysis::analyse(state);
+  opt.title = !a.title.empty() ? a.title : config ? scene_title(*config) : std::string();
+  opt.caption = time_caption(state);
+
+  render::Renderer renderer(w, h, a.msaa);
+  const render::Image image = renderer.render(state, &analysis, opt);
+  try {
+    render::write_png(out, image, render::PngOptions{a.transparent, false});
+  } catch (const RuntimeFailure& e) {
+    throw InputError(std::string("--out: ") + e.what());  // the path was the user's choice
+  }
+  std::fprintf(stderr, "magrains: wrote %s (%dx%d, %s colours%s)\n", out.c_str(), w, h, a.color.c_str(),
+               a.contacts ? ", contacts" : "");
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("render", "Draw a saved state (run folder or .xyz) or a simulated config as PNG");
+  auto a = std::make_shared<RenderArgs>();
+  cmd->add_option("input", a->input, "RUN_DIR, STATE.xyz or CONFIG.toml");
+  cmd->add_option("--color", a->color, "Colour mode: type, cluster or degree")->capture_default_str();
+  cmd->add_flag("--contacts", a->contacts, "Overlay the contact network");
+  cmd->add_flag("--no-markers", a->no_markers, "Leave out the dipole-sign markers");
+  cmd->add_flag("--transparent", a->transparent, "Transparent background (RGBA PNG)");
+  cmd->add_option("--size", a->size, "Image size WxH in pixels")->capture_default_str();
+  cmd->add_option("--out", a->out, "Output PNG (default: RUN_DIR/final.png, STATE.png, CONFIG.png)");
+  cmd->add_option("--title", a->title, "Title (default: mixture and ratios from the config)");
+  cmd->add_option("--msaa", a->msaa, "Samples per pixel (1 = shader anti-aliasing only)")->capture_default_str();
+  cmd->add_option("--seed", a->scene.seed, "Scene seed when INPUT is a config");
+  cmd->add_option("--set", a->scene.sets, "key=value overrides when INPUT is a config");
+  cmd->add_flag("--bench", a->bench, "Time the renderer (docs/rendering.md) and print a table");
+  cmd->add_option("--bench-frames", a->bench_frames, "Frames per benchmark case")->capture_default_str();
+  cmd->callback([a, &exit_code] {
+    if (a->bench)
+      run_bench(a->bench_frames);
+    else
+      run_render(*a);
+    exit_code = 0;
+  });
+}
+
+}  // namespace mg::cli

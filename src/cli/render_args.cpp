@@ -1,0 +1,79 @@
+#include "cli/render_args.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "io/xyz.hpp"
+
+namespace mg::cli {
+
+bool is_saved_state(const std::filesystem::path& input) {
+  return std::filesystem::is_directory(input) || input.extension() == ".xyz";
+}
+
+LoadedState load_saved_state(const std::filesystem::path& input) {
+  LoadedState out;
+  if (std::filesystem::is_directory(input)) {
+    const auto xyz = input / "final.xyz";
+    if (!std::filesystem::exists(xyz))
+      throw InputError(input.string() + ": not a finished run folder (no final.xyz)");
+    out.state = io::read_xyz_file(xyz);
+    out.source = xyz.string();
+    const auto toml = input / "config.toml";
+    if (std::filesystem::exists(toml)) out.config = load_config_file(toml.string());
+    return out;
+  }
+  if (!std::filesystem::exists(input)) throw InputError(input.string() + ": no such file or folder");
+  out.state = io::read_xyz_file(input);
+  out.source = input.string();
+  return out;
+}
+
+void check_output_path(const std::filesystem::path& out, const std::string& option) {
+  if (out.empty()) throw InputError(option + ": empty path");
+  if (std::filesystem::is_directory(out))
+    throw InputError(option + " " + out.string() + ": is a folder, expected a file name");
+  const auto dir = out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(option + " " + out.string() + ": folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(option + " " + out.string() + ": folder " + dir.string() + " is not writable");
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 16 || h < 16 || w > 16384 || h > 16384)
+    throw InputError("--size '" + text + "': expected WxH with 16 <= W, H <= 16384, e.g. 1920x1080");
+  return {w, h};
+}
+
+std::string ratio_text(double r) {
+  char buf[32];
+  if (std::abs(r - std::round(r)) < 1e-9 && r >= 2)
+    std::snprintf(buf, sizeof buf, "%.0f", r);
+  else if (std::abs(r * 100 - std::round(r * 100)) < 1e-9)
+    std::snprintf(buf, sizeof buf, "%.2f", r);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g", r);
+  return buf;
+}
+
+std::string scene_title(const SceneConfig& c) {
+  char mu[32];
+  std::snprintf(mu, sizeof mu, "%.3g", c.dipole_ratio);
+  return c.mixture + "   μ₁/μ₂ = " + mu + "   φ₁/φ₂ = " + ratio_text(c.mix_ratio) +
+         "   N = " + std::to_string(c.total_grains());
+}
+
+std::string time_caption(const State& s) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "t = %.0f s", s.time_s);
+  return buf;
+}
+
+}  // namespace mg::cli

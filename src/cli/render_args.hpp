@@ -1,0 +1,40 @@
+#pragma once
+// Shared by render, panel and gallery: loading a drawable state from a run folder, an XYZ
+// file or a config, output-path checks, and the picture titles.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "render/render_options.hpp"
+#include "scene/config.hpp"
+#include "scene/state.hpp"
+
+namespace mg::cli {
+
+struct LoadedState {
+  State state;
+  std::optional<SceneConfig> config;  // known for run folders and configs
+  std::string source;                 // what was read, for messages
+};
+
+// A finished run folder (final.xyz; config.toml when present) or an .xyz file. Throws
+// InputError naming the folder/file (and the bad line of a state file).
+LoadedState load_saved_state(const std::filesystem::path& input);
+bool is_saved_state(const std::filesystem::path& input);  // a folder or an .xyz file
+
+// Throws InputError (exit 2) unless `out` can be created: its folder exists and is a
+// writable folder, and `out` itself is not a folder. Checked before any work is done.
+void check_output_path(const std::filesystem::path& out, const std::string& option = "--out");
+
+// "WxH" -> (W, H), each 16..16384; InputError otherwise.
+std::pair<int, int> parse_size(const std::string& text);
+
+// "DT   μ₁/μ₂ = 1   φ₁/φ₂ = 0.333   N = 300"
+std::string scene_title(const SceneConfig& c);
+// "t = 123 s"
+std::string time_caption(const State& s);
+// 0.333 -> "0.333", 1 -> "1.00", 5 -> "5"
+std::string ratio_text(double r);
+
+}  // namespace mg::cli
