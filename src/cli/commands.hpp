@@ -6,6 +6,7 @@
 
 namespace mg::cli {
 void add_run_command(CLI::App& app, int& exit_code);
+void add_bench_command(CLI::App& app, int& exit_code);  // cmd_bench.cpp
 void add_check_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);    // cmd_sweep.cpp
 void add_collect_command(CLI::App& app, int& exit_code);  // cmd_collect.cpp

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("magrains ") + MAGRAINS_VERSION);
   int exit_code = 0;
   mg::cli::add_run_command(app, exit_code);
+  mg::cli::add_bench_command(app, exit_code);
   mg::cli::add_check_command(app, exit_code);
   mg::cli::add_sweep_command(app, exit_code);
   mg::cli::add_collect_command(app, exit_code);
