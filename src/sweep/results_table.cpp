@@ -87,14 +87,16 @@ std::string results_csv(const std::vector<RunRecord>& records) {
   std::ostringstream os;
   os << point_header(extras)
      << ",seed,n_grains,n_type1,k_mean,k1_mean,k2_mean,contacts,mixed_contacts,cluster_count,largest_cluster,"
-        "monomer_fraction,dimer_fraction,n_monomer,n_dimer,n_globular,n_linear,n_branched,psi4,psi6,steps,"
+        "monomer_fraction,dimer_fraction,n_monomer,n_dimer,n_globular,n_linear,n_branched,psi4,psi6,psi4_local,"
+        "psi6_local,steps,"
         "simulated_time_s,stop_reason,wall_seconds,run\n";
   for (const auto& r : records) {
     os << point_cells(r, extras) << "," << r.seed << "," << r.n_grains << "," << r.n_type1 << "," << num(r.k) << ","
        << num(r.k1) << "," << num(r.k2) << "," << r.contacts << "," << r.mixed_contacts << "," << r.cluster_count << ","
        << r.largest_cluster << "," << num(r.monomer_fraction) << "," << num(r.dimer_fraction);
     for (int c = 0; c < 5; ++c) os << "," << r.shape_counts[c];
-    os << "," << num(r.psi4) << "," << num(r.psi6) << "," << r.steps << "," << num(r.simulated_time_s) << ","
+    os << "," << num(r.psi4) << "," << num(r.psi6) << "," << num(r.psi4_local) << "," << num(r.psi6_local) << ","
+       << r.steps << "," << num(r.simulated_time_s) << ","
        << r.stop_reason << "," << num(r.wall_seconds) << "," << cell(r.dir.filename().string()) << "\n";
   }
   return os.str();
@@ -120,6 +122,8 @@ std::string aggregate_csv(const std::vector<RunRecord>& records) {
       {"frac_branched", [](const RunRecord& r) { return r.cluster_count ? double(r.shape_counts[4]) / r.cluster_count : 0.0; }},
       {"psi4", [](const RunRecord& r) { return r.psi4; }},
       {"psi6", [](const RunRecord& r) { return r.psi6; }},
+      {"psi4_local", [](const RunRecord& r) { return r.psi4_local; }},
+      {"psi6_local", [](const RunRecord& r) { return r.psi6_local; }},
   };
   std::ostringstream os;
   os << point_header(extras) << ",point_hash,n,n_unstable";

@@ -92,6 +92,8 @@ std::optional<RunRecord> read_run_record(const fs::path& dir) {
     for (int c = 0; c < 5; ++c) r.shape_counts[c] = a.at("shape_counts").at(kShapeNames[c]).get<int>();
     r.psi4 = a.at("psi4").get<double>();
     r.psi6 = a.at("psi6").get<double>();
+    r.psi4_local = a.at("psi4_local").get<double>();
+    r.psi6_local = a.at("psi6_local").get<double>();
     r.size_histogram = a.at("size_histogram").get<std::vector<int>>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError((dir / "summary.json").string() + ": unreadable run record (" + e.what() + ")");

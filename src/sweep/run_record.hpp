@@ -38,7 +38,8 @@ struct RunRecord {
   int cluster_count = 0, largest_cluster = 0;
   double monomer_fraction = 0, dimer_fraction = 0;
   int shape_counts[5] = {0, 0, 0, 0, 0};  // monomer, dimer, globular, linear, branched
-  double psi4 = 0, psi6 = 0;
+  double psi4 = 0, psi6 = 0;              // global |<psi_n>| (docs/analysis.md)
+  double psi4_local = 0, psi6_local = 0;  // mean local |psi_n(i)|
   long long steps = 0;
   double simulated_time_s = 0;
   std::string stop_reason;
