@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "analysis/analysis_json.hpp"
 #include "analysis_states.hpp"
 
@@ -47,6 +50,24 @@ TEST(AnalysisJson, StateLevelKeysAndClusterArrayMatchTheAnalysisExactly) {
   EXPECT_EQ(c0.at("psi6").get<double>(), a.clusters[0].psi6);
   EXPECT_EQ(j.at("clusters")[1].at("shape"), "dimer");
   EXPECT_EQ(j.at("clusters")[2].at("shape"), "monomer");
+}
+
+// The key sets are exactly the ones documented in docs/analysis.md "JSON keys": adding or
+// renaming a key must update the documentation and this list.
+TEST(AnalysisJson, KeySetsAreExactlyTheDocumentedOnes) {
+  const nlohmann::json j = to_json(analyse(state_of(chain(3))));
+  std::set<std::string> top, cluster;
+  for (const auto& [k, v] : j.items()) top.insert(k);
+  for (const auto& [k, v] : j.at("clusters")[0].items()) cluster.insert(k);
+  EXPECT_EQ(top, (std::set<std::string>{"grain_count", "n_type1", "n_type2", "edge_count", "mean_degree",
+                                        "mean_degree_type1", "mean_degree_type2", "mixed_contacts",
+                                        "same_type_contacts", "mean_strength", "degree_histogram",
+                                        "cluster_count", "largest_cluster", "monomer_fraction", "dimer_fraction",
+                                        "size_histogram", "shape_counts", "psi4", "psi6", "psi4_local",
+                                        "psi6_local", "clusters"}));
+  EXPECT_EQ(cluster, (std::set<std::string>{"size", "n_type1", "n_type2", "contacts", "radius_of_gyration_d",
+                                            "asphericity", "shape", "max_degree", "branch_points", "long_arms",
+                                            "backbone_grains", "psi4", "psi6", "psi4_local", "psi6_local"}));
 }
 
 }  // namespace
