@@ -1,6 +1,7 @@
 #include "video/frame_pipeline.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <string>
 
 #include "core/error.hpp"
@@ -11,6 +12,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 }  // namespace
 
@@ -84,6 +90,13 @@ void FramePipeline::enqueue(Item item) {
 }
 
 void FramePipeline::consume() {
+  struct CpuOnExit {  // records the thread's CPU time however the loop ends
+    FramePipeline* p;
+    ~CpuOnExit() {
+      std::lock_guard lock(p->mutex_);
+      p->stats_.consumer_cpu_s = thread_cpu_s();
+    }
+  } cpu_on_exit{this};
   for (;;) {
     Item item;
     {

@@ -33,6 +33,7 @@ struct PipelineStats {
   double encode_s = 0;         // consumer time in the encoder (x264 + muxing)
   double producer_wait_s = 0;  // producer blocked on a full queue (encoder is the bottleneck)
   double consumer_wait_s = 0;  // consumer idle on an empty queue (producer is the bottleneck)
+  double consumer_cpu_s = 0;   // CPU time of the consumer thread (set when it ends)
 };
 
 class FramePipeline {

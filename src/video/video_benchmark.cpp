@@ -7,6 +7,7 @@
 #include <ctime>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -25,6 +26,12 @@ double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Cloc
 double process_cpu_s() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
@@ -48,11 +55,16 @@ std::filesystem::path movie_path(const VideoBenchmarkOptions& o, const std::stri
 
 void print_row(std::ostream& out, const VideoBenchmarkRow& r) {
   char buf[256];
-  const std::string ratio = r.of_encoder > 0 ? std::to_string(static_cast<int>(100 * r.of_encoder + 0.5)) + "%" : "";
-  std::snprintf(buf, sizeof buf, "| %-8s | %4dx%-4d | %-9s | %-15s | %7.1f | %6.2f | %6.2f | %6.2f | %6.2f | %5s | %4.1f |\n",
+  auto percent = [](double x) { return x > 0 ? std::to_string(static_cast<int>(100 * x + 0.5)) + "%" : std::string(); };
+  char bound[32] = "";
+  if (r.cpu_bound_fps > 0) std::snprintf(bound, sizeof bound, "%.1f", r.cpu_bound_fps);
+  else if (r.cpu_ms_per_frame > 0 && r.what != "pipeline") std::snprintf(bound, sizeof bound, "%.1f", 1e3 / r.cpu_ms_per_frame);
+  std::snprintf(buf, sizeof buf,
+                "| %-8s | %4dx%-4d | %-9s | %-15s | %7.1f | %6.2f | %6.2f | %6.2f | %6.2f | %5s | %7s | %5s | %4.1f |\n",
                 r.what.c_str(), r.width, r.height, r.preset.c_str(), r.threads.c_str(), r.fps,
                 r.ms_per_frame_render, r.ms_per_frame_convert, r.ms_per_frame_encode,
-                r.cpu_ms_per_frame, ratio.c_str(), r.load_average);
+                r.cpu_ms_per_frame, percent(r.of_encoder).c_str(), bound,
+                percent(r.cpu_bound_of_encoder).c_str(), r.load_average);
   out << buf << std::flush;
 }
 
@@ -119,7 +131,7 @@ VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int th
   s.threads = threads;
   const auto path = movie_path(o, "pipeline");
   const auto t_start = Clock::now();
-  const double c0 = process_cpu_s();
+  const double c0 = process_cpu_s(), producer_c0 = thread_cpu_s();
   FramePipeline pipe(std::make_unique<Mp4Encoder>(path, w, h, s), side);
   double render_s = 0;
   for (int i = 0; i < o.frames; ++i) {
@@ -130,6 +142,7 @@ VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int th
     render_s += since_s(t0);
     pipe.push(std::move(rgba));
   }
+  const double producer_cpu = thread_cpu_s() - producer_c0;
   pipe.finish();
   const double wall = since_s(t_start), cpu = process_cpu_s() - c0;
   std::filesystem::remove(path);
@@ -139,14 +152,18 @@ VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int th
   VideoBenchmarkRow r{"pipeline", w, h, preset, where, o.frames / wall, 1e3 * render_s / o.frames,
                       1e3 * st.convert_s / o.frames, 1e3 * st.encode_s / o.frames, 0};
   r.cpu_ms_per_frame = 1e3 * cpu / o.frames;
+  // Everything but the producer thread is encoder side (consumer and any x264 threads).
+  // With threads = 1 that side needs one core; with automatic threads the bound says nothing.
+  (void)st.consumer_cpu_s;
+  if (threads == 1) r.cpu_bound_fps = o.frames / std::max(producer_cpu, cpu - producer_cpu);
   return r;
 }
 
 }  // namespace
 
 std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out, const VideoBenchmarkOptions& o) {
-  out << "| stage    | size      | preset    | threads         |  fps    | render | conv   | encode | cpu    | of enc | load |\n"
-      << "|----------|-----------|-----------|-----------------|---------|--------|--------|--------|--------|--------|------|\n";
+  out << "| stage    | size      | preset    | threads         | wall fps | render | conv   | encode | cpu    | of enc | cpu fps | of enc | load |\n"
+      << "|----------|-----------|-----------|-----------------|----------|--------|--------|--------|--------|--------|---------|--------|------|\n";
   std::vector<VideoBenchmarkRow> rows;
   auto add = [&](VideoBenchmarkRow r) {
     r.load_average = load_average_1min();
@@ -156,16 +173,18 @@ std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out, const Vide
   for (auto [w, h] : o.sizes) {
     add(bench_convert(w, h, o));
     for (const std::string& preset : o.presets) {
-      std::map<int, double> encoder_fps;
+      std::map<int, double> encoder_fps, encoder_cpu_ms;
       for (int threads : {1, 0}) {
         VideoBenchmarkRow r = bench_encode(w, h, preset, threads, o);
         encoder_fps[threads] = r.fps;
+        encoder_cpu_ms[threads] = r.cpu_ms_per_frame;
         add(r);
       }
       for (int threads : {1, 0})
         for (ConvertOn side : {ConvertOn::Producer, ConvertOn::Consumer}) {
           VideoBenchmarkRow r = bench_pipeline(w, h, preset, threads, side, o);
           r.of_encoder = r.fps / encoder_fps[threads];
+          if (threads == 1) r.cpu_bound_of_encoder = r.cpu_bound_fps * encoder_cpu_ms[1] / 1e3;
           add(r);
         }
     }
@@ -175,12 +194,12 @@ std::vector<VideoBenchmarkRow> run_video_benchmark(std::ostream& out, const Vide
 
 std::string benchmark_csv(const std::vector<VideoBenchmarkRow>& rows) {
   std::ostringstream s;
-  s << "stage,width,height,preset,threads,fps,render_ms,convert_ms,encode_ms,cpu_ms,of_encoder,load_average\n";
+  s << "stage,width,height,preset,threads,wall_fps,render_ms,convert_ms,encode_ms,cpu_ms,of_encoder,cpu_bound_fps,cpu_bound_of_encoder,load_average\n";
   for (const auto& r : rows)
     s << r.what << ',' << r.width << ',' << r.height << ',' << r.preset << ",\"" << r.threads << "\","
       << r.fps << ',' << r.ms_per_frame_render << ',' << r.ms_per_frame_convert << ','
       << r.ms_per_frame_encode << ',' << r.cpu_ms_per_frame << ',' << r.of_encoder << ','
-      << r.load_average << '\n';
+      << r.cpu_bound_fps << ',' << r.cpu_bound_of_encoder << ',' << r.load_average << '\n';
   return s.str();
 }
 

@@ -31,6 +31,11 @@ struct VideoBenchmarkRow {
   double ms_per_frame_render = 0, ms_per_frame_convert = 0, ms_per_frame_encode = 0;
   double of_encoder = 0;       // pipeline fps / encoder-alone fps at the same settings
   double cpu_ms_per_frame = 0; // process CPU time per frame (all threads): load-independent
+  // Pipeline with one encoder thread only: the rate if each side had a core of its own,
+  // frames / max(producer thread CPU s, CPU s of all other threads); and that over the
+  // encoder's own CPU-bound rate 1000 / (encoder CPU ms per frame). Still meaningful on a
+  // loaded machine, where the wall-clock rates are not.
+  double cpu_bound_fps = 0, cpu_bound_of_encoder = 0;
   double load_average = 0;     // 1-minute load average when the row was measured
 };
 
