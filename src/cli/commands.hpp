@@ -14,4 +14,6 @@ void add_plot_command(CLI::App& app, int& exit_code);     // cmd_plot.cpp
 void add_bench_video_command(CLI::App& app, int& exit_code);  // cmd_bench_video.cpp
 void add_movie_command(CLI::App& app, int& exit_code);        // cmd_movie.cpp
 void add_render_command(CLI::App& app, int& exit_code);       // cmd_render.cpp
+void add_panel_command(CLI::App& app, int& exit_code);        // cmd_panel.cpp
+void add_gallery_command(CLI::App& app, int& exit_code);      // cmd_gallery.cpp
 }  // namespace mg::cli

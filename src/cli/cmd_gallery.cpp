@@ -1,0 +1,70 @@
+// magrains gallery RUN_DIR... [--out FILE.png]: representative clusters of saved states
+// (globular, linear, branched, square and triangular arrangements, the TD triangle), picked
+// by the analysis' own measures (render/gallery_pick.hpp) and drawn zoomed with captions.
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/analysis.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_args.hpp"
+#include "core/error.hpp"
+#include "render/gallery.hpp"
+#include "render/gallery_pick.hpp"
+#include "render/image.hpp"
+
+namespace mg::cli {
+
+void add_gallery_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("gallery", "Representative clusters of saved states, zoomed and captioned (Fig. 4)");
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("gallery.png");
+  auto color = std::make_shared<std::string>("type");
+  auto no_contacts = std::make_shared<bool>(false);
+  auto columns = std::make_shared<int>(3);
+  auto title = std::make_shared<std::string>("Cluster structures");
+  cmd->add_option("runs", *inputs, "Run folders (or .xyz states)")->required();
+  cmd->add_option("--out", *out, "Output PNG")->capture_default_str();
+  cmd->add_option("--color", *color, "Colour mode: type, cluster or degree")->capture_default_str();
+  cmd->add_flag("--no-contacts", *no_contacts, "Leave out the contact network");
+  cmd->add_option("--columns", *columns, "Cells per row")->capture_default_str();
+  cmd->add_option("--title", *title, "Title")->capture_default_str();
+  cmd->callback([=, &exit_code] {
+    render::GallerySpec spec;
+    spec.cell_options.color = render::parse_color_mode(*color);
+    spec.cell_options.contacts = !*no_contacts;
+    spec.columns = *columns;
+    spec.title = *title;
+    check_output_path(*out);
+    std::vector<LoadedState> loaded;
+    for (const auto& in : *inputs) loaded.push_back(load_saved_state(in));
+    std::vector<analysis::Analysis> analyses;
+    for (const auto& l : loaded) analyses.push_back(analysis::analyse(l.state));
+    std::vector<render::GallerySource> sources;
+    for (std::size_t i = 0; i < loaded.size(); ++i) {
+      std::string label = std::filesystem::path((*inputs)[i]).filename().string();
+      if (label.empty()) label = std::filesystem::path((*inputs)[i]).parent_path().filename().string();
+      if (loaded[i].config)
+        label = loaded[i].config->mixture + " φ₁/φ₂ = " + ratio_text(loaded[i].config->mix_ratio);
+      sources.push_back({&loaded[i].state, &analyses[i], label});
+    }
+    const auto picks = render::pick_gallery_clusters(sources);
+    if (picks.empty()) throw InputError("gallery: no cluster of 3 or more grains in the given states");
+    std::vector<render::GalleryItem> items;
+    for (const auto& p : picks) {
+      items.push_back({sources[p.source].state, sources[p.source].analysis, p.cluster, p.category, p.detail});
+      std::fprintf(stderr, "gallery: %-24s %s\n", p.category.c_str(), p.detail.c_str());
+    }
+    render::Renderer renderer(64, 64, 4);
+    const render::Image image = render::render_gallery(renderer, spec, items);
+    try {
+      render::write_png(*out, image);
+    } catch (const RuntimeFailure& e) {
+      throw InputError(std::string("--out: ") + e.what());
+    }
+    std::fprintf(stderr, "magrains: wrote %s (%dx%d, %zu clusters)\n", out->c_str(), image.width, image.height,
+                 items.size());
+    exit_code = 0;
+  });
+}
+
+}  // namespace mg::cli

@@ -1,0 +1,288 @@
+// magrains panel GRID.toml [--out FILE.png] [-j N]: a labelled grid of final states like the
+// paper's Figs. 1 and 2 (docs/rendering.md, "Panels"). Run folders that already hold the
+// state of a cell's exact config are reused; the others are simulated, in parallel.
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "analysis/analysis.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_args.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "io/xyz.hpp"
+#include "render/image.hpp"
+#include "render/panel.hpp"
+#include "run/run_scene.hpp"
+
+namespace mg::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct GridSpec {
+  std::string title;                  // default: "μ₁/μ₂ = <dipole_ratio>"
+  std::vector<std::string> mixtures;  // rows
+  std::vector<double> mix_ratios;     // columns: phi_1/phi_2
+  double dipole_ratio = 1.0;
+  std::string base_config;            // relative to the grid file; empty: the default scene
+  std::vector<std::string> sets;      // extra key=value overrides for every cell
+  std::uint64_t seed = 1;
+  fs::path runs_dir;                  // new run folders: <runs>/<mixture>_mu<mu>_phi<ratio>_seed<seed>
+  std::vector<fs::path> reuse;        // more folders whose run folders are reused when they match
+  std::string color = "type";
+  bool contacts = false;
+  int cell_px = 440;
+  fs::path out;                       // default: <grid stem>.png beside the grid file
+};
+
+[[noreturn]] void bad(const std::string& file, const toml::node* n, const std::string& key, const std::string& what) {
+  std::string where = file;
+  if (n) where += ":" + std::to_string(n->source().begin.line);
+  throw InputError(where + ": " + key + ": " + what);
+}
+
+GridSpec parse_grid(const fs::path& path) {
+  const std::string file = path.string();
+  toml::table t;
+  try {
+    t = toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  } catch (const std::exception& e) {
+    throw InputError(file + ": cannot read (" + e.what() + ")");
+  }
+  GridSpec g;
+  for (auto&& [k, v] : t) {
+    const std::string key(k.str());
+    static const char* known[] = {"title", "mixtures", "mix_ratios", "dipole_ratio", "base_config", "set",
+                                  "seed", "runs", "reuse", "color", "contacts", "cell_px", "out"};
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* s) { return key == s; }) == std::end(known))
+      bad(file, &v, key, "unknown key");
+  }
+  auto str = [&](const char* key, std::string& into) {
+    if (const toml::node* n = t.get(key)) {
+      if (!n->is_string()) bad(file, n, key, "expected a string");
+      into = n->as_string()->get();
+    }
+  };
+  auto num = [&](const char* key, double& into) {
+    if (const toml::node* n = t.get(key)) {
+      if (!n->is_number()) bad(file, n, key, "expected a number");
+      into = n->value<double>().value();
+    }
+  };
+  str("title", g.title);
+  str("base_config", g.base_config);
+  str("color", g.color);
+  num("dipole_ratio", g.dipole_ratio);
+  if (const toml::node* n = t.get("mixtures")) {
+    if (!n->is_array()) bad(file, n, "mixtures", "expected an array of strings like [\"DD\", \"TT\"]");
+    for (auto&& e : *n->as_array()) {
+      if (!e.is_string()) bad(file, &e, "mixtures", "expected strings like \"DT\"");
+      g.mixtures.push_back(e.as_string()->get());
+    }
+  }
+  if (const toml::node* n = t.get("mix_ratios")) {
+    if (!n->is_array()) bad(file, n, "mix_ratios", "expected an array of numbers");
+    for (auto&& e : *n->as_array()) {
+      if (!e.is_number() || e.value<double>().value() <= 0) bad(file, &e, "mix_ratios", "expected positive numbers");
+      g.mix_ratios.push_back(e.value<double>().value());
+    }
+  }
+  if (const toml::node* n = t.get("set")) {
+    if (!n->is_array()) bad(file, n, "set", "expected an array of \"key=value\" strings");
+    for (auto&& e : *n->as_array()) {
+      if (!e.is_string()) bad(file, &e, "set", "expected \"key=value\" strings");
+      g.sets.push_back(e.as_string()->get());
+    }
+  }
+  if (const toml::node* n = t.get("reuse")) {
+    if (!n->is_array()) bad(file, n, "reuse", "expected an array of folder names");
+    for (auto&& e : *n->as_array()) {
+      if (!e.is_string()) bad(file, &e, "reuse", "expected folder names");
+      g.reuse.emplace_back(e.as_string()->get());
+    }
+  }
+  if (const toml::node* n = t.get("seed")) {
+    if (!n->is_integer() || n->value<std::int64_t>().value() < 0) bad(file, n, "seed", "expected an integer >= 0");
+    g.seed = static_cast<std::uint64_t>(n->value<std::int64_t>().value());
+  }
+  if (const toml::node* n = t.get("contacts")) {
+    if (!n->is_boolean()) bad(file, n, "contacts", "expected true or false");
+    g.contacts = n->value<bool>().value();
+  }
+  if (const toml::node* n = t.get("cell_px")) {
+    if (!n->is_integer() || *n->value<std::int64_t>() < 100 || *n->value<std::int64_t>() > 2000)
+      bad(file, n, "cell_px", "expected an integer 100..2000");
+    g.cell_px = static_cast<int>(*n->value<std::int64_t>());
+  }
+  std::string runs = "out/panels/" + path.stem().string(), out;
+  str("runs", runs);
+  str("out", out);
+  g.runs_dir = runs;
+  g.out = out.empty() ? fs::path(path).replace_extension(".png") : fs::path(out);
+  if (g.mixtures.empty()) bad(file, nullptr, "mixtures", "missing (rows, e.g. [\"DD\", \"TT\", \"DT\", \"TD\"])");
+  if (g.mix_ratios.empty()) bad(file, nullptr, "mix_ratios", "missing (columns, e.g. [0.053, 0.333, 1.0])");
+  if (g.title.empty()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "μ₁/μ₂ = %.3g", g.dipole_ratio);
+    g.title = buf;
+  }
+  return g;
+}
+
+struct Cell {
+  SceneConfig config;
+  fs::path dir;
+  std::string label;  // "DT φ₁/φ₂ = 0.333"
+  State state;
+  bool ready = false;
+};
+
+// A run folder holds a cell when its final.xyz and summary.json exist beside a config.toml
+// that resolves to the very same scene (to_toml is the canonical form).
+std::optional<std::string> finished_run_scene(const fs::path& dir) {
+  if (!fs::exists(dir / "final.xyz") || !fs::exists(dir / "summary.json") || !fs::exists(dir / "config.toml"))
+    return std::nullopt;
+  try {
+    return to_toml(load_config_file((dir / "config.toml").string()));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+// Points each cell at a matching finished run folder: its own, else one under `reuse`.
+void find_reusable(std::vector<Cell>& cells, const std::vector<fs::path>& reuse) {
+  std::map<std::string, fs::path> by_scene;
+  for (const fs::path& root : reuse) {
+    if (!fs::is_directory(root)) continue;
+    for (const auto& e : fs::directory_iterator(root))
+      if (e.is_directory())
+        if (auto scene = finished_run_scene(e.path())) by_scene.emplace(*scene, e.path());
+  }
+  for (Cell& c : cells) {
+    const std::string mine = to_toml(c.config);
+    if (finished_run_scene(c.dir) == mine) {
+      c.ready = true;
+    } else if (auto it = by_scene.find(mine); it != by_scene.end()) {
+      c.dir = it->second;
+      c.ready = true;
+    }
+    if (c.ready) c.state = io::read_xyz_file(c.dir / "final.xyz");
+  }
+}
+
+void simulate_missing(std::vector<Cell>& cells, int jobs) {
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (!cells[i].ready) todo.push_back(i);
+  std::fprintf(stderr, "panel: %zu of %zu cells reuse run folders, %zu to simulate with %d jobs\n",
+               cells.size() - todo.size(), cells.size(), todo.size(), jobs);
+  if (todo.empty()) return;
+  install_interrupt_handler();
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex mutex;
+  std::string first_error;
+  const auto start = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    for (std::size_t k; (k = next++) < todo.size();) {
+      if (interrupt_requested()) return;
+      Cell& c = cells[todo[k]];
+      try {
+        run::RunOptions ro;
+        ro.progress = false;
+        ro.interrupt = interrupt_flag();
+        const run::RunResult r = run::run_scene(c.config, ro);
+        if (r.outcome.reason == physics::StopReason::Interrupted) return;
+        ensure_directory(c.dir);
+        run::write_run_folder(c.dir, r);
+        c.state = r.final_state;
+        c.ready = true;
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::lock_guard lock(mutex);
+        std::fprintf(stderr, "panel: [%d/%zu] %s done, t = %.0f s simulated (%.0f s elapsed)\n", ++done,
+                     todo.size(), c.label.c_str(), r.final_state.time_s, s);
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mutex);
+        if (first_error.empty()) first_error = c.label + ": " + e.what();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, std::min<int>(jobs, static_cast<int>(todo.size()))); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (!first_error.empty()) throw RuntimeFailure("panel: " + first_error);
+  if (interrupt_requested()) throw RuntimeFailure("panel: interrupted; finished cells are kept in their run folders");
+}
+
+}  // namespace
+
+void add_panel_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("panel", "A labelled grid of final states (Figs. 1 and 2): mixtures x mix ratios");
+  auto grid = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto jobs = std::make_shared<int>(2);
+  cmd->add_option("grid", *grid, "GRID.toml (docs/rendering.md, \"Panels\")")->required();
+  cmd->add_option("--out", *out, "Output PNG (default: the grid's out key, else GRID.png)");
+  cmd->add_option("-j,--jobs", *jobs, "Simulations run in parallel")->capture_default_str();
+  cmd->callback([grid, out, jobs, &exit_code] {
+    GridSpec g = parse_grid(*grid);
+    if (!out->empty()) g.out = *out;
+    const render::ColorMode color = render::parse_color_mode(g.color);
+    check_output_path(g.out);
+    std::vector<Cell> cells;
+    for (const std::string& mix : g.mixtures)
+      for (double ratio : g.mix_ratios) {
+        std::vector<std::string> sets = g.sets;
+        sets.push_back("scene.mixture=\"" + mix + "\"");
+        sets.push_back("scene.mix_ratio=" + std::to_string(ratio));
+        sets.push_back("scene.dipole_ratio=" + std::to_string(g.dipole_ratio));
+        sets.push_back("scene.seed=" + std::to_string(g.seed));
+        Cell c;
+        c.config = g.base_config.empty() ? default_config(sets) : load_config_file(g.base_config, sets);
+        char name[96];
+        std::snprintf(name, sizeof name, "%s_mu%.3g_phi%.3g_seed%02llu", mix.c_str(), g.dipole_ratio, ratio,
+                      static_cast<unsigned long long>(g.seed));
+        c.dir = g.runs_dir / name;
+        c.label = mix + " φ₁/φ₂ = " + ratio_text(ratio);
+        cells.push_back(std::move(c));
+      }
+    find_reusable(cells, g.reuse);
+    simulate_missing(cells, *jobs);
+
+    std::vector<analysis::Analysis> analyses;
+    analyses.reserve(cells.size());
+    for (const Cell& c : cells) analyses.push_back(analysis::analyse(c.state));
+    render::PanelSpec spec;
+    spec.title = g.title;
+    spec.row_labels = g.mixtures;
+    for (double r : g.mix_ratios) spec.column_labels.push_back("φ₁/φ₂ = " + ratio_text(r));
+    spec.cell_px = g.cell_px;
+    spec.cell_options.color = color;
+    spec.cell_options.contacts = g.contacts;
+    std::vector<render::PanelCell> pcs;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      pcs.push_back({&cells[i].state, &analyses[i], time_caption(cells[i].state)});
+    render::Renderer renderer(64, 64, 4);
+    const render::Image image = render::render_panel(renderer, spec, pcs);
+    try {
+      render::write_png(g.out, image);
+    } catch (const RuntimeFailure& e) {
+      throw InputError(std::string("--out: ") + e.what());
+    }
+    std::fprintf(stderr, "magrains: wrote %s (%dx%d)\n", g.out.c_str(), image.width, image.height);
+    exit_code = 0;
+  });
+}
+
+}  // namespace mg::cli
