@@ -1,6 +1,7 @@
 #include "sweep/figures.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -68,6 +69,31 @@ std::string gp_quote(const std::string& s) {
   return out + "'";
 }
 
+// Enhanced-text titles: a literal underscore must be escaped (else it is a subscript).
+std::string literal(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '_' ? std::string("\\_") : std::string(1, c);
+  return out;
+}
+
+// Orders labels like "period_steps 5" < "period_steps 10" (numbers by value).
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t ei = i, ej = j;
+      const double x = std::stod(a.substr(i), &ei), y = std::stod(b.substr(j), &ej);
+      if (x != y) return x < y;
+      i += ei;
+      j += ej;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i, ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
 std::string phi_text(double phi) {
   char buf[32];
   std::snprintf(buf, sizeof buf, phi == 1.0 ? "%.2f" : "%.3g", phi);
@@ -107,11 +133,19 @@ GnuplotFigure figure3(const CsvTable& t, Band band, const std::string& data_name
       auto it = std::find(order.begin(), order.end(), curves[k].mixture);
       return it - order.begin();
     };
-    return rank(a) < rank(b);
+    if (rank(a) != rank(b)) return rank(a) < rank(b);
+    return natural_less(curves[a].extras, curves[b].extras);
   });
-  std::set<std::string> extra_values;
-  for (auto& k : curve_keys) extra_values.insert(curves[k].extras);
-  std::vector<std::string> extra_list(extra_values.begin(), extra_values.end());
+  std::vector<std::string> extra_list;
+  std::set<std::string> mixtures_present;
+  for (auto& k : curve_keys) {
+    mixtures_present.insert(curves[k].mixture);
+    if (std::find(extra_list.begin(), extra_list.end(), curves[k].extras) == extra_list.end())
+      extra_list.push_back(curves[k].extras);
+  }
+  // One mixture: colour by extra-axis value instead (the mixture is in the title).
+  const bool colour_by_extra = mixtures_present.size() == 1 && extra_list.size() > 1;
+  const char* extra_palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
 
   std::ostringstream data, plot_cmds;
   data << "# magrains Figure 3 data: <k_1> against mu_1/mu_2; band = mean -+ " << (band == Band::Sd ? "sd" : "se")
@@ -140,9 +174,10 @@ GnuplotFigure figure3(const CsvTable& t, Band band, const std::string& data_name
              << num(sd) << " " << num(se) << " " << num(t.number(r, c_n)) << "\n";
       }
       data << "\n\n";
-      const std::string color = mixture_color(cv.mixture);
-      const auto dash = std::find(extra_list.begin(), extra_list.end(), cv.extras) - extra_list.begin() + 1;
-      const std::string title = cv.mixture + (cv.extras.empty() ? "" : " (" + cv.extras + ")");
+      const auto variant = std::find(extra_list.begin(), extra_list.end(), cv.extras) - extra_list.begin();
+      const std::string color = colour_by_extra ? extra_palette[variant % 7] : mixture_color(cv.mixture);
+      const auto dash = colour_by_extra ? 1 : variant + 1;
+      const std::string title = literal(cv.mixture + (cv.extras.empty() ? "" : " (" + cv.extras + ")"));
       cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
            << " using 1:3:4 with filledcurves lc rgb '" << color << "' notitle, \\\n     '' index " << block
            << " using 1:2 with linespoints lw 2 pt 7 ps 0.8 dt " << dash << " lc rgb '" << color << "' title "
@@ -221,7 +256,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, const std::string& data_nam
         data << "\n\n";
         cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
              << " using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb '" << palette[mi % 6] << "' title "
-             << gp_quote(key);
+             << gp_quote(literal(key));
         first = false;
         ++block;
       }
