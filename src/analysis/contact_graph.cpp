@@ -26,10 +26,10 @@ ContactGraph graph_from_edges(int n, std::vector<std::pair<int, int>> edges) {
 
 ContactGraph geometric_contacts(const State& s, double gap_tolerance_d) {
   const int n = static_cast<int>(s.grains.size());
-  if (n == 0) return ContactGraph{0, {}};
   if (!std::isfinite(gap_tolerance_d) || gap_tolerance_d < 0) {
     throw InputError("contact gap tolerance must be a finite number >= 0 d, got " + std::to_string(gap_tolerance_d));
   }
+  if (n == 0) return ContactGraph{0, {}};
   double xmin = s.grains[0].x_d, xmax = xmin, ymin = s.grains[0].y_d, ymax = ymin, rmax = 0;
   for (int i = 0; i < n; ++i) {
     const Grain& g = s.grains[i];
