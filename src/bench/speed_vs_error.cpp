@@ -25,7 +25,7 @@ namespace mg::bench {
 namespace {
 
 struct RunRecord {
-  double wall_s = 0, sim_s = 0, k1 = 0, clusters = 0, overlap_d = 0;
+  double wall_s = 0, cpu_s = 0, sim_s = 0, k1 = 0, clusters = 0, overlap_d = 0;
   physics::StepTimings timings;
   long long steps = 0;
   std::string stop;
@@ -117,6 +117,7 @@ std::string run_speed_vs_error(const BenchOptions& o) {
       };
     const run::RunResult r = run::run_scene(c, ro);
     rec.wall_s = r.outcome.wall_s;
+    rec.cpu_s = r.outcome.cpu_s;
     rec.sim_s = r.final_state.time_s;
     rec.k1 = r.analysis.mean_degree_type1;
     rec.clusters = r.analysis.cluster_count;
@@ -144,18 +145,19 @@ std::string run_speed_vs_error(const BenchOptions& o) {
     return x;
   };
   std::ostringstream csv, md;
-  csv << "variant,group,seeds,wall_s_per_sim_s_median,wall_s_per_run_median,steps_median,k1_mean,k1_se,"
+  csv << "variant,group,seeds,cpu_s_per_sim_s_median,cpu_s_per_run_median,steps_median,k1_mean,k1_se,"
          "dk1,dk1_se,dk1_p,clusters_mean,dclusters,dclusters_se,dclusters_p,force_rms_rel_error,"
          "contact_time_rel_error,sliding_distance_rel_error,max_overlap_d,box2d_us_per_step,"
          "magnetic_us_per_step,propulsion_friction_us_per_step,readback_us_per_step,stop_reasons\n";
-  md << "| variant | s per sim. s | s per run | d<k_1> +- se (p) | d clusters +- se (p) | force err | contact-time err | slide err | max overlap (d) | Box2D / magnetic / rest (us per step) | stops |\n";
+  md << "| variant | CPU s per sim. s | CPU s per run | d<k_1> +- se (p) | d clusters +- se (p) | force err | contact-time err | slide err | max overlap (d) | Box2D / magnetic / rest (us per step) | stops |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto ref_k1 = column(0, [](const RunRecord& r) { return r.k1; });
   const auto ref_cl = column(0, [](const RunRecord& r) { return r.clusters; });
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const int vi = static_cast<int>(v);
-    const auto per_sim = column(vi, [](const RunRecord& r) { return r.wall_s / std::max(r.sim_s, 1e-9); });
-    const auto wall = column(vi, [](const RunRecord& r) { return r.wall_s; });
+    // Speed is CPU seconds of the run's own thread: on a shared machine wall time measures the load.
+    const auto per_sim = column(vi, [](const RunRecord& r) { return r.cpu_s / std::max(r.sim_s, 1e-9); });
+    const auto wall = column(vi, [](const RunRecord& r) { return r.cpu_s; });
     const auto steps = column(vi, [](const RunRecord& r) { return static_cast<double>(r.steps); });
     const auto k1 = column(vi, [](const RunRecord& r) { return r.k1; });
     const auto cl = column(vi, [](const RunRecord& r) { return r.clusters; });
@@ -214,8 +216,8 @@ std::string run_speed_vs_error(const BenchOptions& o) {
   std::ostringstream script;
   script << "set terminal pngcairo size 1100,700 font 'DejaVu Sans,11'\n"
          << "set output '" << (o.out_dir / ".pareto.png.tmp").string() << "'\n"
-         << "set datafile separator ','\nset key off\nset grid\n"
-         << "set xlabel 'wall seconds per simulated second (median, one core)'\n"
+         << "set datafile separator ','\nset key off\nset grid\nset logscale x\nset yrange [0:*]\n"
+         << "set xlabel 'CPU seconds per simulated second (median, one core)'\n"
          << "set ylabel '|<k_1> - <k_1>_{ref}| (bars: standard error)'\n"
          << "set title 'magrains: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, {/Symbol f}_1/{/Symbol f}_2 = 1, "
          << o.seeds << " seeds per variant'\n"

@@ -18,7 +18,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", *out, "Output folder")->capture_default_str();
   cmd->add_option("--only", opt->only, "Setting groups to vary: dt iterations cutoff precision friction sleep min_time")
       ->check(CLI::IsMember({"dt", "iterations", "cutoff", "precision", "friction", "sleep", "min_time"}));
-  cmd->callback([opt, out, &exit_code] {
+  auto sets = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--set", *sets, "Change the base scene (default: DD, mu_1/mu_2 = 5, phi_1/phi_2 = 1), e.g. --set scene.n_grains=60");
+  cmd->callback([opt, out, sets, &exit_code] {
+    opt->base_sets.insert(opt->base_sets.end(), sets->begin(), sets->end());
     opt->out_dir = *out;
     const std::string md = bench::run_speed_vs_error(*opt);
     std::fputs(md.c_str(), stdout);

@@ -13,6 +13,7 @@ struct RunOutcome {
   StopReason reason = StopReason::None;
   std::string message;   // the instability, when reason == Unstable
   double wall_s = 0;     // wall-clock seconds of the stepping
+  double cpu_s = 0;      // CPU seconds of this thread in the stepping (robust to machine load)
 };
 
 // Steps until sim.stop_reason() says stop or `interrupted` becomes true. `on_step` (may be

@@ -125,6 +125,7 @@ std::string summary_json(const RunResult& r) {
   j["final_kinetic_energy_J"] = r.final_kinetic_energy_J;
   j["final_kinetic_energy_fwd"] = r.final_kinetic_energy_J / (units::kWeight_N * units::kD_m);
   j["wall_seconds"] = r.outcome.wall_s;
+  j["cpu_seconds"] = r.outcome.cpu_s;
   j["steps_per_second"] = r.outcome.wall_s > 0 ? r.final_state.step / r.outcome.wall_s : 0.0;
   j["timings_s"] = {{"box2d_step", r.timings.box2d_s},
                     {"magnetic", r.timings.magnetic_s},
