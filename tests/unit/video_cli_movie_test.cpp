@@ -1,0 +1,50 @@
+// `magrains movie` refuses bad input (exit 2) and an unwritable output (exit 1) with one
+// line naming the problem, before any GL context or simulation, leaving no file.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "video_test_support.hpp"
+
+namespace {
+struct Outcome {
+  int status;
+  std::string err;
+};
+Outcome run_movie(const std::string& args, const std::filesystem::path& dir) {
+  const std::string err_file = (dir.parent_path() / (dir.filename().string() + ".err")).string();
+  const std::string cmd = std::string(MAGRAINS_BINARY) + " movie " + args + " 2>" + err_file + " >/dev/null";
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove(err_file);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+}  // namespace
+
+TEST(VideoCliMovie, UnwritableOutputExits1NamingThePathAndLeavesNothing) {
+  mg::video::testing::TempDir dir("video_cli_unwritable");
+  const auto out = dir.path / "missing" / "m.mp4";
+  const Outcome r = run_movie("--out " + out.string(), dir.path);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write " + out.string()), std::string::npos) << r.err;
+  EXPECT_TRUE(dir.empty());
+}
+
+TEST(VideoCliMovie, BadSizeColourOrCrfExit2WithOneLineAndNoFile) {
+  mg::video::testing::TempDir dir("video_cli_bad");
+  const std::string out = " --out " + (dir.path / "m.mp4").string();
+  for (const std::string& bad : {"--size 12x12", "--size 1280", "--color degree", "--color rainbow", "--crf 60",
+                                 "--fps 0", "--preset warpspeed"}) {
+    const Outcome r = run_movie(bad + out, dir.path);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;
+    EXPECT_TRUE(dir.empty()) << bad;
+  }
+}
