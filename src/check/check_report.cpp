@@ -75,7 +75,7 @@ table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px 8px;verti
 .case{border:1px solid #bbb;border-radius:6px;margin:1em 0;padding:0.6em 1em}
 .badge{display:inline-block;padding:2px 8px;border-radius:4px;color:#fff;font-weight:bold;margin-right:0.6em}
 .PASS,.UNCHANGED{background:#2a7d2a}.FAIL,.MISSING,.ERROR{background:#b22222}.NEW,.CHANGED{background:#c77c00}
-figure{display:inline-block;margin:0.4em 1em 0.4em 0;text-align:center}figure img{width:200px;height:200px;border:1px solid #999;image-rendering:pixelated}
+figure{display:inline-block;margin:0.4em 1em 0.4em 0;text-align:center}figure img{width:200px;height:200px;border:1px solid #999}
 .msg{font-family:monospace;color:#b22222}.differs{color:#b22222;font-weight:bold}.muted{color:#777}
 )";
 
