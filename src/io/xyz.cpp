@@ -128,8 +128,14 @@ State read_xyz_text(const std::string& text, const std::string& source, GrainLab
       g.x_d = num(2), g.y_d = num(3), g.mu = num(11);
       g.vx_dps = num(14), g.vy_dps = num(15), g.omega_radps = num(17);
       g.angle_rad = num(18);
-      lab.cluster.push_back(static_cast<int>(num(12)));
-      lab.degree.push_back(static_cast<int>(num(13)));
+      auto integer = [&](int c) {  // a value outside int would make the cast undefined
+        const double v = num(c);
+        if (v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0)
+          throw bad("column " + std::to_string(c + 1) + " is not an integer: \"" + col[c] + "\"");
+        return static_cast<int>(v);
+      };
+      lab.cluster.push_back(integer(12));
+      lab.degree.push_back(integer(13));
       s.grains.push_back(g);
     }
     last = std::move(s);
@@ -142,6 +148,8 @@ State read_xyz_text(const std::string& text, const std::string& source, GrainLab
 }
 
 State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels) {
+  // A folder opens as an empty stream on Linux ("holds no state" would mislead).
+  if (std::filesystem::is_directory(path)) throw InputError(path.string() + ": is a folder, not a state file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open state file");
   std::ostringstream ss;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -67,6 +68,24 @@ std::string fmt_double(double v) {
 }
 std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
+// A message is one line: control characters from the input (a "\n" in a TOML string or
+// key, the raw character toml++ quotes in a syntax error) are shown escaped.
+std::string one_line(std::string_view s) {
+  std::string out;
+  for (const char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '\n') out += "\\n";
+    else if (ch == '\r') out += "\\r";
+    else if (ch == '\t') out += "\\t";
+    else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else out += ch;
+  }
+  return out;
+}
+
 // Where a value came from, for messages: "file:line" or "--set key".
 struct Origin {
   std::string source;
@@ -80,7 +99,7 @@ struct Origin {
 };
 
 [[noreturn]] void fail(const Origin& o, const std::string& key, const toml::node& n, const std::string& what) {
-  throw InputError(o.at(key, n) + ": " + key + ": " + what);
+  throw InputError(one_line(o.at(key, n) + ": " + key + ": " + what));
 }
 
 std::string node_text(const toml::node& n) {
@@ -255,11 +274,11 @@ void apply_override(toml::table& root, const std::string& assignment,
                     std::map<std::string, std::string>& overridden) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment + ": expected key=value, e.g. --set physics.dt_s=0.002");
+    throw InputError(one_line("--set " + assignment + ": expected key=value, e.g. --set physics.dt_s=0.002"));
   const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
   const auto dot = key.find('.');
   if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos)
-    throw InputError("--set " + assignment + ": key must be section.name, e.g. physics.dt_s");
+    throw InputError(one_line("--set " + assignment + ": key must be section.name, e.g. physics.dt_s"));
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
@@ -267,9 +286,12 @@ void apply_override(toml::table& root, const std::string& assignment,
     parsed = toml::table{{"v", value}};  // a bare word is a string: --set scene.mixture=TT
   }
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
-  if (!root.contains(section)) root.insert(section, toml::table{});
+  if (!root.contains(section)) {
+    root.insert(section, toml::table{});
+    overridden.emplace(section, "--set " + key);  // a section only --set names
+  }
   auto* sec = root[section].as_table();
-  if (!sec) throw InputError("--set " + assignment + ": " + section + " is not a table");
+  if (!sec) throw InputError(one_line("--set " + assignment + ": " + section + " is not a table"));
   sec->insert_or_assign(name, *parsed["v"].node());
   overridden[key] = "--set " + key;
 }
@@ -282,7 +304,7 @@ SceneConfig parse_config(std::string_view text, const std::string& source,
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw InputError(one_line(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description())));
   }
   std::map<std::string, std::string> overridden;
   for (const auto& o : overrides) apply_override(root, o, overridden);
@@ -331,6 +353,8 @@ SceneConfig parse_config(std::string_view text, const std::string& source,
 }
 
 SceneConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
+  // A folder opens as an empty stream on Linux, which would run the default scene.
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a config file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open config file");
   std::ostringstream ss;
