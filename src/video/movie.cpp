@@ -112,8 +112,8 @@ MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
       pipe.push(frame.rgba.data());
       ++res.frames;
     }
+  pipe.finish();  // the movie first: a failing poster must not cost it
   if (!o.poster.empty()) render::write_png(o.poster, frame);
-  pipe.finish();
   progress.finish(std::to_string(res.frames) + " frames, " + res.stop_reason);
   res.pipeline = pipe.stats();
   res.wall_s = since_s(t_start);
