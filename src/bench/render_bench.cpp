@@ -4,12 +4,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "analysis/analysis.hpp"
 #include "core/rng.hpp"
 #include "render/renderer.hpp"
 
 namespace mg::bench {
+namespace {
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+}  // namespace
 
 State clustered_bench_state(int grains, std::uint64_t seed) {
   State s;
@@ -57,6 +65,7 @@ RenderBenchResult bench_render(const RenderBenchCase& c, int frames) {
   r.frames = frames;
   r.min_ms = 1e300;
   double total = 0;
+  const double cpu0 = process_cpu_ms();
   for (int i = 0; i < frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     renderer.render_into(image, s, &a, options);
@@ -65,17 +74,18 @@ RenderBenchResult bench_render(const RenderBenchCase& c, int frames) {
     r.min_ms = std::min(r.min_ms, ms);
   }
   r.mean_ms = total / std::max(frames, 1);
+  r.cpu_ms = (process_cpu_ms() - cpu0) / std::max(frames, 1);
   return r;
 }
 
 std::string render_bench_table(const std::vector<RenderBenchResult>& results) {
-  std::string out = "| size | Mpixel | MSAA | grains | contacts | mean ms/frame | min ms/frame |\n"
-                    "|---|---|---|---|---|---|---|\n";
+  std::string out = "| size | Mpixel | MSAA | grains | contacts | wall mean ms | wall min ms | CPU ms |\n"
+                    "|---|---|---|---|---|---|---|---|\n";
   char line[200];
   for (const auto& r : results) {
-    std::snprintf(line, sizeof line, "| %dx%d | %.2f | %dx | %d | %s | %.2f | %.2f |\n", r.c.width,
+    std::snprintf(line, sizeof line, "| %dx%d | %.2f | %dx | %d | %s | %.2f | %.2f | %.2f |\n", r.c.width,
                   r.c.height, r.c.width * static_cast<double>(r.c.height) / 1e6, r.c.msaa, r.c.grains,
-                  r.c.contacts ? "yes" : "no", r.mean_ms, r.min_ms);
+                  r.c.contacts ? "yes" : "no", r.mean_ms, r.min_ms, r.cpu_ms);
     out += line;
   }
   return out;

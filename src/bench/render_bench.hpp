@@ -20,7 +20,9 @@ struct RenderBenchCase {
 struct RenderBenchResult {
   RenderBenchCase c;
   int frames = 0;
-  double mean_ms = 0, min_ms = 0;  // per frame: draw list, GL draw, resolve, read-back
+  double mean_ms = 0, min_ms = 0;  // wall time per frame: draw list, GL draw, resolve, read-back
+  double cpu_ms = 0;               // process CPU time per frame (all threads): immune to a
+                                   // busy machine; with LP_NUM_THREADS=0 it is one core's work
 };
 
 // A state of `grains` disks and triangles of both types in touching clusters (hexagonal
@@ -29,7 +31,7 @@ State clustered_bench_state(int grains, std::uint64_t seed = 1);
 
 RenderBenchResult bench_render(const RenderBenchCase& c, int frames);
 
-// A Markdown table: size, megapixels, MSAA, grains, contacts, mean and min ms per frame.
+// A Markdown table: size, megapixels, MSAA, grains, contacts, wall mean/min and CPU ms/frame.
 std::string render_bench_table(const std::vector<RenderBenchResult>& results);
 
 }  // namespace mg::bench

@@ -120,9 +120,12 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
   // Corner boxes: legend top right, scale bar bottom left, caption bottom right.
   std::vector<Rect> corners;
   BoxSize legend{};
+  float legend_y = cell.y + margin;
   if (o.legend) {
     legend = add_legend(nullptr, fonts, s, a, o, 0, 0, text_px);
-    corners.push_back({cell.right() - margin - legend.w, cell.y + margin, legend.w, legend.h});
+    // Beside the title when both fit on the top line, else beneath it.
+    if (!o.title.empty() && fonts.measure(o.title, title) + legend.w + 3 * margin > cell.w) legend_y += title_band;
+    corners.push_back({cell.right() - margin - legend.w, legend_y, legend.w, legend.h});
   }
   TextStyle caption;
   caption.size_px = text_px;
@@ -162,7 +165,7 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
 
   if (!o.title.empty())
     fonts.add_text(out, o.title, cell.x + margin, cell.y + margin + fonts.cap_height(title), title);
-  if (o.legend) add_legend(&out, fonts, s, a, o, cell.right() - margin - legend.w, cell.y + margin, text_px);
+  if (o.legend) add_legend(&out, fonts, s, a, o, cell.right() - margin - legend.w, legend_y, text_px);
   if (!o.caption.empty()) fonts.add_text(out, o.caption, cell.right() - margin, cell.bottom() - margin, caption);
   if (o.scale_bar) add_scale_bar(&out, fonts, view.px_per_d, cell.x + margin, cell.bottom() - margin, text_px);
   return view;
