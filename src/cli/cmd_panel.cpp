@@ -238,7 +238,12 @@ void add_panel_command(CLI::App& app, int& exit_code) {
   cmd->callback([grid, out, jobs, &exit_code] {
     GridSpec g = parse_grid(*grid);
     if (!out->empty()) g.out = *out;
-    const render::ColorMode color = render::parse_color_mode(g.color);
+    render::ColorMode color{};
+    try {
+      color = render::parse_color_mode(g.color);
+    } catch (const InputError& e) {
+      throw InputError(*grid + ": color: " + e.what());
+    }
     check_output_path(g.out);
     std::vector<Cell> cells;
     for (const std::string& mix : g.mixtures)

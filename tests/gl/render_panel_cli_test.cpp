@@ -1,0 +1,53 @@
+// magrains panel reuses a finished run folder when its config.toml resolves to exactly the
+// cell's scene, and simulates (here: would simulate) when any key differs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.hpp"
+#include "io/xyz.hpp"
+#include "render/image.hpp"
+#include "render_fixture.hpp"
+#include "scene/config.hpp"
+
+namespace mg::render {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(RenderPanelCli, ReusesARunFolderWhoseSceneMatchesExactly) {
+  const fs::path dir = testing::output_dir() / "panel_reuse";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "runs" / "some_run");
+  // The scene the grid below asks for, saved as a finished run folder under another name.
+  const SceneConfig c = default_config({"scene.mixture=\"DT\"", "scene.mix_ratio=0.333",
+                                        "scene.dipole_ratio=5", "scene.seed=3", "stop.t_max_s=2"});
+  write_file_atomically(dir / "runs" / "some_run" / "config.toml", to_toml(c));
+  State s;
+  s.grains = {testing::disk(0, 0, 1), testing::triangle(1.2, 0, 0.0, 2)};
+  s.time_s = 42;
+  io::write_xyz_file(dir / "runs" / "some_run" / "final.xyz", s);
+  write_file_atomically(dir / "runs" / "some_run" / "summary.json", "{}\n");
+  const fs::path grid = dir / "grid.toml";
+  write_file_atomically(grid, "mixtures = [\"DT\"]\nmix_ratios = [0.333]\ndipole_ratio = 5\nseed = 3\n"
+                              "set = [\"stop.t_max_s=2\"]\nruns = \"" + (dir / "new").string() + "\"\n"
+                              "reuse = [\"" + (dir / "runs").string() + "\"]\ncell_px = 200\n");
+  const fs::path out = dir / "panel.png", err = dir / "stderr.txt";
+  const std::string cmd = std::string(MAGRAINS_BINARY) + " panel " + grid.string() + " --out " + out.string() +
+                          " 2> " + err.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(err);
+  EXPECT_NE(slurp(err).find("1 of 1 cells reuse"), std::string::npos) << slurp(err);
+  EXPECT_FALSE(fs::exists(dir / "new")) << "nothing simulated";
+  const Image img = read_png(out);
+  EXPECT_GT(img.width, 200);
+  EXPECT_GT(img.height, 200);
+}
+
+}  // namespace
+}  // namespace mg::render
