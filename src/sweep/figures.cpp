@@ -241,7 +241,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, const std::string& data_nam
       for (std::size_t r = 0; r < t.rows.size(); ++r) {
         if (t.rows[r][c_mix] != mix || std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phi) > 1e-9) continue;
         const std::string key = "μ_1/μ_2 = " + t.rows[r][c_mu] +
-                                (extras.empty() ? "" : " (" + extras_label(t, r, extras) + ")");
+                                (extras.empty() ? "" : " (" + literal(extras_label(t, r, extras)) + ")");
         if (!rows_of.count(key)) keys.push_back(key);
         rows_of[key].push_back(r);
       }
@@ -256,7 +256,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, const std::string& data_nam
         data << "\n\n";
         cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
              << " using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb '" << palette[mi % 6] << "' title "
-             << gp_quote(literal(key));
+             << gp_quote(key);
         first = false;
         ++block;
       }

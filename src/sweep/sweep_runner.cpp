@@ -31,6 +31,7 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesys
   std::atomic<bool> stop{false};  // an error in one worker stops the others
   std::mutex mutex;               // guards outcome, the callback and first_error
   std::exception_ptr first_error;
+  int skipped_late = 0;           // found finished when its turn came
   auto stopping = [&] {
     return stop.load() || (options.interrupt && options.interrupt->load(std::memory_order_relaxed));
   };
@@ -44,6 +45,12 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesys
       const SweepPoint& p = *todo[i];
       const auto dir = out_dir / p.name;
       try {
+        if (run_finished(dir, p.hash)) {  // finished meanwhile by another sweep sharing the folder
+          std::lock_guard lock(mutex);
+          ++outcome.skipped;
+          ++skipped_late;
+          continue;
+        }
         ensure_directory(dir);
         clear_run_markers(dir);
         run::RunOptions ro;
@@ -98,7 +105,7 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesys
     {
       std::lock_guard lock(mutex);
       ran = outcome.ran;
-      all_done = static_cast<std::size_t>(outcome.ran + outcome.abandoned) >= todo.size();
+      all_done = static_cast<std::size_t>(outcome.ran + outcome.abandoned + skipped_late) >= todo.size();
     }
     if (all_done) break;
     progress.update(ran, static_cast<double>(todo.size()), detail());
