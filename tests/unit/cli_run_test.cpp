@@ -51,7 +51,8 @@ TEST(CliRun, SameConfigAndSeedGiveIdenticalResults) {
     std::string out;
     std::istringstream in(s);
     for (std::string line; std::getline(in, line);)
-      if (line.find("wall_seconds") == std::string::npos && line.find("steps_per_second") == std::string::npos &&
+      if (line.find("wall_seconds") == std::string::npos && line.find("cpu_seconds") == std::string::npos &&
+          line.find("steps_per_second") == std::string::npos &&
           line.find("box2d_step\"") == std::string::npos && line.find("\"magnetic\"") == std::string::npos &&
           line.find("propulsion_friction") == std::string::npos && line.find("readback") == std::string::npos)
         out += line + "\n";
