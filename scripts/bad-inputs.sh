@@ -177,7 +177,7 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; th
   rm -rf full/run
   try "full disk while streaming trajectory.xyz" run --set scene.n_grains=200 --set stop.t_max_s=0.3 \
     --set propulsion.t_off_s=0.2 --set output.trajectory_every_steps=10 --out full/traj
-  left=$(ls -A full/traj 2>/dev/null | tr '\n' ' ')
+  left=$(ls -A full/traj 2>/dev/null | sed "s/\.tmp\.[0-9]*/.tmp.PID/" | tr "\n" " ")
   rows+=("| (files left in full/traj after that) | \`ls -A full/traj\` | | $(md_cell "${left:-(none)}") |")
 fi
 
