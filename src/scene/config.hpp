@@ -59,7 +59,7 @@ struct SceneConfig {
 
   // [propulsion]
   double impulse_force_fw = 5.41;   // propulsion.impulse_force_fw: F_imp in F_w; impulse = F_imp dt
-  int period_steps = 10;            // propulsion.period_steps: P, one impulse every P steps
+  int period_steps = 5;             // propulsion.period_steps: P, one impulse every P steps (docs/reproduction.md)
   double t_off_s = 10.0;            // propulsion.t_off_s: impulses stop after this time
   bool reverse_type1 = false;       // propulsion.reverse_type1: push type 1 along body -x
   bool reverse_type2 = false;       // propulsion.reverse_type2

@@ -170,7 +170,9 @@ TEST(HardCases, GuardStopsOnNanAndKeepsLastGoodState) {
 
 // Sleeping changes nothing it should not: 60 grains propelled for 2 s then relaxing until
 // min_time 30 s. With sleeping the run stops "at_rest" once every grain sleeps (about 3 s);
-// without, it steps to 30 s. Final positions agree within 1e-3 d, contact graphs exactly.
+// without, it steps to 30 s. Final positions agree within 0.005 d, the farthest a grain can
+// move below Box2D's sleep tolerance before it sleeps (0.01 d/s for 0.5 s), and the contact
+// graphs agree exactly.
 TEST(Sleeping, StoppingAtRestGivesTheStateOfTheFullRelaxation) {
   SceneConfig c;
   c.n_grains = 60, c.arena_diameter_d = 20, c.t_off_s = 2, c.dipole_ratio = 3, c.min_time_s = 30;
@@ -184,7 +186,7 @@ TEST(Sleeping, StoppingAtRestGivesTheStateOfTheFullRelaxation) {
   ASSERT_EQ(with.state().grains.size(), 60u);
   for (std::size_t i = 0; i < with.state().grains.size(); ++i) {
     const Grain &a = with.state().grains[i], &b = without.state().grains[i];
-    EXPECT_LT(std::hypot(a.x_d - b.x_d, a.y_d - b.y_d), 1e-3) << i;
+    EXPECT_LT(std::hypot(a.x_d - b.x_d, a.y_d - b.y_d), 0.005) << i;
   }
   EXPECT_EQ(analysis::geometric_contacts(with.state()).edges, analysis::geometric_contacts(without.state()).edges);
 }
