@@ -41,8 +41,8 @@ struct SceneConfig {
 
   // [physics]
   double dt_s = 0.001;              // physics.dt_s: time step
-  int velocity_iterations = 8;      // physics.velocity_iterations (Box2D)
-  int position_iterations = 3;      // physics.position_iterations (Box2D)
+  int velocity_iterations = 4;      // physics.velocity_iterations (Box2D; docs/speed-vs-error.md)
+  int position_iterations = 2;      // physics.position_iterations (Box2D)
   BaseFriction base_friction = BaseFriction::Coulomb;  // physics.base_friction
   double base_friction_coefficient = 0.5;  // physics.base_friction_coefficient: nu (static = dynamic)
   double grain_friction = 0.5;      // physics.grain_friction
