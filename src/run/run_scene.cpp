@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -19,7 +21,9 @@ namespace {
 
 io::GrainLabels labels_of(const analysis::Analysis& a) { return {a.cluster, a.degree}; }
 
-// Streams trajectory frames to a temporary file, renamed into place when the run ends.
+// Streams trajectory frames to a temporary file, renamed into place when the run ends. A
+// failed write (a full disk) stops the run at once with the system's reason, and the
+// temporary file is removed.
 class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::filesystem::path& path, int every) : path_(path), every_(every) {
@@ -27,28 +31,39 @@ class TrajectoryWriter {
     ensure_directory(path.parent_path().empty() ? "." : path.parent_path());
     tmp_ = temporary_path_for(path);
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw RuntimeFailure("cannot write " + path.string());
+    if (!out_) fail(errno);
   }
   void maybe_write(const State& s) {
-    if (out_.is_open() && s.step % every_ == 0) io::write_xyz_frame(out_, s);
+    if (!out_.is_open() || s.step % every_ != 0) return;
+    io::write_xyz_frame(out_, s);
+    out_.flush();
+    if (!out_) fail(errno);
   }
   void close() {
     if (!out_.is_open()) return;
     out_.close();
-    if (!out_) throw RuntimeFailure("cannot write " + path_.string());
+    if (!out_) fail(errno);
     std::error_code ec;
     std::filesystem::rename(tmp_, path_, ec);
-    if (ec) throw RuntimeFailure("cannot write " + path_.string() + ": " + ec.message());
-  }
-  ~TrajectoryWriter() {
-    if (out_.is_open()) {
-      out_.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp_, ec);
+    if (ec) {
+      discard();
+      throw RuntimeFailure("cannot write " + path_.string() + ": " + ec.message());
     }
   }
+  ~TrajectoryWriter() { discard(); }
 
  private:
+  [[noreturn]] void fail(int err) {
+    discard();
+    throw RuntimeFailure("cannot write " + path_.string() + ": " + std::strerror(err ? err : EIO));
+  }
+  void discard() {
+    if (out_.is_open()) out_.close();
+    if (tmp_.empty()) return;
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+    tmp_.clear();
+  }
   std::filesystem::path path_, tmp_;
   int every_;
   std::ofstream out_;

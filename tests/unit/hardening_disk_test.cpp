@@ -83,9 +83,7 @@ TEST(HardeningDisk, FullDiskGivesOneLineExitOneAndNoHalfWrittenFile) {
 }
 
 // The same with a trajectory: the stream fills the disk while the scene runs.
-// Reported, in src/run/run_scene.cpp (TrajectoryWriter): the message lacks the reason and the
-// temporary .trajectory.xyz.tmp.PID is left behind. Enable once fixed.
-TEST(HardeningDisk, DISABLED_FullDiskDuringTrajectoryNamesReasonAndLeavesNoTemporary) {
+TEST(HardeningDisk, FullDiskDuringTrajectoryNamesReasonAndLeavesNoTemporary) {
   const fs::path dir = fresh_dir("fulltraj");
   TmpfsMount mount(dir, "size=64k");
   if (!mount.ok()) GTEST_SKIP() << "cannot make a small disk: " << mount.error;
