@@ -13,7 +13,7 @@ namespace mg::cli {
 
 struct SceneArgs {
   std::string config_path;            // empty: the embedded default scene
-  std::optional<std::uint64_t> seed;  // --seed overrides scene.seed
+  std::optional<std::int64_t> seed;   // --seed overrides scene.seed (validated like it)
   std::vector<std::string> sets;      // --set key=value
 };
 
