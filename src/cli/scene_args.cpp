@@ -1,5 +1,7 @@
 #include "cli/scene_args.hpp"
 
+#include "core/error.hpp"
+
 namespace mg::cli {
 
 void add_scene_args(CLI::App& cmd, SceneArgs& args, bool config_positional) {
@@ -12,6 +14,7 @@ void add_scene_args(CLI::App& cmd, SceneArgs& args, bool config_positional) {
 
 SceneConfig resolve_scene(const SceneArgs& args) {
   std::vector<std::string> sets = args.sets;
+  if (args.seed && *args.seed < 0) throw InputError("--seed: must be >= 0 (got " + std::to_string(*args.seed) + ")");
   if (args.seed) sets.push_back("scene.seed=" + std::to_string(*args.seed));
   return args.config_path.empty() ? default_config(sets) : load_config_file(args.config_path, sets);
 }
