@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+
+#include <unistd.h>
 #include <fstream>
 #include <string>
 
@@ -23,7 +25,8 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const fs::path err_file = testing::output_dir() / "cli_stderr.txt";
+  // One file per process: CTest runs these tests in parallel processes.
+  const fs::path err_file = testing::output_dir() / ("cli_stderr." + std::to_string(::getpid()) + ".txt");
   fs::create_directories(err_file.parent_path());
   const std::string cmd = std::string(MAGRAINS_BINARY) + " " + args + " 2> " + err_file.string() + " > /dev/null";
   const int raw = std::system(cmd.c_str());
