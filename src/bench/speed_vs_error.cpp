@@ -135,9 +135,8 @@ std::string run_speed_vs_error(const BenchOptions& o) {
   // Analysis and output costs, measured once on a final state of the defaults.
   const State& probe_state = records[o.seeds].final_state;
   auto t0 = std::chrono::steady_clock::now();
-  const auto a = analysis::analyse(probe_state);
+  analysis::analyse(probe_state);
   const double analysis_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  (void)a;
 
   auto column = [&](int v, auto get) {
     std::vector<double> x;

@@ -3,20 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sweep/statistics.hpp"
+
 namespace mg::stats {
 
+// The sweep's sample statistics, with 0 instead of NaN for sd and se below two samples.
 Summary summarize(const std::vector<double>& x) {
+  const sweep::SampleStats st = sweep::sample_stats(x);
   Summary s;
-  s.n = static_cast<int>(x.size());
+  s.n = st.n;
   if (s.n == 0) return s;
-  for (double v : x) s.mean += v;
-  s.mean /= s.n;
-  if (s.n > 1) {
-    double ss = 0;
-    for (double v : x) ss += (v - s.mean) * (v - s.mean);
-    s.sd = std::sqrt(ss / (s.n - 1));
-    s.se = s.sd / std::sqrt(static_cast<double>(s.n));
-  }
+  s.mean = st.mean;
+  if (s.n > 1) s.sd = st.sd, s.se = st.se;
   return s;
 }
 
