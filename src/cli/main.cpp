@@ -26,16 +26,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "magrains: %s\n", e.what());
+    std::fprintf(stderr, "magrains: %s\n", mg::one_line(e.what()).c_str());
     return mg::kExitInputError;
   } catch (const mg::InputError& e) {
-    std::fprintf(stderr, "magrains: %s\n", e.what());
+    std::fprintf(stderr, "magrains: %s\n", mg::one_line(e.what()).c_str());
     return mg::kExitInputError;
   } catch (const mg::RuntimeFailure& e) {
-    std::fprintf(stderr, "magrains: %s\n", e.what());
+    std::fprintf(stderr, "magrains: %s\n", mg::one_line(e.what()).c_str());
     return mg::kExitRuntimeFailure;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "magrains: internal error: %s\n", e.what());
+    std::fprintf(stderr, "magrains: internal error: %s\n", mg::one_line(e.what()).c_str());
     return mg::kExitRuntimeFailure;
   }
   return exit_code;

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace mg {
 
@@ -18,6 +19,11 @@ class RuntimeFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A message is one line: control characters quoted from the input (a "\n" in a TOML string
+// or key, the raw character toml++ quotes in a syntax error) are shown escaped ("\n",
+// "\x1b"). Idempotent.
+std::string one_line(std::string_view s);
 
 inline constexpr int kExitInputError = 2;
 inline constexpr int kExitRuntimeFailure = 1;

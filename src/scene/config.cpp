@@ -68,24 +68,6 @@ std::string fmt_double(double v) {
 }
 std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
-// A message is one line: control characters from the input (a "\n" in a TOML string or
-// key, the raw character toml++ quotes in a syntax error) are shown escaped.
-std::string one_line(std::string_view s) {
-  std::string out;
-  for (const char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '\n') out += "\\n";
-    else if (ch == '\r') out += "\\r";
-    else if (ch == '\t') out += "\\t";
-    else if (u < 0x20 || u == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else out += ch;
-  }
-  return out;
-}
-
 // Where a value came from, for messages: "file:line" or "--set key".
 struct Origin {
   std::string source;

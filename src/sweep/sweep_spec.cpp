@@ -24,7 +24,7 @@ std::string at(const std::string& source, const toml::node& n) {
 
 [[noreturn]] void fail(const std::string& source, const toml::node& n, const std::string& key,
                        const std::string& what) {
-  throw InputError(at(source, n) + ": " + key + ": " + what);
+  throw InputError(one_line(at(source, n) + ": " + key + ": " + what));
 }
 
 std::string format_real(double v, bool round_trip) {
@@ -117,7 +117,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw InputError(one_line(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description())));
   }
   SweepSpec spec;
   spec.source = source;

@@ -5,10 +5,8 @@
 // Inputs naming sweep.base are skipped: that key reads a file, and a fuzzer must not read
 // arbitrary paths (/dev/zero). Sweeps of more than kMaxPoints points are parsed only.
 // Criterion: accepted or InputError (one line); no crash, no sanitizer report.
-// Known, reported to src/sweep's owner: the sweep reader's messages quote input verbatim,
-// so a syntax error (toml++ quotes the raw character it saw) or a string value or key with
-// "\n" gives a message of several lines (the scene reader escapes them). Until that is
-// fixed, kOneLineMessages is false and this target looks for crashes and sanitizer reports.
+// Messages quoting input show its control characters escaped, so every InputError is
+// checked to be one line.
 
 #include <toml++/toml.h>
 
@@ -23,7 +21,6 @@
 
 namespace {
 constexpr std::size_t kMaxPoints = 64;
-constexpr bool kOneLineMessages = false;
 
 // sweep.base is set: skip the input (that key reads a file).
 bool names_a_base_file(std::string_view text) {
@@ -55,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                   " points, expected " + std::to_string(points));
     }
   } catch (const mg::InputError& e) {
-    if (kOneLineMessages) mg::fuzz::check_one_line(e);
+    mg::fuzz::check_one_line(e);
   }
   return 0;
 }

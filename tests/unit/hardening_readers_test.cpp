@@ -132,11 +132,10 @@ TEST(HardeningCorpus, EverySeedIsAcceptedAndRoundTripsExactly) {
   EXPECT_GE(states, 6);
 }
 
-// Found by fuzz_sweep, in src/sweep/sweep_spec.cpp (reported to its owner, not fixed here):
-// the sweep reader quotes input verbatim, so a string with "\n" or a syntax error quoting a
-// newline gives a message of several lines. Enable once fixed (and set kOneLineMessages in
-// tests/fuzz/fuzz_sweep.cpp).
-TEST(HardeningSweep, DISABLED_MessagesQuotingNewlinesAreOneLine) {
+// Found by fuzz_sweep: the sweep reader quoted input verbatim, so a string with "\n" or a
+// syntax error quoting a newline gave a message of several lines. Control characters are
+// now shown escaped (mg::one_line), as the scene reader does.
+TEST(HardeningSweep, MessagesQuotingNewlinesAreOneLine) {
   const std::vector<std::string> inputs = {
       "[sweep]\nmixture = [\"DD\", \"\\n\"]\n",  // fuzz_sweep: "unknown mixture \n (allowed: ...)"
       "[sweep]\nmixture = n\n",                  // fuzz_sweep: "expected 'nan', saw 'n\n'"
