@@ -34,7 +34,7 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
     spec.cell_options.contacts = !*no_contacts;
     spec.columns = *columns;
     spec.title = *title;
-    check_output_path(*out);
+    check_output_path(*out, ".png");
     std::vector<LoadedState> loaded;
     for (const auto& in : *inputs) loaded.push_back(load_saved_state(in));
     std::vector<analysis::Analysis> analyses;

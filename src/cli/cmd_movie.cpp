@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "cli/commands.hpp"
+#include "cli/render_args.hpp"
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
@@ -45,6 +46,8 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str();
   cmd->callback([args, opt, size, color, out, poster, &exit_code] {
     const SceneConfig config = resolve_scene(*args);
+    check_output_extension(*out, ".mp4");
+    if (!poster->empty()) check_output_extension(*poster, ".png", "--poster");
     parse_size(*size, opt->width, opt->height);
     opt->color = render::parse_color_mode(*color);
     if (opt->color == render::ColorMode::Degree)

@@ -234,7 +234,7 @@ void add_panel_command(CLI::App& app, int& exit_code) {
   auto jobs = std::make_shared<int>(2);
   cmd->add_option("grid", *grid, "GRID.toml (docs/rendering.md, \"Panels\")")->required();
   cmd->add_option("--out", *out, "Output PNG (default: the grid's out key, else GRID.png)");
-  cmd->add_option("-j,--jobs", *jobs, "Simulations run in parallel")->capture_default_str();
+  cmd->add_option("-j,--jobs", *jobs, "Simulations run in parallel")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->callback([grid, out, jobs, &exit_code] {
     GridSpec g = parse_grid(*grid);
     if (!out->empty()) g.out = *out;
@@ -244,7 +244,7 @@ void add_panel_command(CLI::App& app, int& exit_code) {
     } catch (const InputError& e) {
       throw InputError(*grid + ": color: " + e.what());
     }
-    check_output_path(g.out);
+    check_output_path(g.out, ".png");
     std::vector<Cell> cells;
     for (const std::string& mix : g.mixtures)
       for (double ratio : g.mix_ratios) {

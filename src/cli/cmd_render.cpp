@@ -62,8 +62,9 @@ void run_render(const RenderArgs& a) {
   if (a.input.empty()) throw InputError("render: give a run folder, a state .xyz or a config .toml");
   const std::filesystem::path input(a.input);
   const std::filesystem::path out = a.out.empty() ? default_out(input) : std::filesystem::path(a.out);
-  check_output_path(out);
-  if (a.msaa < 1 || a.msaa > 16) throw InputError("--msaa " + std::to_string(a.msaa) + ": expected 1..16");
+  check_output_path(out, ".png");
+  if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8 && a.msaa != 16)
+    throw InputError("--msaa " + std::to_string(a.msaa) + ": expected 1, 2, 4, 8 or 16 samples per pixel");
 
   State state;
   std::optional<SceneConfig> config;

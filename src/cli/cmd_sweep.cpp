@@ -27,7 +27,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("sweep", a->file, "Sweep file (TOML, docs/sweeps.md)")->required();
   cmd->add_option("--out", a->out, "Output folder: one run folder per point, results.csv, aggregate.csv")
       ->capture_default_str();
-  cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)");
+  cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", a->shard, "Run only shard I of N (I/N, 1 <= I <= N); merge with `magrains collect`");
   cmd->add_option("--tables", a->tables,
                   "Where to write results.csv, aggregate.csv, cluster_sizes.csv (default: --out; use it when several "
@@ -38,7 +38,6 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     std::vector<sweep::SweepPoint> points = sweep::expand_points(spec);
     const bool sharded = !a->shard.empty();
     if (sharded) points = sweep::select_shard(points, sweep::parse_shard(a->shard));
-    if (a->jobs < 0) throw InputError("--jobs " + std::to_string(a->jobs) + ": must be at least 1");
     const int jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
     if (a->dry_run) {
       for (const auto& p : points) std::printf("%s\n", p.name.c_str());

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -32,8 +34,16 @@ LoadedState load_saved_state(const std::filesystem::path& input) {
   return out;
 }
 
-void check_output_path(const std::filesystem::path& out, const std::string& option) {
+void check_output_extension(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
+  std::string ext = out.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != extension)
+    throw InputError(option + " " + out.string() + ": the file name must end in " + extension + " (the only format written)");
+}
+
+void check_output_path(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
   if (out.empty()) throw InputError(option + ": empty path");
+  check_output_extension(out, extension, option);
   if (std::filesystem::is_directory(out))
     throw InputError(option + " " + out.string() + ": is a folder, expected a file name");
   const auto dir = out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();

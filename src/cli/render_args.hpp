@@ -23,9 +23,16 @@ struct LoadedState {
 LoadedState load_saved_state(const std::filesystem::path& input);
 bool is_saved_state(const std::filesystem::path& input);  // a folder or an .xyz file
 
+// Throws InputError (exit 2) unless the name of `out` ends in `extension` (".png", ".mp4";
+// any case): the only format written to it.
+void check_output_extension(const std::filesystem::path& out, const std::string& extension,
+                            const std::string& option = "--out");
+
 // Throws InputError (exit 2) unless `out` can be created: its folder exists and is a
-// writable folder, and `out` itself is not a folder. Checked before any work is done.
-void check_output_path(const std::filesystem::path& out, const std::string& option = "--out");
+// writable folder, `out` itself is not a folder, and check_output_extension passes.
+// Checked before any work is done.
+void check_output_path(const std::filesystem::path& out, const std::string& extension,
+                       const std::string& option = "--out");
 
 // "WxH" -> (W, H), each 16..16384; InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

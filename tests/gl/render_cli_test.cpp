@@ -99,6 +99,25 @@ TEST(RenderCli, UnwritableOutputPathIsOneLineExit2NoPng) {
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
 }
 
+// Only what is written can be asked for: PNG (the file name says so) and a sample count
+// the renderer has (1, 2, 4, 8, 16). Anything else is refused before drawing.
+TEST(RenderCli, NonPngOutputOrOddSampleCountIsOneLineExit2NoFile) {
+  const fs::path dir = fresh_dir("cli_format");
+  const fs::path state = small_state(dir);
+  const Result jpg = run("render " + state.string() + " --out " + (dir / "out.jpg").string());
+  EXPECT_EQ(jpg.status, 2);
+  EXPECT_EQ(lines(jpg.err), 1) << jpg.err;
+  EXPECT_NE(jpg.err.find("must end in .png"), std::string::npos) << jpg.err;
+  EXPECT_FALSE(fs::exists(dir / "out.jpg"));
+  const Result msaa = run("render " + state.string() + " --msaa 3 --out " + (dir / "out.png").string());
+  EXPECT_EQ(msaa.status, 2);
+  EXPECT_EQ(lines(msaa.err), 1) << msaa.err;
+  EXPECT_NE(msaa.err.find("--msaa 3"), std::string::npos) << msaa.err;
+  EXPECT_TRUE(no_png_in(dir));
+  // Upper-case extensions are PNG names too.
+  EXPECT_EQ(run("render " + state.string() + " --size 64x48 --out " + (dir / "OUT.PNG").string()).status, 0);
+}
+
 TEST(RenderCli, StateFileWithABadLineNamesTheLineExit2NoPng) {
   const fs::path dir = fresh_dir("cli_bad_state");
   const fs::path state = small_state(dir);

@@ -25,6 +25,7 @@ TEST(SweepCli, BadSweepFilesGiveOneClearLineAndExit2) {
       {"mixture", "[sweep]\nmixture = [\"DD\", \"DX\"]\n", "", ":2: sweep.mixture: unknown mixture DX (allowed: DD, TT, DT, TD)"},
       {"key", "[sweep]\nseeds = 2\n\"physics.frobnicate\" = [1, 2]\n", "", ":3: physics.frobnicate: unknown key (allowed in [physics]: "},
       {"shard", test::kTinySweep, "--shard 3/2", "--shard 3/2: I must be between 1 and N = 2 (got 3)"},
+      {"jobs", test::kTinySweep, "--jobs 0", "--jobs: Value 0 not in range 1 to 1024"},
   };
   for (const BadCase& c : cases) {
     const fs::path file = dir / (std::string(c.name) + ".toml");
@@ -33,7 +34,9 @@ TEST(SweepCli, BadSweepFilesGiveOneClearLineAndExit2) {
     EXPECT_EQ(e.status, 2) << c.name << ": " << e.err;
     EXPECT_EQ(test::count_lines(e.err), 1) << c.name << ": " << e.err;
     EXPECT_NE(e.err.find(c.message), std::string::npos) << c.name << ": " << e.err;
-    if (std::string(c.args).empty()) EXPECT_EQ(e.err.rfind("magrains: " + file.string() + ":", 0), 0u) << e.err;
+    if (std::string(c.args).empty()) {
+      EXPECT_EQ(e.err.rfind("magrains: " + file.string() + ":", 0), 0u) << e.err;
+    }
   }
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);

@@ -37,11 +37,25 @@ TEST(VideoCliMovie, UnwritableOutputExits1NamingThePathAndLeavesNothing) {
   EXPECT_TRUE(dir.empty());
 }
 
+// An --out or --poster naming another format than the one written there (MP4, PNG) is
+// refused before simulating: exit 2, one line, no file.
+TEST(VideoCliMovie, NonMp4OutputOrNonPngPosterExits2AndLeavesNothing) {
+  mg::video::testing::TempDir dir("video_cli_format");
+  for (const std::string& bad : {"--out " + (dir.path / "m.avi").string(),
+                                 "--out " + (dir.path / "m.mp4").string() + " --poster " + (dir.path / "p.jpg").string()}) {
+    const Outcome e = run_movie(bad, dir.path);
+    EXPECT_EQ(e.status, 2) << bad << ": " << e.err;
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << bad << ": " << e.err;
+    EXPECT_NE(e.err.find("the file name must end in"), std::string::npos) << e.err;
+    EXPECT_TRUE(dir.empty()) << bad;
+  }
+}
+
 TEST(VideoCliMovie, BadSizeColourOrCrfExit2WithOneLineAndNoFile) {
   mg::video::testing::TempDir dir("video_cli_bad");
   const std::string out = " --out " + (dir.path / "m.mp4").string();
-  for (const std::string& bad : {"--size 12x12", "--size 1280", "--color degree", "--color rainbow", "--crf 60",
-                                 "--fps 0", "--preset warpspeed"}) {
+  for (const char* bad : {"--size 12x12", "--size 1280", "--color degree", "--color rainbow", "--crf 60",
+                         "--fps 0", "--preset warpspeed"}) {
     const Outcome r = run_movie(bad + out, dir.path);
     EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << bad << ": " << r.err;
