@@ -5,6 +5,7 @@
 #   scripts/bad-inputs.sh [MAGRAINS_BINARY] [OUTPUT.md]    (default build/magrains, docs/bad-inputs.md)
 # A row is marked "**check**" when the exit status is 0 or above 2 (a crash or signal), or
 # when the tool said more than one line (progress lines aside): each such row is a defect.
+# A row marked "(warned)" is an input accepted on purpose whose first line is a warning.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
@@ -40,7 +41,9 @@ try() {
   local lines
   lines=$(printf '%s' "$said" | grep -c '' || true)
   local mark=""
-  if [ "$rc" -eq 0 ] || [ "$rc" -gt 2 ] || [ "$lines" -ne 1 ]; then mark=" **check**"; defects=$((defects + 1)); fi
+  if [ "$rc" -eq 0 ] && printf '%s' "$said" | head -n 1 | grep -q '^magrains: warning:'; then
+    mark=" (warned)"  # accepted on purpose, and said why it may not be what was meant
+  elif [ "$rc" -eq 0 ] || [ "$rc" -gt 2 ] || [ "$lines" -ne 1 ]; then mark=" **check**"; defects=$((defects + 1)); fi
   local cmd="magrains"
   for a in "$@"; do
     case $a in *[[:space:]]*|"") cmd+=" '$a'" ;; *) cmd+=" $a" ;; esac
@@ -257,7 +260,8 @@ cd "$repo"
   echo "(magrains $("$bin" --version 2>/dev/null | awk '{print $2}')) in a scratch folder. Exit 2 is a bad input, 1 a failure of the"
   echo "environment (unwritable or full disk), as src/core/error.hpp defines. Progress lines are"
   echo "left out of the last column; ⏎ marks a line break in what the tool said. A row marked"
-  echo "**check** exited 0 or above 2, or said more than one line: each is a defect to fix."
+  echo "**check** exited 0 or above 2, or said more than one line: each is a defect to fix. A row"
+  echo "marked (warned) was accepted on purpose, with a warning as its first line."
   echo
   echo "Defects marked: $defects."
   printf '%s\n' "${rows[@]}"

@@ -19,6 +19,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", *out, "Output folder")->capture_default_str();
   cmd->callback([args, out, &exit_code] {
     const SceneConfig config = resolve_scene(*args);
+    check_directory_writable(*out);  // found before the simulation, not after it
     install_interrupt_handler();
     run::RunOptions opt;
     opt.interrupt = interrupt_flag();

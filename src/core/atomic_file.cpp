@@ -69,4 +69,20 @@ void ensure_directory(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw RuntimeFailure("cannot create folder " + dir.string() + ": a file of that name is in the way");
 }
 
+void check_directory_writable(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir)) throw RuntimeFailure("cannot create folder " + dir.string() + ": a file of that name is in the way");
+    if (::access(dir.c_str(), W_OK) != 0) throw RuntimeFailure("cannot write " + dir.string() + ": " + std::strerror(errno));
+    return;
+  }
+  // The nearest existing ancestor must be a folder we may create in.
+  fs::path base = dir.parent_path();
+  while (!base.empty() && !fs::exists(base, ec)) base = base.parent_path();
+  if (base.empty()) base = ".";
+  if (!fs::is_directory(base)) throw RuntimeFailure("cannot create folder " + dir.string() + ": " + std::strerror(ENOTDIR));
+  if (::access(base.c_str(), W_OK) != 0)
+    throw RuntimeFailure("cannot create folder " + dir.string() + ": " + std::strerror(errno));
+}
+
 }  // namespace mg

@@ -26,4 +26,10 @@ void produce_file_atomically(const std::filesystem::path& target,
 // file of that name is in the way.
 void ensure_directory(const std::filesystem::path& dir);
 
+// Checks, without creating anything, that ensure_directory(dir) and writing into `dir` can
+// succeed: `dir` is a writable folder, or its nearest existing ancestor is. Throws
+// RuntimeFailure with the same messages otherwise. For finding a bad output folder before
+// a long computation rather than after it.
+void check_directory_writable(const std::filesystem::path& dir);
+
 }  // namespace mg

@@ -98,3 +98,32 @@ TEST(CliRun, BadInputGivesOneLineExitTwoAndNoOutput) {
   }
   fs::remove(bad);
 }
+
+// An --out that cannot be created or written (a failure of the environment: exit 1, one
+// line) is found before the simulation and leaves nothing behind: afterwards it would come
+// after the progress line, and the run would be lost.
+TEST(CliRun, UnusableOutFolderIsRefusedBeforeSimulating) {
+  const fs::path file = fresh_dir("out_is_file");
+  std::ofstream(file) << "a file where the folder should be\n";
+  for (const fs::path& out : {file, file / "run"}) {
+    const Result r = run("run" + std::string(kShort) + " --out " + out.string());
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("magrains: cannot create folder " + out.string() + ": ", 0), 0u) << r.err;
+  }
+  fs::remove(file);
+}
+
+// Explicit grains that start overlapping are a hard case the solver handles (they are
+// pushed apart), so they are accepted, but with a warning naming the overlap: here two
+// disks 0.2 d apart overlap by 0.8 d.
+TEST(CliRun, OverlappingExplicitGrainsRunWithAWarning) {
+  const fs::path cfg = fs::temp_directory_path() / ("mg_cli_overlap_" + std::to_string(::getpid()) + ".toml");
+  std::ofstream(cfg) << "[stop]\nt_max_s = 0.05\n[[grains]]\ntype = 1\n[[grains]]\ntype = 2\nx_d = 0.2\n";
+  const fs::path out = fresh_dir("overlap");
+  const Result r = run("run " + cfg.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.rfind("magrains: warning: " + cfg.string() + ": [[grains]] overlap by up to 0.8 d", 0), 0u) << r.err;
+  EXPECT_TRUE(fs::exists(out / "final.xyz"));
+  fs::remove(cfg), fs::remove_all(out);
+}
