@@ -57,15 +57,18 @@ std::string fmt(const char* f, double v) {
 }  // namespace
 
 std::vector<Variant> standard_variants() {
+  const SceneConfig d = default_config();
+  const std::string defaults = fmt("defaults (dt %g ms, ", 1e3 * d.dt_s) + std::to_string(d.velocity_iterations) + "/" +
+                               std::to_string(d.position_iterations) + " it, P " + std::to_string(d.period_steps) + ")";
   return {
       {"reference (dt 0.5 ms, 20/10 it)", "reference",
        {"physics.dt_s=0.0005", "physics.velocity_iterations=20", "physics.position_iterations=10"}},
-      {"defaults (dt 1 ms, 8/3 it)", "defaults", {}},
+      {defaults, "defaults", {}},
       {"dt 0.25 ms", "dt", {"physics.dt_s=0.00025"}},
       {"dt 2 ms", "dt", {"physics.dt_s=0.002"}},
       {"dt 4 ms", "dt", {"physics.dt_s=0.004"}},
       {"iterations 50/50", "iterations", {"physics.velocity_iterations=50", "physics.position_iterations=50"}},
-      {"iterations 4/2", "iterations", {"physics.velocity_iterations=4", "physics.position_iterations=2"}},
+      {"iterations 8/3", "iterations", {"physics.velocity_iterations=8", "physics.position_iterations=3"}},
       {"iterations 2/1", "iterations", {"physics.velocity_iterations=2", "physics.position_iterations=1"}},
       {"cutoff 8 d", "cutoff", {"physics.magnetic_cutoff_d=8.0"}},
       {"cutoff 6 d", "cutoff", {"physics.magnetic_cutoff_d=6.0"}},
