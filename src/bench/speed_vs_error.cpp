@@ -3,6 +3,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "core/parallel.hpp"
 #include "core/progress.hpp"
 #include "run/run_scene.hpp"
+#include "scene/placement.hpp"
 
 namespace mg::bench {
 namespace {
@@ -52,6 +54,36 @@ std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
+}
+
+// What skipping grains without a dipole buys: the dipole-sum cost per step over the first
+// second of the base scene with both types magnetic, type-2 dipoles off, and none.
+std::string dipole_cost_lines(const std::vector<std::string>& base_sets) {
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+  };
+  const Case cases[] = {{"both types", {}},
+                        {"type-2 dipoles off", {"scene.dipole_type2=0.0"}},
+                        {"no dipoles", {"scene.dipole_type2=0.0", "scene.dipole_ratio=0.0"}}};
+  std::ostringstream out;
+  out << "\nDipole work, first second of the base scene (us per step of the dipole sum):";
+  for (const Case& c : cases) {
+    std::vector<std::string> sets = base_sets;
+    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+    sets.push_back("stop.t_max_s=1.0");
+    const SceneConfig config = default_config(sets);
+    const State initial = initial_state(config);
+    int dipoles = 0;
+    for (const Grain& g : initial.grains) dipoles += g.mu != 0;
+    run::RunOptions ro;
+    ro.progress = false;
+    const run::RunResult r = run::run_scene(config, ro);
+    out << (&c == cases ? " " : "; ") << c.name << " (" << dipoles << " dipoles) "
+        << fmt("%.1f", 1e6 * r.timings.magnetic_s / static_cast<double>(std::max<std::int64_t>(1, r.final_state.step)));
+  }
+  out << ".\n";
+  return out.str();
 }
 
 }  // namespace
@@ -191,6 +223,7 @@ std::string run_speed_vs_error(const BenchOptions& o) {
        << fmt("%.0f", 1e6 * (rest + rb) / nsteps) << " | " << stop_text << " |\n";
   }
   md << "\nAnalysis of one final state: " << fmt("%.2f", 1e3 * analysis_s) << " ms (done once per run, not per step).\n";
+  md << dipole_cost_lines(o.base_sets);
   md << "\nMachine: " << machine_before << " at the start; " << machine_line() << " at the end.\n";
   md << "Seeds per variant: " << o.seeds << "; runs in parallel: " << o.jobs << ".\n";
 
