@@ -52,8 +52,10 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                  sharded ? (" (shard " + a->shard + ")").c_str() : "", a->out.c_str(), jobs);
     const sweep::SweepOutcome o = sweep::run_sweep(points, a->out, opt);
     if (o.ran > 0)
-      std::fprintf(stderr, "magrains: %d runs in %s wall, mean run wall time %.2f s (one thread each), %.2f runs/min\n", o.ran,
-                   Progress::format_duration(o.wall_s).c_str(), o.run_cpu_s / o.ran, o.ran / (o.wall_s / 60));
+      std::fprintf(stderr,
+                   "magrains: %d runs in %s wall, %.2f runs/min; per run (one thread each) %.2f s wall, %.2f s CPU\n",
+                   o.ran, Progress::format_duration(o.wall_s).c_str(), o.ran / (o.wall_s / 60), o.run_wall_s / o.ran,
+                   o.run_cpu_s / o.ran);
     if (o.unstable > 0)
       std::fprintf(stderr, "magrains: warning: %d runs stopped unstable (left out of aggregate.csv)\n", o.unstable);
     if (sharded) {

@@ -89,7 +89,7 @@ std::string results_csv(const std::vector<RunRecord>& records) {
      << ",seed,n_grains,n_type1,k_mean,k1_mean,k2_mean,contacts,mixed_contacts,cluster_count,largest_cluster,"
         "monomer_fraction,dimer_fraction,n_monomer,n_dimer,n_globular,n_linear,n_branched,psi4,psi6,psi4_local,"
         "psi6_local,steps,"
-        "simulated_time_s,stop_reason,wall_seconds,run\n";
+        "simulated_time_s,stop_reason,wall_seconds,cpu_seconds,run\n";
   for (const auto& r : records) {
     os << point_cells(r, extras) << "," << r.seed << "," << r.n_grains << "," << r.n_type1 << "," << num(r.k) << ","
        << num(r.k1) << "," << num(r.k2) << "," << r.contacts << "," << r.mixed_contacts << "," << r.cluster_count << ","
@@ -97,7 +97,7 @@ std::string results_csv(const std::vector<RunRecord>& records) {
     for (int c = 0; c < 5; ++c) os << "," << r.shape_counts[c];
     os << "," << num(r.psi4) << "," << num(r.psi6) << "," << num(r.psi4_local) << "," << num(r.psi6_local) << ","
        << r.steps << "," << num(r.simulated_time_s) << ","
-       << r.stop_reason << "," << num(r.wall_seconds) << "," << cell(r.dir.filename().string()) << "\n";
+       << r.stop_reason << "," << num(r.wall_seconds) << "," << num(r.cpu_seconds) << "," << cell(r.dir.filename().string()) << "\n";
   }
   return os.str();
 }
@@ -128,7 +128,7 @@ std::string aggregate_csv(const std::vector<RunRecord>& records) {
   std::ostringstream os;
   os << point_header(extras) << ",point_hash,n,n_unstable";
   for (const auto& m : metrics) os << "," << m.name << "_mean," << m.name << "_sd," << m.name << "_se";
-  os << ",simulated_time_s_mean,wall_seconds_mean\n";
+  os << ",simulated_time_s_mean,wall_seconds_mean,cpu_seconds_mean\n";
   for (const auto& g : groups_of(records)) {
     std::vector<const RunRecord*> ok;
     for (const RunRecord* r : g)
@@ -141,9 +141,9 @@ std::string aggregate_csv(const std::vector<RunRecord>& records) {
       const SampleStats s = sample_stats(x);
       os << "," << num(s.mean) << "," << num(s.sd) << "," << num(s.se);
     }
-    std::vector<double> t, w;
-    for (const RunRecord* r : ok) t.push_back(r->simulated_time_s), w.push_back(r->wall_seconds);
-    os << "," << num(sample_stats(t).mean) << "," << num(sample_stats(w).mean) << "\n";
+    std::vector<double> t, w, c;
+    for (const RunRecord* r : ok) t.push_back(r->simulated_time_s), w.push_back(r->wall_seconds), c.push_back(r->cpu_seconds);
+    os << "," << num(sample_stats(t).mean) << "," << num(sample_stats(w).mean) << "," << num(sample_stats(c).mean) << "\n";
   }
   return os.str();
 }

@@ -79,6 +79,7 @@ std::optional<RunRecord> read_run_record(const fs::path& dir) {
     r.simulated_time_s = sj.at("simulated_time_s").get<double>();
     r.stop_reason = sj.at("stop_reason").get<std::string>();
     r.wall_seconds = sj.at("wall_seconds").get<double>();
+    if (sj.contains("cpu_seconds")) r.cpu_seconds = sj.at("cpu_seconds").get<double>();
     const auto& a = sj.at("analysis");
     r.k = a.at("mean_degree").get<double>();
     r.k1 = a.at("mean_degree_type1").get<double>();

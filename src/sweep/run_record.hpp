@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -44,6 +45,7 @@ struct RunRecord {
   double simulated_time_s = 0;
   std::string stop_reason;
   double wall_seconds = 0;
+  double cpu_seconds = std::numeric_limits<double>::quiet_NaN();  // NaN in summaries older than the field
   std::vector<int> size_histogram;  // size_histogram[s]: clusters of s grains
 };
 

@@ -68,7 +68,8 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesys
         write_file_atomically(dir / kHashFile, p.hash + "\n");  // last: marks the run finished
         std::lock_guard lock(mutex);
         ++outcome.ran;
-        outcome.run_cpu_s += r.outcome.wall_s;
+        outcome.run_wall_s += r.outcome.wall_s;
+        outcome.run_cpu_s += r.outcome.cpu_s;
         if (r.outcome.reason == physics::StopReason::Unstable) ++outcome.unstable;
         if (options.on_run_done) options.on_run_done(p);
       } catch (...) {

@@ -29,7 +29,8 @@ struct SweepOutcome {
   int unstable = 0;    // finished with stop reason "unstable"
   bool interrupted = false;
   double wall_s = 0;
-  double run_cpu_s = 0;  // sum of the wall seconds of the runs done (one core each)
+  double run_wall_s = 0;  // sum of the wall seconds of the runs done (one thread each)
+  double run_cpu_s = 0;   // sum of their CPU seconds (the thread's CPU clock)
 };
 
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesystem::path& out_dir,

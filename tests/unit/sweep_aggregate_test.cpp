@@ -28,6 +28,7 @@ RunRecord record(const std::string& group, double mu, std::uint64_t seed, double
   r.shape_counts[3] = linear;
   r.monomer_fraction = double(monomers) / clusters;
   r.stop_reason = stop;
+  r.cpu_seconds = 1.0 + static_cast<double>(seed);  // 2, 3, 4, ... s
   r.size_histogram = {0, monomers, 0, 0, 1};
   return r;
 }
@@ -56,6 +57,7 @@ TEST(SweepAggregate, MeanSdAndStandardErrorMatchHandComputation) {
   EXPECT_NEAR(t.number(0, t.column("monomer_fraction_mean")), 0.7 / 3.0, tol);
   // Linear fractions 1/4, 0, 2/2.
   EXPECT_NEAR(t.number(0, t.column("frac_linear_mean")), 1.25 / 3.0, tol);
+  EXPECT_NEAR(t.number(0, t.column("cpu_seconds_mean")), 3.0, tol);  // seeds 1-3: 2, 3, 4 s
   // One seed: no spread can be estimated; sd and se are NaN, not 0.
   EXPECT_EQ(t.number(1, t.column("n")), 1);
   EXPECT_NEAR(t.number(1, t.column("k1_mean")), 3.0, tol);
