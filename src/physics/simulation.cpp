@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
+#include "physics/guard.hpp"
 #include "physics/magnetic.hpp"
 
 namespace mg::physics {
@@ -219,23 +219,15 @@ void Simulation::apply_propulsion() {
 
 void Simulation::read_back() {
   State next = state_;
-  const double R = state_.arena.circumradius_d;
   for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
     const b2Body* b = world_->bodies[i];
     Grain& g = next.grains[i];
     const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
     g.x_d = p.x, g.y_d = p.y, g.angle_rad = b->GetAngle();
     g.vx_dps = v.x, g.vy_dps = v.y, g.omega_radps = b->GetAngularVelocity();
-    const bool finite = std::isfinite(g.x_d) && std::isfinite(g.y_d) && std::isfinite(g.angle_rad) &&
-                        std::isfinite(g.vx_dps) && std::isfinite(g.vy_dps) && std::isfinite(g.omega_radps);
-    if (!finite || g.x_d * g.x_d + g.y_d * g.y_d > R * R) {
-      std::ostringstream os;
-      os << "step " << state_.step + 1 << ": grain " << i << (finite ? " left the arena" : " has a NaN or Inf")
-         << " at (" << g.x_d << ", " << g.y_d << ")";
-      instability_ = os.str();
-      return;
-    }
   }
+  instability_ = guard_message(next, state_.step + 1);
+  if (!instability_.empty()) return;
   next.time_s = (state_.step + 1) * config_.dt_s;
   next.step = state_.step + 1;
   state_ = std::move(next);

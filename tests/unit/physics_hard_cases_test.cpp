@@ -9,9 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "analysis/contact_graph.hpp"
 #include "analysis/overlap.hpp"
+#include "physics/guard.hpp"
 #include "physics/runner.hpp"
 #include "physics_support.hpp"
 
@@ -166,6 +168,22 @@ TEST(HardCases, GuardStopsOnNanAndKeepsLastGoodState) {
     EXPECT_TRUE(std::isfinite(g.x_d) && std::isfinite(g.vx_dps));
     EXPECT_LT(std::hypot(g.x_d, g.y_d), sim.state().arena.circumradius_d);
   }
+}
+
+// The guard's test itself: a centroid outside the arena's circumcircle, or any NaN or Inf in
+// a grain, is named with the step and the grain; a state with every grain inside passes.
+TEST(HardCases, GuardNamesTheStepAndTheGrainThatLeftTheArenaOrWentNonFinite) {
+  SceneConfig c = mg::testing::bare_scene();
+  c.arena_diameter_d = 10;
+  c.grains = {mg::testing::grain(1, 0, 0), mg::testing::grain(2, 2, 0)};
+  State s = initial_state(c);
+  EXPECT_EQ(physics::guard_message(s, 7), "");
+  const double R_d = s.arena.circumradius_d;
+  s.grains[1].x_d = R_d + 0.01;
+  EXPECT_EQ(physics::guard_message(s, 7).rfind("step 7: grain 1 left the arena at (", 0), 0u) << physics::guard_message(s, 7);
+  s.grains[1].x_d = 2;
+  s.grains[0].omega_radps = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(physics::guard_message(s, 8), "step 8: grain 0 has a NaN or Inf at (0, 0)");
 }
 
 // Sleeping changes nothing it should not: 60 grains propelled for 2 s then relaxing until
