@@ -1,7 +1,7 @@
 # magrains plot: Figure 3 (regenerate the PNG with `gnuplot <this file>`)
 set terminal pngcairo size 1100,560 enhanced font 'DejaVu Sans,12'
 set output 'fig3-calib-period.png'
-set multiplot layout 1,2 title '⟨k_1⟩ against μ_1/μ_2 (5-10 seeds per point; shaded: mean ± 1 standard error)'
+set multiplot layout 1,2 title '⟨k_1⟩ against μ_1/μ_2 (10 seeds per point; shaded: mean ± 1 standard error)'
 set xlabel 'μ_1/μ_2'
 set ylabel '⟨k_1⟩'
 set xrange [0.8:5.2]

@@ -80,15 +80,15 @@ def main(path, mode):
                 cells = [cell(pick(mix, phi, mu, P=("5",), fr=coulomb, mt=no_min_time)) for mu in [1, 2, 3, 4, 5]]
                 out.append("| %s | %s |" % (mix, " | ".join(cells)))
     elif mode == "fig3shape":
-        out += ["| mixture | mu_1/mu_2 | clusters | largest | monomer frac. | linear frac. | globular frac. | branched frac. | psi4 | psi6 |",
-                "|---|---|---|---|---|---|---|---|---|---|"]
+        out += ["| mixture | mu_1/mu_2 | clusters | largest | monomer frac. | linear frac. | globular frac. | branched frac. | psi4 | psi6 | local psi4 | local psi6 |",
+                "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for mix in ["DD", "TT", "DT", "TD"]:
             for mu in [1, 3, 5]:
                 r = pick(mix, 1.0, mu, P=("5",), fr=coulomb, mt=no_min_time)
                 if r:
                     keys = ["cluster_count", "largest_cluster", "monomer_fraction", "frac_linear", "frac_globular",
-                            "frac_branched", "psi4", "psi6"]
-                    fmt = ["%.0f", "%.1f"] + ["%.2f"] * 6
+                            "frac_branched", "psi4", "psi6", "psi4_local", "psi6_local"]
+                    fmt = ["%.0f", "%.1f"] + ["%.2f"] * 8
                     out.append("| %s | %g | %s |" % (mix, mu, " | ".join(f % num(r, k + "_mean") for f, k in zip(fmt, keys))))
     else:
         sys.exit("reproduction-tables: unknown mode %r (period, periodshape, friction, fig3, fig3shape)" % mode)
