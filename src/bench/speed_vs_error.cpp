@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "analysis/overlap.hpp"
+#include "bench/pareto_plot.hpp"
 #include "bench/probes.hpp"
 #include "bench/stats.hpp"
 #include "core/atomic_file.hpp"
@@ -187,6 +188,7 @@ std::string run_speed_vs_error(const BenchOptions& o) {
   md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto ref_k1 = column(0, [](const RunRecord& r) { return r.k1; });
   const auto ref_cl = column(0, [](const RunRecord& r) { return r.clusters; });
+  std::vector<ParetoPoint> pareto_points;
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const int vi = static_cast<int>(v);
     // Speed is CPU seconds of the run's own thread: on a shared machine wall time measures the load.
@@ -210,6 +212,8 @@ std::string run_speed_vs_error(const BenchOptions& o) {
     std::string stop_text;
     for (auto& [k, n] : stops) stop_text += (stop_text.empty() ? "" : " ") + k + ":" + std::to_string(n);
     const stats::Summary k1s = stats::summarize(k1), cls = stats::summarize(cl);
+    pareto_points.push_back({variants[v].name, stats::median(per_sim),
+                             std::max({force_err, std::abs(ct), std::abs(sl)}), dk.difference, dk.se, dk.p_two_sided});
     csv << '"' << variants[v].name << "\"," << variants[v].group << ',' << o.seeds << ',' << stats::median(per_sim) << ','
         << stats::median(wall) << ',' << stats::median(steps) << ',' << k1s.mean << ',' << k1s.se << ',' << dk.difference
         << ',' << dk.se << ',' << dk.p_two_sided << ',' << cls.mean << ',' << dc.difference << ',' << dc.se << ','
@@ -246,27 +250,7 @@ std::string run_speed_vs_error(const BenchOptions& o) {
   write_file_atomically(o.out_dir / "ke-history.csv", ke.str());
   write_file_atomically(o.out_dir / "speed-vs-error.md", md.str());
 
-  // The Pareto plot: time per simulated second against |d<k_1>|, with the reference's se.
-  const std::filesystem::path gp = o.out_dir / "pareto.gp";
-  std::ostringstream script;
-  script << "set terminal pngcairo size 1100,700 font 'DejaVu Sans,11'\n"
-         << "set output '" << (o.out_dir / ".pareto.png.tmp").string() << "'\n"
-         << "set datafile separator ','\nset key off\nset grid\nset logscale x\nset yrange [0:*]\n"
-         << "set xlabel 'CPU seconds per simulated second (median, one core)'\n"
-         << "set ylabel '|<k_1> - <k_1>_{ref}| (bars: standard error)'\n"
-         << "set title 'magrains: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, {/Symbol f}_1/{/Symbol f}_2 = 1, "
-         << o.seeds << " seeds per variant'\n"
-         << "plot '" << (o.out_dir / "speed-vs-error.csv").string()
-         << "' every ::1 using 4:(abs($9)):10 with yerrorbars pt 7 ps 1.2 lc rgb '#0072B2', "
-         << "'' every ::1 using 4:(abs($9)):1 with labels offset 1,0.6 left font ',9'\n";
-  write_file_atomically(gp, script.str());
-  const std::string cmd = "gnuplot '" + gp.string() + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) == 0) {
-    std::error_code ec;
-    std::filesystem::rename(o.out_dir / ".pareto.png.tmp", o.out_dir / "pareto.png", ec);
-  } else {
-    std::fprintf(stderr, "magrains: gnuplot failed or is missing: pareto.png not drawn (install gnuplot-nox)\n");
-  }
+  draw_pareto_plot(o.out_dir, pareto_points, o.seeds);
   return md.str();
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "bench/pareto_plot.hpp"
 #include "bench/stats.hpp"
 
 using namespace mg::stats;
@@ -31,4 +32,14 @@ TEST(Stats, WelchPValueMatchesTTables) {
   EXPECT_NEAR(std::abs(w.t), 1.5 / std::sqrt(0.8 / 6 * 2), 1e-9);
   EXPECT_GT(w.p_two_sided, 0.01);
   EXPECT_LT(w.p_two_sided, 0.05);
+}
+
+// The Pareto front of (time, error): a point is dropped only when another is at least as fast
+// and as accurate and better in one; ties in both stay on the front.
+TEST(Pareto, FrontKeepsExactlyTheUndominatedPoints) {
+  using mg::bench::ParetoPoint;
+  const std::vector<ParetoPoint> p = {{"a", 1.0, 0.1}, {"b", 2.0, 0.05}, {"c", 3.0, 0.2}, {"d", 0.5, 0.5},
+                                      {"e", 2.0, 0.05}, {"f", 1.0, 0.3}};
+  const std::vector<bool> front = mg::bench::pareto_front(p);
+  EXPECT_EQ(front, (std::vector<bool>{true, true, false, true, true, false}));
 }
