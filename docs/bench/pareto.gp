@@ -1,11 +1,18 @@
-set terminal pngcairo size 1100,700 font 'DejaVu Sans,11'
+# magrains bench: regenerate pareto.png with `gnuplot pareto.gp` from the bench folder's parent
+set terminal pngcairo size 1400,620 font 'DejaVu Sans,11'
 set output 'docs/bench/.pareto.png.tmp'
-set datafile separator ','
+set multiplot layout 1,2 title 'magrains bench: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, {/Symbol f}_1/{/Symbol f}_2 = 1, 20 seeds per variant'
 set key off
 set grid
 set logscale x
-set yrange [0:*]
 set xlabel 'CPU seconds per simulated second (median, one core)'
-set ylabel '|<k_1> - <k_1>_{ref}| (bars: standard error)'
-set title 'magrains: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, {/Symbol f}_1/{/Symbol f}_2 = 1, 8 seeds per variant'
-plot 'docs/bench/speed-vs-error.csv' every ::1 using 4:(abs($9)):10 with yerrorbars pt 7 ps 1.2 lc rgb '#0072B2', '' every ::1 using 4:(abs($9)):1 with labels offset 1,0.6 left font ',9'
+set title '(a) worst probe error (force sum, two-body contact time, sliding distance); line: Pareto front'
+set logscale y
+set ylabel 'relative error'
+plot 'docs/bench/pareto.dat' using 1:($6 > 0 ? $2 : 1/0) smooth unique with lines lw 2 lc rgb '#D55E00', 'docs/bench/pareto.dat' using 1:2 with points pt 7 ps 1.2 lc rgb '#0072B2', 'docs/bench/pareto.dat' using 1:($6 > 0 ? $2 : 1/0):8 with labels offset 0.8,0.6 left font ',9'
+set title '(b) final <k_1> against the reference (bars: standard error); named: p < 0.05'
+unset logscale y
+set yrange [0:*]
+set ylabel '|<k_1> - <k_1>_{ref}|'
+plot 'docs/bench/pareto.dat' using 1:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '#0072B2', 'docs/bench/pareto.dat' using 1:($7 > 0 ? $3 : 1/0):8 with labels offset 0.8,0.6 left font ',9'
+unset multiplot
