@@ -16,7 +16,7 @@ add_custom_command(
   COMMENT "Embedding the default config for the fuzzers" VERBATIM)
 
 set(FUZZ_CORE_SOURCES
-  ${CMAKE_SOURCE_DIR}/src/core/atomic_file.cpp ${CMAKE_SOURCE_DIR}/src/core/embedded.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/atomic_file.cpp ${CMAKE_SOURCE_DIR}/src/core/embedded.cpp ${CMAKE_SOURCE_DIR}/src/core/error.cpp
   ${CMAKE_SOURCE_DIR}/src/scene/geometry.cpp ${CMAKE_SOURCE_DIR}/src/scene/state.cpp
   ${FUZZ_EMBED_CPP})
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
