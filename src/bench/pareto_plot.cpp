@@ -36,7 +36,7 @@ bool draw_pareto_plot(const std::filesystem::path& dir, const std::vector<Pareto
 
   const std::string data = "'" + (dir / "pareto.dat").string() + "'";
   std::ostringstream gp;
-  gp << "# magrains bench: regenerate pareto.png with `gnuplot pareto.gp` from the bench folder's parent\n"
+  gp << "# magrains bench: draws .pareto.png.tmp, which the bench renames to pareto.png; paths are relative to where it ran\n"
      << "set terminal pngcairo size 1400,620 font 'DejaVu Sans,11'\n"
      << "set output '" << (dir / ".pareto.png.tmp").string() << "'\n"
      << "set multiplot layout 1,2 title 'magrains bench: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, "
