@@ -41,6 +41,13 @@ int lines(const std::string& s) {
   return n;
 }
 
+// A refused command: exit 2 and one line on stderr that names `needle`.
+void expect_refused(const Result& r, const std::string& needle) {
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "names " << needle << ": " << r.err;
+}
+
 // No file in `dir` whose name contains ".png" (the target or a temporary of it).
 bool no_png_in(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
@@ -78,9 +85,7 @@ TEST(RenderCli, UnknownColourModeIsOneLineExit2NoPng) {
   const fs::path dir = fresh_dir("cli_colour");
   const fs::path state = small_state(dir);
   const Result r = run("render " + state.string() + " --color rainbow --out " + (dir / "out.png").string());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("rainbow"), std::string::npos) << r.err;
+  expect_refused(r, "rainbow");
   EXPECT_TRUE(no_png_in(dir));
 }
 
@@ -89,9 +94,7 @@ TEST(RenderCli, UnwritableOutputPathIsOneLineExit2NoPng) {
   const fs::path state = small_state(dir);
   const fs::path out = dir / "missing_folder" / "out.png";
   const Result r = run("render " + state.string() + " --out " + out.string());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("missing_folder"), std::string::npos) << r.err;
+  expect_refused(r, "missing_folder");
   EXPECT_TRUE(no_png_in(dir));
   // A folder given as the output file is refused the same way.
   const Result r2 = run("render " + state.string() + " --out " + dir.string());
@@ -105,14 +108,10 @@ TEST(RenderCli, NonPngOutputOrOddSampleCountIsOneLineExit2NoFile) {
   const fs::path dir = fresh_dir("cli_format");
   const fs::path state = small_state(dir);
   const Result jpg = run("render " + state.string() + " --out " + (dir / "out.jpg").string());
-  EXPECT_EQ(jpg.status, 2);
-  EXPECT_EQ(lines(jpg.err), 1) << jpg.err;
-  EXPECT_NE(jpg.err.find("must end in .png"), std::string::npos) << jpg.err;
+  expect_refused(jpg, "must end in .png");
   EXPECT_FALSE(fs::exists(dir / "out.jpg"));
   const Result msaa = run("render " + state.string() + " --msaa 3 --out " + (dir / "out.png").string());
-  EXPECT_EQ(msaa.status, 2);
-  EXPECT_EQ(lines(msaa.err), 1) << msaa.err;
-  EXPECT_NE(msaa.err.find("--msaa 3"), std::string::npos) << msaa.err;
+  expect_refused(msaa, "--msaa 3");
   EXPECT_TRUE(no_png_in(dir));
   // Upper-case extensions are PNG names too.
   EXPECT_EQ(run("render " + state.string() + " --size 64x48 --out " + (dir / "OUT.PNG").string()).status, 0);
@@ -134,9 +133,7 @@ TEST(RenderCli, StateFileWithABadLineNamesTheLineExit2NoPng) {
     return s;
   }();
   const Result r = run("render " + state.string() + " --out " + (dir / "out.png").string());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(":4"), std::string::npos) << "line number named: " << r.err;
+  expect_refused(r, ":4");
   EXPECT_TRUE(no_png_in(dir));
 }
 
