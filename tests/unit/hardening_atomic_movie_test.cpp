@@ -53,10 +53,8 @@ TEST(HardeningAtomic, MovieKilledAtRandomMomentsLeavesOnlyCompleteMovieAndPoster
   static const std::regex tmp(R"(\.(m\.mp4|p\.png)\.tmp\.[0-9]+)");
   mg::Rng rng(8);
   int killed = 0, complete = 0, temporaries = 0;
-  // The kill moments are drawn against the first run's time; under a changing machine load
-  // runs can get faster, so attempts go on (up to 4 kKills) until half of kKills really died.
-  int attempts = 0;
-  for (int k = 0; (k < kKills || killed < kKills / 2) && k < 4 * kKills; ++k, ++attempts) {
+  int k = 0;
+  for (; another_kill(k, killed, kKills); ++k) {
     const fs::path dir = root / ("k" + std::to_string(k));
     fs::create_directories(dir);
     const double delay_s = rng.uniform(0.0, 1.1 * run_s);
@@ -82,7 +80,7 @@ TEST(HardeningAtomic, MovieKilledAtRandomMomentsLeavesOnlyCompleteMovieAndPoster
     }
   }
   std::printf("movie kills: %d killed of %d; %d complete files checked, %d temporaries left (run %.2f s)\n", killed,
-              attempts, complete, temporaries, run_s);
+              k, complete, temporaries, run_s);
   EXPECT_GE(killed, kKills / 2);
   fs::remove_all(root);
 }

@@ -53,9 +53,7 @@ TEST(HardeningAtomic, RunKilledAtRandomMomentsLeavesOnlyCompleteFilesOrHiddenTem
 
   mg::Rng rng(20261212);
   int killed = 0, finished_anyway = 0, temporaries = 0, complete_files = 0;
-  // The kill moments are drawn against the first run's time; under a changing machine load
-  // runs can get faster, so attempts go on (up to 4 kKills) until half of kKills really died.
-  for (int k = 0; (k < kKills || killed < kKills / 2) && k < 4 * kKills; ++k) {
+  for (int k = 0; another_kill(k, killed, kKills); ++k) {
     const fs::path out = k % 2 == 0 ? root / ("fresh" + std::to_string(k)) : finished;
     const double delay_s = rng.uniform(0.0, 1.1 * run_s);
     const pid_t pid = spawn_magrains(run_args(out), err);

@@ -114,6 +114,13 @@ inline const std::vector<std::string>& run_file_names() {
   static const std::vector<std::string> names = {"config.toml", "final.xyz", "summary.json", "trajectory.xyz"};
   return names;
 }
+// Whether a kill test makes another attempt: the planned count first, then more (up to 4x
+// planned) until half of the planned kills landed. The kill moments are drawn against the
+// first run's time; when the machine's load drops, later runs finish before most of them.
+inline bool another_kill(int attempts, int killed, int planned) {
+  return (attempts < planned || killed < planned / 2) && attempts < 4 * planned;
+}
+
 inline bool is_temporary_name(const std::string& name) {
   static const std::regex tmp(R"(\.(config\.toml|final\.xyz|summary\.json|trajectory\.xyz)\.tmp\.[0-9]+)");
   return std::regex_match(name, tmp);
