@@ -98,4 +98,9 @@ def main(path, mode):
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    try:
+        main(sys.argv[1], sys.argv[2])
+    except OSError as e:
+        sys.exit("reproduction-tables: %s: %s" % (sys.argv[1], e.strerror))
+    except (KeyError, ValueError) as e:
+        sys.exit("reproduction-tables: %s: not an aggregate.csv of magrains (%s: %s)" % (sys.argv[1], type(e).__name__, e))
