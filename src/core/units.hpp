@@ -1,5 +1,5 @@
 #pragma once
-// The unit system of the whole program (MODEL.md "Units"): SI with the grain diameter
+// The unit system of the whole program (docs/model.md "The facts"): SI with the grain diameter
 // d = 1 m, so lengths "in units of d" and "in metres" are the same numbers.
 
 #include <cmath>

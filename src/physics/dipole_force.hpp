@@ -1,5 +1,5 @@
 #pragma once
-// The magnetic force between two vertical point dipoles in the plane (MODEL.md "Forces"):
+// The magnetic force between two vertical point dipoles in the plane (docs/model.md "The facts"):
 //   F on a from b = k mu_a mu_b (r_a - r_b) / |r_a - r_b|^5,  r in d,  k = 1.62 F_w (newtons),
 // with signed dipoles mu (type 1 positive, type 2 negative): like signs repel, unlike attract.
 // This evaluator is the only place the law is written; every loop in magnetic.cpp calls it.

@@ -49,7 +49,7 @@ class ContactMaterials : public b2ContactListener {
     contact->SetRestitution(static_cast<float>(is_wall(contact) ? c_.wall_restitution : c_.grain_restitution));
   }
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override {
-    if (old_manifold->pointCount > 0) contact->SetRestitution(0.0f);
+    if (c_.restitution_at_impact_only && old_manifold->pointCount > 0) contact->SetRestitution(0.0f);
   }
 
  private:
@@ -98,13 +98,23 @@ Simulation::Simulation(const SceneConfig& config, const State& initial)
   disk.m_radius = static_cast<float>(geometry::kDiskRadius_d);
   b2PolygonShape triangle;
   {
+    // Box2D rounds every polygon by a skin of b2_polygonRadius (0.01 m): with "shrunk" the
+    // polygon is scaled about its centroid so that polygon plus skin touches where the
+    // triangle's faces are (the vertices end rounded, 0.01 d inside the true corners).
+    const double scale = config_.polygon_skin == PolygonSkin::Shrunk
+                             ? (geometry::kTriangleInradius_d - b2_polygonRadius) / geometry::kTriangleInradius_d
+                             : 1.0;
     const auto v = geometry::triangle_vertices(0, 0, 0);
     b2Vec2 p[3];
-    for (int j = 0; j < 3; ++j) p[j].Set(static_cast<float>(v[j].x), static_cast<float>(v[j].y));
+    for (int j = 0; j < 3; ++j) p[j].Set(static_cast<float>(scale * v[j].x), static_cast<float>(scale * v[j].y));
     triangle.Set(p, 3);
   }
-  const double nu = config_.base_friction_coefficient;
-  const double m = units::kGrainMass_kg;
+  // A shrunk triangle keeps the true triangle's mass and moment of inertia (Box2D's polygon
+  // mass ignores the skin, so it would otherwise be 5% lighter).
+  b2MassData true_triangle_mass;
+  true_triangle_mass.mass = static_cast<float>(units::kGrainMass_kg);
+  true_triangle_mass.center.SetZero();
+  true_triangle_mass.I = static_cast<float>(units::kGrainMass_kg * geometry::inertia_per_mass_d2(Shape::Triangle));
   for (std::size_t i = 0; i < state_.grains.size(); ++i) {
     const Grain& g = state_.grains[i];
     b2BodyDef bd;
@@ -123,25 +133,42 @@ Simulation::Simulation(const SceneConfig& config, const State& initial)
     fd.restitution = static_cast<float>(config_.grain_restitution);
     fd.restitutionThreshold = static_cast<float>(config_.restitution_threshold_mps);
     body->CreateFixture(&fd);
-    if (config_.base_friction == BaseFriction::Coulomb && nu > 0) {
-      // Coulomb friction with the base: a velocity constraint to the static ground whose
-      // force is capped at nu m g and torque at nu m g <|r|> (MODEL.md).
-      b2FrictionJointDef jd;
-      jd.Initialize(base, body, body->GetWorldCenter());
-      jd.maxForce = static_cast<float>(nu * m * units::kG_mps2);
-      jd.maxTorque = static_cast<float>(nu * m * units::kG_mps2 * geometry::mean_radius_d(g.shape));
-      w.CreateJoint(&jd);
-    }
+    if (g.shape == Shape::Triangle && config_.polygon_skin == PolygonSkin::Shrunk) body->SetMassData(&true_triangle_mass);
     world_->bodies.push_back(body);
     if (g.mu != 0 && config_.magnetic_prefactor != 0) dipole_grains_.push_back(static_cast<int>(i));
   }
   if (dipole_grains_.size() < 2) dipole_grains_.clear();  // one dipole alone feels no force
+
+  settle();
+
+  const double nu = config_.base_friction_coefficient;
+  if (config_.base_friction == BaseFriction::Coulomb && nu > 0) {
+    for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
+      b2Body* body = world_->bodies[i];
+      // Coulomb friction with the base: a velocity constraint to the static ground whose
+      // force is capped at nu m g and torque at nu m g <|r|> (docs/model.md).
+      b2FrictionJointDef jd;
+      jd.Initialize(base, body, body->GetWorldCenter());
+      jd.maxForce = static_cast<float>(nu * config_.weight_N());
+      jd.maxTorque = static_cast<float>(nu * config_.weight_N() * geometry::mean_radius_d(state_.grains[i].shape));
+      w.CreateJoint(&jd);
+    }
+  }
   rest_fx_.assign(state_.grains.size(), std::numeric_limits<double>::quiet_NaN());
   rest_fy_ = rest_fx_;
   kinetic_energy_J_ = mg::kinetic_energy_J(state_);
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::settle() {
+  if (config_.settle_steps == 0) return;
+  // Before t = 0 and before the friction joints exist: contacts alone push overlaps apart.
+  for (int k = 0; k < config_.settle_steps; ++k)
+    world_->world.Step(static_cast<float>(config_.dt_s), config_.velocity_iterations, config_.position_iterations);
+  read_back(/*advance_clock=*/false);
+  if (!instability_.empty()) instability_ = "while settling: " + instability_;
+}
 
 bool Simulation::sleeping_enabled() const {
   return config_.sleep && config_.base_friction == BaseFriction::Coulomb;
@@ -163,10 +190,10 @@ void Simulation::apply_magnetic_forces() {
     const Grain& g = state_.grains[dipole_grains_[a]];
     mx_[a] = g.x_d, my_[a] = g.y_d, mmu_[a] = g.mu;
   }
-  MagneticOptions opt{config_.magnetic_prefactor * units::kWeight_N, config_.magnetic_cutoff_d, config_.cell_list,
+  MagneticOptions opt{config_.magnetic_prefactor * config_.weight_N(), config_.magnetic_cutoff_d, config_.cell_list,
                       config_.force_precision};
   magnetic_forces(opt, mx_, my_, mmu_, mfx_, mfy_);
-  const double wake_change_N = kWakeForceChange * config_.base_friction_coefficient * units::kWeight_N;
+  const double wake_change_N = kWakeForceChange * config_.base_friction_coefficient * config_.weight_N();
   for (std::size_t a = 0; a < n; ++a) {
     const int i = dipole_grains_[a];
     b2Body* b = world_->bodies[i];
@@ -186,11 +213,12 @@ void Simulation::apply_magnetic_forces() {
 }
 
 void Simulation::apply_seed_friction() {
-  // The authors' base friction (MODEL.md): above a velocity threshold an opposing force
-  // nu m g and spin damping 0.95 per step; below it the grain is stopped outright.
+  // The authors' base friction (docs/model.md): above a velocity threshold an opposing force
+  // nu m g and spin damping 0.95 per step; below it the grain is stopped outright. It reads
+  // the velocities after this step's impulse, as the authors' program does.
   const double nu = config_.base_friction_coefficient;
-  const double threshold_mps = nu * units::kG_mps2 * config_.dt_s;
-  const double f_N = nu * units::kWeight_N;
+  const double threshold_mps = nu * config_.gravity_mps2 * config_.dt_s;
+  const double f_N = nu * config_.weight_N();
   for (b2Body* b : world_->bodies) {
     const b2Vec2 v = b->GetLinearVelocity();
     const double speed = v.Length();
@@ -206,7 +234,7 @@ void Simulation::apply_seed_friction() {
 
 void Simulation::apply_propulsion() {
   if (!propelled() || state_.step % config_.period_steps != 0 || config_.impulse_force_fw == 0) return;
-  const double j_Ns = config_.impulse_force_fw * units::kWeight_N * config_.dt_s;
+  const double j_Ns = config_.impulse_force_fw * config_.weight_N() * config_.dt_s;
   for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
     b2Body* b = world_->bodies[i];
     const Grain& g = state_.grains[i];
@@ -217,7 +245,7 @@ void Simulation::apply_propulsion() {
   }
 }
 
-void Simulation::read_back() {
+void Simulation::read_back(bool advance_clock) {
   State next = state_;
   for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
     const b2Body* b = world_->bodies[i];
@@ -226,24 +254,29 @@ void Simulation::read_back() {
     g.x_d = p.x, g.y_d = p.y, g.angle_rad = b->GetAngle();
     g.vx_dps = v.x, g.vy_dps = v.y, g.omega_radps = b->GetAngularVelocity();
   }
-  instability_ = guard_message(next, state_.step + 1);
+  instability_ = guard_message(next, state_.step + (advance_clock ? 1 : 0));
   if (!instability_.empty()) return;
-  next.time_s = (state_.step + 1) * config_.dt_s;
-  next.step = state_.step + 1;
+  if (advance_clock) {
+    next.time_s = (state_.step + 1) * config_.dt_s;
+    next.step = state_.step + 1;
+  }
   state_ = std::move(next);
   kinetic_energy_J_ = mg::kinetic_energy_J(state_);
 }
 
 void Simulation::step() {
   if (!instability_.empty()) return;
+  // The authors' order: the impulse, then the magnetic and base-friction forces from the
+  // velocities it left, then the Box2D step.
   auto t0 = Clock::now();
-  apply_magnetic_forces();
-  auto t1 = Clock::now();
-  timings_.magnetic_s += std::chrono::duration<double>(t1 - t0).count();
-  if (config_.base_friction == BaseFriction::Seed) apply_seed_friction();
   apply_propulsion();
+  auto t1 = Clock::now();
+  apply_magnetic_forces();
   auto t2 = Clock::now();
-  timings_.propulsion_friction_s += std::chrono::duration<double>(t2 - t1).count();
+  timings_.magnetic_s += std::chrono::duration<double>(t2 - t1).count();
+  if (config_.base_friction == BaseFriction::Seed) apply_seed_friction();
+  timings_.propulsion_friction_s += std::chrono::duration<double>(t1 - t0).count() + seconds_since(t2);
+  t2 = Clock::now();
   world_->world.Step(static_cast<float>(config_.dt_s), config_.velocity_iterations, config_.position_iterations);
   auto t3 = Clock::now();
   timings_.box2d_s += std::chrono::duration<double>(t3 - t2).count();
@@ -260,7 +293,8 @@ StopReason Simulation::stop_reason() const {
   // under, so no later step can change the state.
   if (sleeping_enabled() && awake_count() == 0) return StopReason::AtRest;
   if (t < config_.min_time_s) return StopReason::None;
-  if (kinetic_energy_J_ < config_.ke_threshold_fwd * units::kWeight_N * units::kD_m) return StopReason::KineticEnergy;
+  if (state_.step % config_.check_every_steps != 0) return StopReason::None;
+  if (kinetic_energy_J_ < config_.ke_threshold_fwd * config_.weight_N() * units::kD_m) return StopReason::KineticEnergy;
   return StopReason::None;
 }
 

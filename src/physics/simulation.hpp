@@ -2,11 +2,14 @@
 // One scene advancing in time on Box2D. Box2D stays behind this class: callers see
 // SceneConfig in, State and contact pairs out.
 //
-// Each step (dt):
-//  1. magnetic forces on every grain with a dipole (exact all-pairs sum by default);
-//  2. base friction: the seed model's explicit force and spin damping (the coulomb model
-//     is a b2FrictionJoint per grain, solved inside the Box2D step);
-//  3. a propulsion impulse F_imp dt per grain every P steps while t < t_off;
+// Before t = 0: scene.settle_steps Box2D steps with contacts only (no magnetic force, no
+// impulse, no base friction) push overlapping grains apart.
+// Each step (dt), in the order of the authors' program:
+//  1. a propulsion impulse F_imp dt per grain every P steps while t < t_off;
+//  2. magnetic forces on every grain with a dipole (exact all-pairs sum by default);
+//  3. base friction: the seed model's explicit force and spin damping from the velocities
+//     after the impulse (the coulomb model is a b2FrictionJoint per grain, solved inside
+//     the Box2D step);
 //  4. the Box2D step; the new state is read back and checked (NaN, Inf, outside the arena).
 
 #include <cstdint>
@@ -64,7 +67,9 @@ class Simulation {
   void apply_magnetic_forces();
   void apply_seed_friction();
   void apply_propulsion();
-  void read_back();
+  void settle();
+  // Reads the bodies into state_ after a check; advance_clock adds one step of dt.
+  void read_back(bool advance_clock = true);
 
   SceneConfig config_;
   std::unique_ptr<World> world_;

@@ -80,7 +80,7 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
   trajectory.maybe_write(sim.state());
 
   Progress progress(options.label, "steps", options.progress);
-  const double fw_d = units::kWeight_N * units::kD_m;
+  const double fw_d = config.weight_N() * units::kD_m;
   const double t_expect = std::max(config.t_off_s, config.min_time_s);
   r.outcome = physics::run_until_stop(
       sim,
@@ -138,7 +138,7 @@ std::string summary_json(const RunResult& r) {
   j["stop_reason"] = physics::stop_reason_name(r.outcome.reason);
   if (!r.outcome.message.empty()) j["instability"] = r.outcome.message;
   j["final_kinetic_energy_J"] = r.final_kinetic_energy_J;
-  j["final_kinetic_energy_fwd"] = r.final_kinetic_energy_J / (units::kWeight_N * units::kD_m);
+  j["final_kinetic_energy_fwd"] = r.final_kinetic_energy_J / (r.config.weight_N() * units::kD_m);
   j["wall_seconds"] = r.outcome.wall_s;
   j["cpu_seconds"] = r.outcome.cpu_s;
   j["steps_per_second"] = r.outcome.wall_s > 0 ? r.final_state.step / r.outcome.wall_s : 0.0;

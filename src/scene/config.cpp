@@ -31,6 +31,10 @@ std::string_view propulsion_frame_name(PropulsionFrame f) {
   return f == PropulsionFrame::Body ? "body" : "lab";
 }
 
+std::string_view placement_name(Placement p) {
+  return p == Placement::Clean ? "clean" : "authors";
+}
+
 Shape SceneConfig::shape_of_type(int type) const {
   return mixture[type == 1 ? 0 : 1] == 'D' ? Shape::Disk : Shape::Triangle;
 }
@@ -46,6 +50,7 @@ int SceneConfig::n_type1() const {
   return static_cast<int>(std::lround(n_grains * mix_ratio / (1.0 + mix_ratio)));
 }
 Arena SceneConfig::arena() const { return Arena{arena_sides, arena_diameter_d / 2.0}; }
+double SceneConfig::weight_N() const { return units::kGrainMass_kg * gravity_mps2; }
 double SceneConfig::packing_fraction() const {
   return total_grains() * units::kGrainArea_m2 / arena().area_d2();
 }
@@ -181,7 +186,11 @@ const std::vector<Field>& fields() {
     f.push_back(integer("scene.seed", &C::seed, 0, std::int64_t{1} << 62));
     f.push_back(integer("scene.arena_sides", &C::arena_sides, 3, 1000));
     f.push_back(real("scene.arena_diameter_d", &C::arena_diameter_d, 2, 1000));
+    f.push_back(choice("scene.placement", &C::placement,
+                       {{"clean", Placement::Clean}, {"authors", Placement::Authors}}));
+    f.push_back(integer("scene.settle_steps", &C::settle_steps, 0, 100000));
     f.push_back(real("physics.dt_s", &C::dt_s, 0, 0.01, true));
+    f.push_back(real("physics.gravity_mps2", &C::gravity_mps2, 0.01, 1000));
     f.push_back(integer("physics.velocity_iterations", &C::velocity_iterations, 1, 500));
     f.push_back(integer("physics.position_iterations", &C::position_iterations, 0, 500));
     f.push_back(choice("physics.base_friction", &C::base_friction,
@@ -192,6 +201,7 @@ const std::vector<Field>& fields() {
     f.push_back(real("physics.wall_friction", &C::wall_friction, 0, 10));
     f.push_back(real("physics.wall_restitution", &C::wall_restitution, 0, 1));
     f.push_back(real("physics.restitution_threshold_mps", &C::restitution_threshold_mps, 0, 100));
+    f.push_back(boolean("physics.restitution_at_impact_only", &C::restitution_at_impact_only));
     f.push_back(real("physics.magnetic_prefactor", &C::magnetic_prefactor, 0, 1e4));
     f.push_back(real("physics.magnetic_cutoff_d", &C::magnetic_cutoff_d, 0, 1e4));
     f.push_back(boolean("physics.cell_list", &C::cell_list));
@@ -199,6 +209,8 @@ const std::vector<Field>& fields() {
                        {{"double", ForcePrecision::Double}, {"float", ForcePrecision::Float}}));
     f.push_back(boolean("physics.sleep", &C::sleep));
     f.push_back(boolean("physics.bullets", &C::bullets));
+    f.push_back(choice("physics.polygon_skin", &C::polygon_skin,
+                       {{"box2d", PolygonSkin::Box2D}, {"shrunk", PolygonSkin::Shrunk}}));
     f.push_back(real("propulsion.impulse_force_fw", &C::impulse_force_fw, 0, 1e4));
     f.push_back(integer("propulsion.period_steps", &C::period_steps, 1, 1000000));
     f.push_back(real("propulsion.t_off_s", &C::t_off_s, 0, 1e6));
@@ -210,6 +222,7 @@ const std::vector<Field>& fields() {
     f.push_back(real("stop.ke_threshold_fwd", &C::ke_threshold_fwd, 0, 1e6));
     f.push_back(real("stop.t_max_s", &C::t_max_s, 0, 1e7, true));
     f.push_back(real("stop.min_time_s", &C::min_time_s, 0, 1e7));
+    f.push_back(integer("stop.check_every_steps", &C::check_every_steps, 1, 1000000));
     f.push_back(integer("output.trajectory_every_steps", &C::trajectory_every_steps, 0, 100000000));
     return f;
   }();

@@ -15,10 +15,13 @@ namespace mg {
 enum class BaseFriction { Coulomb, Seed, None };
 enum class ForcePrecision { Double, Float };
 enum class PropulsionFrame { Body, Lab };
+enum class Placement { Clean, Authors };
+enum class PolygonSkin { Box2D, Shrunk };
 
 std::string_view base_friction_name(BaseFriction m);
 std::string_view force_precision_name(ForcePrecision p);
 std::string_view propulsion_frame_name(PropulsionFrame f);
+std::string_view placement_name(Placement p);
 
 // An explicitly listed grain ([[grains]] in TOML).
 struct GrainSpec {
@@ -37,10 +40,15 @@ struct SceneConfig {
   std::uint64_t seed = 1;       // scene.seed: random placement and angles
   int arena_sides = 40;         // scene.arena_sides
   double arena_diameter_d = 45; // scene.arena_diameter_d: diameter of the circumscribed circle
+  Placement placement = Placement::Clean;  // scene.placement: "clean" (no overlaps, whole arena) or
+                                           // "authors" (their square start, overlaps allowed)
+  int settle_steps = 0;         // scene.settle_steps: Box2D steps before t = 0 with no magnetic force,
+                                // no impulse and no base friction, to push overlaps apart (authors: 10)
   std::vector<GrainSpec> grains;  // [[grains]]: explicit grains instead of random placement
 
   // [physics]
   double dt_s = 0.001;              // physics.dt_s: time step
+  double gravity_mps2 = 9.81;       // physics.gravity_mps2: g in F_w = m g and in nu m g (authors: 9.8)
   int velocity_iterations = 4;      // physics.velocity_iterations (Box2D; docs/speed-vs-error.md)
   int position_iterations = 2;      // physics.position_iterations (Box2D)
   BaseFriction base_friction = BaseFriction::Coulomb;  // physics.base_friction
@@ -50,12 +58,16 @@ struct SceneConfig {
   double wall_friction = 0.5;       // physics.wall_friction
   double wall_restitution = 0.1;    // physics.wall_restitution
   double restitution_threshold_mps = 0.01;  // physics.restitution_threshold_mps (Box2D's default 1 m/s)
+  bool restitution_at_impact_only = true;   // physics.restitution_at_impact_only: a contact touching
+                                            // since the step before gets none (Box2D, authors: false)
   double magnetic_prefactor = 1.62; // physics.magnetic_prefactor: F = k F_w mu_a mu_b r/|r|^5 (r in d)
   double magnetic_cutoff_d = 0;     // physics.magnetic_cutoff_d: 0 = exact all pairs
   bool cell_list = false;           // physics.cell_list: cell list for the cut-off force
   ForcePrecision force_precision = ForcePrecision::Double;  // physics.force_precision
   bool sleep = true;                // physics.sleep: grains held at rest are not stepped
   bool bullets = false;             // physics.bullets: continuous collision for every grain
+  PolygonSkin polygon_skin = PolygonSkin::Box2D;  // physics.polygon_skin: "box2d" (Box2D's 0.01 m skin
+                                    // around each triangle) or "shrunk" (the skinned outline is the triangle)
 
   // [propulsion]
   double impulse_force_fw = 5.41;   // propulsion.impulse_force_fw: F_imp in F_w; impulse = F_imp dt
@@ -70,6 +82,7 @@ struct SceneConfig {
   double ke_threshold_fwd = 0.135;  // stop.ke_threshold_fwd: kinetic energy in F_w d
   double t_max_s = 1000;            // stop.t_max_s
   double min_time_s = 0;            // stop.min_time_s: no energy test before this (authors: 100 s)
+  int check_every_steps = 1;        // stop.check_every_steps: the energy test runs every K steps (authors: 50)
 
   // [output]
   int trajectory_every_steps = 0;   // output.trajectory_every_steps: 0 = no trajectory.xyz
@@ -80,6 +93,7 @@ struct SceneConfig {
   int n_type1() const;  // N_1 = round(N r / (1 + r)) for random placement; counted when explicit
   int total_grains() const { return grains.empty() ? n_grains : static_cast<int>(grains.size()); }
   Arena arena() const;
+  double weight_N() const;  // F_w = m g with this scene's g
   double packing_fraction() const;
   bool has_dipoles() const;
 };

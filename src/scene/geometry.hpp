@@ -1,5 +1,5 @@
 #pragma once
-// Grain and arena shapes (MODEL.md "Scene"). Lengths in units of d (= metres).
+// Grain and arena shapes (docs/model.md "The facts"). Lengths in units of d (= metres).
 
 #include <array>
 #include <cmath>
@@ -50,7 +50,7 @@ std::array<Vec2, 3> triangle_vertices(double x_d, double y_d, double angle_rad);
 
 }  // namespace geometry
 
-// The platform: a regular polygon inscribed in a circle (MODEL.md: 40 sides, D = 45 d).
+// The platform: a regular polygon inscribed in a circle (docs/model.md: 40 sides, D = 45 d).
 struct Arena {
   int sides = 40;
   double circumradius_d = 22.5;

@@ -43,6 +43,23 @@ class PlacementGrid {
   std::vector<std::vector<int>> cells_;
 };
 
+// The authors' start: centres uniform in the axis-aligned square of half-side 0.707107 R (R the
+// arena's circumradius) with no overlap test, angles uniform in [-pi, pi), drawn in the order
+// x, y, angle per grain, type 1 first. The settle steps of the simulation push overlaps apart.
+void place_like_the_authors(const SceneConfig& c, State& s) {
+  Rng rng(c.seed);
+  const double h = kAuthorsSquareHalfSide_R * s.arena.circumradius_d;
+  const int n = c.n_grains, n1 = c.n_type1();
+  s.grains.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    Grain g = make_grain(c, i < n1 ? 1 : 2);
+    g.x_d = rng.uniform(-h, h);
+    g.y_d = rng.uniform(-h, h);
+    g.angle_rad = rng.uniform(-units::kPi, units::kPi);
+    s.grains.push_back(g);
+  }
+}
+
 }  // namespace
 
 State initial_state(const SceneConfig& c) {
@@ -62,6 +79,10 @@ State initial_state(const SceneConfig& c) {
     return s;
   }
 
+  if (c.placement == Placement::Authors) {
+    place_like_the_authors(c, s);
+    return s;
+  }
   const int n = c.n_grains, n1 = c.n_type1();
   Rng rng(c.seed);
   const double rmax = std::max(geometry::bounding_radius_d(c.shape_of_type(1)),

@@ -8,12 +8,15 @@ namespace mg {
 
 // Random placement keeps every pair of bounding circles at least this far apart, in d.
 inline constexpr double kPlacementGap_d = 0.02;
+// The authors' placement square: half-side 0.707107 R (R the arena's circumradius).
+inline constexpr double kAuthorsSquareHalfSide_R = 0.707107;
 // Tries for one grain before the scene is declared too dense.
 inline constexpr int kPlacementTriesPerGrain = 20000;
 
-// Grains 0..N_1-1 are type 1, the rest type 2. Random positions are uniform in the arena
-// (bounding circles inside the wall, apart from each other), angles uniform in [-pi, pi),
-// all from mg::Rng(config.seed). Throws InputError when the scene is too dense to place or
+// Grains 0..N_1-1 are type 1, the rest type 2. With scene.placement = "clean", random
+// positions are uniform in the arena (bounding circles inside the wall, apart from each
+// other); with "authors", uniform in the authors' square, overlaps allowed. Angles are
+// uniform in [-pi, pi), all from mg::Rng(config.seed). Throws InputError when the scene is too dense to place or
 // an explicit grain lies outside the arena.
 State initial_state(const SceneConfig& config);
 

@@ -44,7 +44,7 @@ TEST(AnalysisSurfaceGap, TriangleVertexToFaceAndVertexToVertexMatchGeometryWithi
   EXPECT_NEAR(surface_gap_d(s.grains[0], s.grains[1]), D - kRc - kRin, 1e-12);
 }
 
-// Disk against a triangle face: gap D - r_in - 0.5 (MODEL.md: touching at 0.8888 d);
+// Disk against a triangle face: gap D - r_in - 0.5 (docs/model.md: touching at 0.8888 d);
 // against a vertex: D - R_c - 0.5 (1e-12 d). Order of the arguments does not matter.
 TEST(AnalysisSurfaceGap, DiskToTriangleFaceAndVertexMatchGeometryWithin1e12) {
   EXPECT_NEAR(surface_gap_d(disk(1.2, 0), triangle(0, 0, kPi)), 1.2 - kRin - 0.5, 1e-12);

@@ -29,7 +29,7 @@ TEST(Restitution, HeadOnCollisionBouncesWithPointOne) {
 }
 
 // With Box2D's default threshold of 1 m/s the same slow impacts do not bounce at all
-// (MODEL.md): restitution below 0.005.
+// (docs/model.md): restitution below 0.005.
 TEST(Restitution, BoxDefaultThresholdSilencesSlowImpacts) {
   EXPECT_LT(std::abs(measured_restitution(0.2, 1.0)), 0.005);
 }

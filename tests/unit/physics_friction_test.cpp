@@ -1,4 +1,4 @@
-// Base friction: the coulomb model against Coulomb's law, the seed model against MODEL.md.
+// Base friction: the coulomb model against Coulomb's law, the seed model against the authors' rule (docs/model.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,7 +87,7 @@ TEST(CoulombFriction, SteadyForceBelowCapDoesNotMove) {
   EXPECT_LT(drift_under_small_force(BaseFriction::Coulomb, 1.4, 10000), 1e-6);
 }
 
-// The seed model's artifact (MODEL.md): under a steady force F below nu m g a grain still
+// The seed model's artifact (docs/model.md): under a steady force F below nu m g a grain still
 // creeps by F dt^2 / m per step, because its velocity is zeroed before the step integrates
 // the force again. F = 0.84 nu m g over 200 steps, within 2% (the force grows by 0.5% as the
 // grains close in; Box2D's float positions round each step's 4e-6 d move by up to 0.7%).
