@@ -17,7 +17,7 @@ column means the scene default (Coulomb, min_time 0).
 import csv
 import sys
 
-AUTHORS = [  # MODEL.md: the authors' program, DD, P = 10, seed friction, 3 seeds
+AUTHORS = [  # the authors' program as quoted by an earlier calibration (3 seeds; superseded by docs/reproduction.md section 0)
     ("0.053", "3.07", "3.91", "4.60"),
     ("1", "1.57", "1.77", "1.73"),
 ]

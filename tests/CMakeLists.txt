@@ -21,3 +21,8 @@ endif()
 
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
+
+# The distribution comparison with the authors' program: its converter, analysis and test.
+add_test(NAME authors_compare_script
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/authors_compare_test.py $<TARGET_FILE:magrains>
+                 ${CMAKE_SOURCE_DIR}/scripts)

@@ -16,4 +16,5 @@ void add_movie_command(CLI::App& app, int& exit_code);        // cmd_movie.cpp
 void add_render_command(CLI::App& app, int& exit_code);       // cmd_render.cpp
 void add_panel_command(CLI::App& app, int& exit_code);        // cmd_panel.cpp
 void add_gallery_command(CLI::App& app, int& exit_code);      // cmd_gallery.cpp
+void add_analyse_command(CLI::App& app, int& exit_code);      // cmd_analyse.cpp
 }  // namespace mg::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   mg::cli::add_render_command(app, exit_code);
   mg::cli::add_panel_command(app, exit_code);
   mg::cli::add_gallery_command(app, exit_code);
+  mg::cli::add_analyse_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

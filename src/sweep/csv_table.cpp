@@ -32,6 +32,13 @@ double CsvTable::number(std::size_t row, int col) const {
   throw InputError(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" + s + ")");
 }
 
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 CsvTable parse_csv(std::string_view text, const std::string& source) {
   CsvTable t;
   t.source = source;

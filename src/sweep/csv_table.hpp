@@ -18,6 +18,9 @@ struct CsvTable {
   double number(std::size_t row, int col) const;
 };
 
+// A CSV cell as written: quoted (quotes doubled) when it holds a comma, a quote or a newline.
+std::string csv_cell(const std::string& s);
+
 CsvTable parse_csv(std::string_view text, const std::string& source);
 CsvTable load_csv(const std::string& path);
 

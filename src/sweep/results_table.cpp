@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "sweep/csv_table.hpp"
 #include "sweep/statistics.hpp"
 
 namespace mg::sweep {
@@ -24,13 +25,7 @@ std::string num(double v) {
   return buf;
 }
 
-// A CSV cell: quoted when it holds a comma or a quote.
-std::string cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+std::string cell(const std::string& s) { return csv_cell(s); }
 
 std::string axis_label(const RunRecord& r, const std::string& key) {
   for (const auto& [k, v] : r.axes)

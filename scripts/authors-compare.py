@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""The distribution comparison of magrains with the authors' program (docs/reproduction.md).
+
+  authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv
+      Converts every finished run of the authors' program under AUTHORS_RUNS_DIR (folders
+      MIXTURE-muMU-n1N1/seedS/ with final.xvc, as scripts/authors-runs.sh writes them) into the
+      project's XYZ state and analyses it with `MAGRAINS analyse`, so that both programs'
+      final states are measured by the same code. Writes one row per run: the point, the
+      seed, <k_1>, <k_2>, <k>, cluster count, largest cluster, monomer fraction, the <k_1>
+      of the authors' own Box2D contact lists, grains outside the arena, CPU seconds.
+  authors-compare.py table AUTHORS.csv RESULTS.csv...
+      Prints the markdown table: per point and figure, mean +- standard error on each side,
+      the difference in combined standard errors (Welch's two-sample t) and its p value.
+
+final.xvc has a header line, then per grain: id x y angle vx vy omega type n_contacts ids...
+(positions in m = d, angle in rad, 3 decimals; the contact ids include the wall, id -100).
+"""
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+TRIANGLE_SIDE = math.sqrt(math.pi / math.sqrt(3.0))
+RADIUS = {"D": 0.5, "T": TRIANGLE_SIDE / math.sqrt(3.0)}
+SHAPE = {"D": "disk", "T": "triangle"}
+ARENA_SIDES, ARENA_R = 40, 22.5
+FIGURES = ["k1", "k2", "k", "cluster_count", "largest_cluster", "monomer_fraction"]
+LABELS = {"k1": "<k_1>", "k2": "<k_2>", "k": "<k>", "cluster_count": "clusters",
+          "largest_cluster": "largest", "monomer_fraction": "monomer frac."}
+
+
+def fail(msg):
+    print(f"authors-compare: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_xvc(path):
+    grains = []
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            if line.lstrip().startswith("#") or not line.strip():
+                continue
+            w = line.split()
+            try:
+                nc = int(w[8])
+                grains.append({"id": int(w[0]), "x": float(w[1]), "y": float(w[2]), "a": float(w[3]),
+                               "vx": float(w[4]), "vy": float(w[5]), "w": float(w[6]), "type": int(w[7]),
+                               "contacts": [int(c) for c in w[9:9 + nc]]})
+            except (IndexError, ValueError):
+                fail(f"{path}:{n}: not a final.xvc grain line")
+    if not grains:
+        fail(f"{path}: no grains")
+    return grains
+
+
+def xyz_text(grains, mixture, mu):
+    """The project's extended XYZ (src/io/xyz.hpp), grains in id order."""
+    L = 2 * ARENA_R
+    props = ("id:I:1:species:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:"
+             "degree:I:1:velo:R:3:omega:R:1:angle:R:1")
+    out = [str(len(grains)),
+           f'Lattice="{L} 0 0 0 {L} 0 0 0 1" Origin="{-ARENA_R} {-ARENA_R} -0.5" Properties={props} '
+           f'pbc="F F F" Time=0 step=0 arena_sides={ARENA_SIDES} arena_circumradius_d={ARENA_R}']
+    for i, g in enumerate(sorted(grains, key=lambda g: g["id"])):
+        s = mixture[g["type"] - 1]
+        m = mu if g["type"] == 1 else -1.0
+        a = g["a"]
+        out.append(f'{i} type{g["type"]} {g["x"]!r} {g["y"]!r} 0 0 0 {math.sin(a / 2)!r} {math.cos(a / 2)!r} '
+                   f'{RADIUS[s]!r} {SHAPE[s]} {m!r} -1 0 {g["vx"]!r} {g["vy"]!r} 0 {g["w"]!r} {a!r}')
+    return "\n".join(out) + "\n"
+
+
+def box2d_k1(grains):
+    """<k_1> from the authors' own contact lists (Box2D IsTouching), walls dropped."""
+    t1 = [g for g in grains if g["type"] == 1]
+    return sum(len([c for c in g["contacts"] if c > 0]) for g in t1) / len(t1) if t1 else float("nan")
+
+
+def metrics(magrains, root, out_csv):
+    rows = []
+    for point in sorted(os.listdir(root)):
+        pdir = os.path.join(root, point)
+        try:
+            mixture, mu, n1 = point.split("-")
+            mu = float(mu[2:])
+        except ValueError:
+            continue
+        for seed in sorted(os.listdir(pdir)):
+            xvc = os.path.join(pdir, seed, "final.xvc")
+            if not seed.startswith("seed") or seed.endswith(".tmp") or not os.path.exists(xvc):
+                continue
+            grains = read_xvc(xvc)
+            with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
+                f.write(xyz_text(grains, mixture, mu))
+            try:
+                res = subprocess.run([magrains, "analyse", f.name], capture_output=True, text=True)
+            finally:
+                os.unlink(f.name)
+            if res.returncode != 0:
+                fail(f"{xvc}: magrains analyse failed: {res.stderr.strip()}")
+            a = next(csv.DictReader(res.stdout.splitlines()))
+            outside = sum(1 for g in grains if math.hypot(g["x"], g["y"]) > ARENA_R)
+            cpu = open(os.path.join(pdir, seed, "cpu_seconds")).read().strip()
+            rows.append({"mixture": mixture, "dipole_ratio": mu, "n_type1": int(n1[2:]),
+                         "seed": int(seed[4:]), **{k: a[k] for k in FIGURES},
+                         "k1_box2d_contacts": box2d_k1(grains), "outside_arena": outside, "cpu_seconds": cpu})
+    if not rows:
+        fail(f"{root}: no finished runs (MIXTURE-muMU-n1N1/seedS/final.xvc)")
+    tmp = out_csv + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, out_csv)
+    print(f"authors-compare: {len(rows)} runs -> {out_csv}", file=sys.stderr)
+
+
+def mean_se(xs):
+    n = len(xs)
+    m = sum(xs) / n
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1)) if n > 1 else float("nan")
+    return m, sd / math.sqrt(n), sd, n
+
+
+def welch(a, b):
+    """Welch's t and its two-sided p value (Student t with Welch-Satterthwaite dof)."""
+    ma, sa, _, na = mean_se(a)
+    mb, sb, _, nb = mean_se(b)
+    se = math.hypot(sa, sb)
+    if not se > 0:
+        return 0.0 if ma == mb else float("inf"), 1.0 if ma == mb else 0.0
+    t = (ma - mb) / se
+    dof = se ** 4 / (sa ** 4 / (na - 1) + sb ** 4 / (nb - 1))
+    return t, t_sf2(abs(t), dof)
+
+
+def t_sf2(t, dof):
+    """Two-sided tail of Student's t: the regularised incomplete beta I_{dof/(dof+t^2)}(dof/2, 1/2)."""
+    x = dof / (dof + t * t)
+    return betainc(dof / 2, 0.5, x)
+
+
+def betainc(a, b, x):
+    if x <= 0:
+        return 0.0
+    if x >= 1:
+        return 1.0
+    lbeta = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log(1 - x)
+    if x > (a + 1) / (a + b + 2):
+        return 1 - betainc(b, a, 1 - x)
+    # Lentz's continued fraction (Numerical Recipes' betacf).
+    tiny, c, d = 1e-300, 1.0, 1 - (a + b) * x / (a + 1)
+    d = 1 / (d if abs(d) > tiny else tiny)
+    h = d
+    for m in range(1, 300):
+        for num in (m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
+                    -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))):
+            d = 1 + num * d
+            d = 1 / (d if abs(d) > tiny else tiny)
+            c = 1 + num / c
+            c = c if abs(c) > tiny else tiny
+            h *= d * c
+    return math.exp(lbeta) * h / a
+
+
+def load(path, key_of):
+    groups = {}
+    try:
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                groups.setdefault(key_of(r), []).append(r)
+    except (OSError, KeyError, ValueError) as e:
+        fail(f"{path}: {e}")
+    return groups
+
+
+def table(authors_csv, results_csvs):
+    theirs = load(authors_csv, lambda r: (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"])))
+    ours = {}
+    for p in results_csvs:
+        for k, v in load(p, lambda r: (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"]))).items():
+            ours.setdefault(k, []).extend(v)
+    column = {"k1": "k1_mean", "k2": "k2_mean", "k": "k_mean"}
+    print("| point | figure | authors' program | magrains | t | p |")
+    print("|---|---|---|---|---|---|")
+    worst = 0.0
+    for key in sorted(theirs):
+        if key not in ours:
+            continue
+        mix, mu, n1 = key
+        phi = f"{n1}/{300 - n1}"
+        for fig in FIGURES:
+            a = [float(r[fig]) for r in theirs[key]]
+            b = [float(r[column.get(fig, fig)]) for r in ours[key]]
+            if len(a) < 2 or len(b) < 2:
+                continue
+            t, p = welch(a, b)
+            worst = max(worst, abs(t))
+            ma, sa, _, na = mean_se(a)
+            mb, sb, _, nb = mean_se(b)
+            flag = " **" if abs(t) > 2 else ""
+            dec = 1 if fig in ("cluster_count", "largest_cluster") else 3
+            print(f"| {mix} mu {mu:g}, N_1/N_2 {phi} | {LABELS[fig]} | {ma:.{dec}f} ± {sa:.{dec}f} ({na}) | "
+                  f"{mb:.{dec}f} ± {sb:.{dec}f} ({nb}) | {t:+.2f}{flag} | {p:.3f} |")
+    print(f"\nLargest |t|: {worst:.2f}", file=sys.stderr)
+
+
+def main(argv):
+    if len(argv) >= 4 and argv[0] == "metrics":
+        metrics(argv[1], argv[2], argv[3])
+    elif len(argv) >= 3 and argv[0] == "table":
+        table(argv[1], argv[2:])
+    else:
+        fail("usage: authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv | table AUTHORS.csv RESULTS.csv...")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Runs the authors' own program (selfMag 1.6, repository manuxch/granujas) over a list of
+# points and seeds, for the distribution comparison of docs/reproduction.md. The program is
+# built outside this repository (docs/reproduction.md says how); this script only writes its
+# input files, from the facts of docs/model.md, and runs it. Resumable: a run whose final.xvc
+# exists is skipped, so an interrupted batch is continued by running the same command again.
+#
+#   scripts/authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST
+#
+# POINTS_FILE: one point per line, "MIXTURE MU_RATIO N1 N2" (e.g. "DD 5 15 285"); # comments.
+# Each run goes to OUT_DIR/MIXTURE-muMU-n1N1/seedS/ with params.ini, final.xvc, energias.dat
+# and cpu_seconds (user + system CPU of the process, from bash's times).
+set -euo pipefail
+selfmag=${1:?usage: authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST}
+out=${2:?}; jobs=${3:?}; points=${4:?}; first=${5:?}; last=${6:?}
+[ -x "$selfmag" ] || { echo "authors-runs: $selfmag: not an executable" >&2; exit 2; }
+[ -r "$points" ] || { echo "authors-runs: $points: cannot read" >&2; exit 2; }
+
+# The input file of the program, word by word (it reads "key: value" pairs and, after
+# noTipoGranos, one line per type: count, radius (a triangle's circumradius), sides, density,
+# friction, restitution, dipole moment in A m^2, reverse flag).
+params() {  # MIXTURE MU N1 N2 SEED
+  local shape1 shape2 m1
+  shape() { if [ "$1" = D ]; then echo "0.5 1"; else echo "0.77756 3"; fi; }
+  shape1=$(shape "${1:0:1}"); shape2=$(shape "${1:1:1}")
+  # 6447 A m^2 per unit of mu: 3e-7 m^2 / d^4 = 1.62 F_w with g = 9.8 m/s^2.
+  m1=$(awk -v mu="$2" 'BEGIN { printf "%.6g", 6447 * mu }')
+  cat <<P
+Radio_caja: 22.5
+n_vertices: 40
+Caja_fric: 0.5
+Caja_rest: 0.1
+fricGB_static: 0.5
+fricGB_dynamic: 0.5
+noTipoGranos: 2
+$3 $shape1 1.0 0.5 0.1 $m1 0
+$4 $shape2 1.0 0.5 0.1 -6447 0
+timeStep: 0.001
+tMax: 1000.0
+finEkin: 1.039
+pIter: 50
+vIter: 50
+g: 9.8
+noise: 0.04164
+noiseFreq: 10
+tNoiseOff: 10.0
+atenuacion_rot: 0.95
+Bullets: T
+RandomSeed: $5
+saveFrameFreq: 100000000
+preFrameFile: frm
+xvc_Freq: 100000000
+xvc_File: xvc
+enerFreq: 50
+enerFile: energias.dat
+finXVCFile: final.xvc
+P
+}
+
+one_run() {  # MIXTURE MU N1 N2 SEED
+  local dir="$out/$1-mu$2-n1$3/seed$5"
+  [ -s "$dir/final.xvc" ] && return 0
+  rm -rf "$dir.tmp" && mkdir -p "$dir.tmp"
+  params "$@" > "$dir.tmp/params.ini"
+  ( cd "$dir.tmp" && { time -p "$selfmag" params.ini > log.txt 2>&1; } 2> time.txt )
+  awk '/^user|^sys/ { s += $2 } END { print s }' "$dir.tmp/time.txt" > "$dir.tmp/cpu_seconds"
+  rm -rf "$dir" && mv "$dir.tmp" "$dir"
+  echo "authors-runs: $1 mu $2 n1 $3 seed $5: $(cat "$dir/cpu_seconds") s CPU" >&2
+}
+export -f one_run params
+export selfmag out
+
+# Seed-major order: a partial batch covers every point with its first seeds.
+for s in $(seq "$first" "$last"); do
+  grep -v '^\s*#' "$points" | grep -v '^\s*$' | while read -r mix mu n1 n2; do
+    echo "$mix $mu $n1 $n2 $s"
+  done
+done | xargs -P "$jobs" -L 1 bash -c 'one_run "$@"' _

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Tests of scripts/authors-compare.py, the distribution comparison with the authors' program.
+
+1. metrics: a hand-made final.xvc (the authors' output format) of a type-1 disk with two
+   type-2 disks touching it on either side, a lone type-2 disk, and a type-1 disk outside the
+   arena, is converted and analysed by `magrains analyse`: <k_1> = (2 + 0)/2 = 1 exactly,
+   <k_2> = (1 + 1 + 0)/3, 3 clusters with the largest of 3, 2 monomers of 3 clusters, the
+   Box2D contact lists giving the same <k_1> (the wall id -100 dropped), 1 grain outside.
+2. welch: the two-sided p of Welch's t test against known values of Student's t
+   (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3.
+3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
+   samples are not.
+usage: authors_compare_test.py MAGRAINS_BINARY SCRIPTS_DIR
+"""
+import csv
+import importlib.util
+import io
+import os
+import sys
+import tempfile
+from contextlib import redirect_stdout
+
+magrains, scripts = sys.argv[1], sys.argv[2]
+spec = importlib.util.spec_from_file_location("authors_compare", os.path.join(scripts, "authors-compare.py"))
+ac = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(ac)
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+XVC = """  #id       xc       yc      ang       xv       yv     angV  t nc c1 c2 ...
+    5    0.000    0.000    0.100    0.000    0.000    0.000  1 2 4 3
+    4    0.998    0.000    0.000    0.000    0.000    0.000  2 1 5
+    3   -0.998    0.000    0.000    0.000    0.000    0.000  2 2 5 -100
+    2    5.000    5.000    0.000    0.000    0.000    0.000  2 0
+    1   30.000    0.000    0.000    0.000    0.000    0.000  1 0
+"""
+
+with tempfile.TemporaryDirectory() as d:
+    run = os.path.join(d, "runs", "DD-mu3-n12", "seed7")
+    os.makedirs(run)
+    open(os.path.join(run, "final.xvc"), "w").write(XVC)
+    open(os.path.join(run, "cpu_seconds"), "w").write("1.5\n")
+    out = os.path.join(d, "authors.csv")
+    ac.metrics(magrains, os.path.join(d, "runs"), out)
+    rows = list(csv.DictReader(open(out)))
+    check(len(rows) == 1, f"one run read (got {len(rows)})")
+    r = rows[0]
+    check((r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"]), int(r["seed"])) == ("DD", 3.0, 2, 7),
+          f"point and seed from the folder names (got {r})")
+    check(abs(float(r["k1"]) - 1.0) < 1e-12, f"<k_1> = 1 (got {r['k1']})")
+    check(abs(float(r["k2"]) - 2 / 3) < 1e-9, f"<k_2> = 2/3 (got {r['k2']})")
+    check(int(r["cluster_count"]) == 3 and int(r["largest_cluster"]) == 3, f"3 clusters, largest 3 (got {r})")
+    check(abs(float(r["monomer_fraction"]) - 2 / 3) < 1e-9, f"monomer fraction 2/3 (got {r['monomer_fraction']})")
+    check(abs(float(r["k1_box2d_contacts"]) - 1.0) < 1e-12, f"Box2D contact <k_1> = 1 (got {r['k1_box2d_contacts']})")
+    check(int(r["outside_arena"]) == 1, f"one grain outside the arena (got {r['outside_arena']})")
+
+check(abs(ac.welch([0, 0], [0, 0])[1] - 1.0) < 1e-12, "equal constant samples: p = 1")
+check(abs(ac.t_sf2(2.1009, 18) - 0.05) < 1e-3, "t = 2.1009, 18 dof: p = 0.05")
+check(abs(ac.t_sf2(1.0, 1e6) - 0.3173) < 1e-3, "t = 1, large dof: p = 0.3173")
+
+with tempfile.TemporaryDirectory() as d:
+    def write(name, k1s, k1_column):
+        """A table with the authors' columns (k1, k2, k) or the sweep's (k1_mean, ...)."""
+        p = os.path.join(d, name)
+        cols = ["k1", "k2", "k"] if k1_column == "k1" else ["k1_mean", "k2_mean", "k_mean"]
+        with open(p, "w") as f:
+            f.write("mixture,dipole_ratio,n_type1,seed," + ",".join(cols + ac.FIGURES[3:]) + "\n")
+            for i, k in enumerate(k1s):
+                f.write(f"DD,5,15,{i + 1},{k},0.1,0.2,200,5,0.9\n")
+        return p
+    theirs = write("a.csv", [1.0, 1.1, 0.9, 1.0], "k1")
+    same = write("b.csv", [1.05, 0.95, 1.0, 1.0], "k1_mean")
+    far = write("c.csv", [2.0, 2.1, 1.9, 2.0], "k1_mean")
+    for path, flagged in ((same, False), (far, True)):
+        buf = io.StringIO()
+        with redirect_stdout(buf):
+            ac.table(theirs, [path])
+        k1_line = [l for l in buf.getvalue().splitlines() if "<k_1>" in l]
+        check(len(k1_line) == 1, f"one <k_1> row in the table ({buf.getvalue()!r})")
+        check(len(k1_line) == 1 and ("**" in k1_line[0]) == flagged,
+              f"{'flagged' if flagged else 'not flagged'}: {k1_line}")
+
+print("authors_compare_test:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
+sys.exit(1 if failures else 0)
