@@ -1,4 +1,5 @@
-// magrains plot AGGREGATE.csv [--out FILE.png] [--band sd|se] [--clusters FILE.png]
+// magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
+//               [--clusters FILE.png|.pdf|.svg]
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -14,24 +15,34 @@ namespace mg::cli {
 void add_plot_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plot", "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv");
   struct Args {
-    std::string aggregate, out = "fig3.png", band = "sd", clusters;
+    std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters;
     bool no_clusters = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("aggregate", a->aggregate, "aggregate.csv written by `magrains sweep` or `collect`")->required();
-  cmd->add_option("--out", a->out, "Figure 3 PNG (its .dat and .gp are written beside it)")->capture_default_str();
+  cmd->add_option("--out", a->out, "Figure 3 as .png, .pdf or .svg (its .dat and .gp are written beside it)")
+      ->capture_default_str();
   cmd->add_option("--band", a->band, "Shaded band: sd (over seeds) or se (standard error of the mean)")
       ->check(CLI::IsMember({"sd", "se"}))
       ->capture_default_str();
+  cmd->add_option("--spread", a->spread, "The spread drawn: band (shaded), bars (error bars) or none")
+      ->check(CLI::IsMember({"band", "bars", "none"}))
+      ->capture_default_str();
   cmd->add_option("--clusters", a->clusters,
-                  "Cluster-size PNG, from cluster_sizes.csv beside AGGREGATE (default: cluster-sizes.png beside --out)");
+                  "Cluster-size figure (.png, .pdf, .svg), from cluster_sizes.csv beside AGGREGATE "
+                  "(default: cluster-sizes beside --out, in its format)");
   cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
   cmd->callback([a, &exit_code] {
     namespace fs = std::filesystem;
+    sweep::Figure3Options options;
+    options.format = sweep::plot_format(a->out);
+    const sweep::PlotFormat cluster_format =
+        a->clusters.empty() ? options.format : sweep::plot_format(a->clusters, "--clusters");
     const sweep::CsvTable agg = sweep::load_csv(a->aggregate);
-    const sweep::Band band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
-    sweep::render_with_gnuplot(a->out, [&](const std::string& data, const std::string& png) {
-      return sweep::figure3(agg, band, data, png);
+    options.band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
+    options.spread = a->spread == "bars" ? sweep::Spread::Bars : a->spread == "none" ? sweep::Spread::None : sweep::Spread::Band;
+    sweep::render_with_gnuplot(a->out, options.format, [&](const std::string& data, const std::string& name) {
+      return sweep::figure3(agg, options, data, name);
     });
     std::fprintf(stderr, "magrains: wrote %s (band: %s)\n", a->out.c_str(), a->band.c_str());
     if (!a->no_clusters) {
@@ -39,10 +50,12 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       if (!fs::exists(sizes)) {
         if (!a->clusters.empty()) throw InputError(sizes.string() + ": missing (needed for --clusters)");
       } else {
-        const fs::path png = a->clusters.empty() ? fs::path(a->out).parent_path() / "cluster-sizes.png" : fs::path(a->clusters);
+        const fs::path png = a->clusters.empty()
+                                 ? fs::path(a->out).parent_path() / ("cluster-sizes" + fs::path(a->out).extension().string())
+                                 : fs::path(a->clusters);
         const sweep::CsvTable table = sweep::load_csv(sizes.string());
-        sweep::render_with_gnuplot(png, [&](const std::string& data, const std::string& name) {
-          return sweep::cluster_size_figure(table, data, name);
+        sweep::render_with_gnuplot(png, cluster_format, [&](const std::string& data, const std::string& name) {
+          return sweep::cluster_size_figure(table, cluster_format, data, name);
         });
         std::fprintf(stderr, "magrains: wrote %s\n", png.string().c_str());
       }

@@ -4,11 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "sweep/plot_style.hpp"
 
 namespace mg::sweep {
 namespace {
@@ -20,14 +22,6 @@ std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-std::string mixture_color(const std::string& m) {
-  if (m == "DD") return "#1f77b4";
-  if (m == "TT") return "#d62728";
-  if (m == "DT") return "#2ca02c";
-  if (m == "TD") return "#9467bd";
-  return "#7f7f7f";
 }
 
 // Extra-axis columns (those between mix_ratio and point_hash) that take more than one
@@ -43,12 +37,18 @@ std::vector<int> extra_columns(const CsvTable& t) {
   return cols;
 }
 
+// A swept key and its value as a reader says it: "P = 5 steps" for propulsion.period_steps.
+std::string axis_value_label(const std::string& column, const std::string& value) {
+  if (column == "propulsion.period_steps") return "P = " + value + " steps";
+  if (column == "physics.base_friction") return value + " friction";
+  if (column == "stop.min_time_s") return "t_{min} = " + (value.empty() ? std::string("0") : value) + " s";
+  if (column == "physics.dt_s") return "dt = " + value + " s";
+  return column.substr(column.find('.') + 1) + " = " + value;
+}
+
 std::string extras_label(const CsvTable& t, std::size_t row, const std::vector<int>& cols) {
   std::string s;
-  for (int c : cols) {
-    std::string key = t.header[c].substr(t.header[c].find('.') + 1);
-    s += (s.empty() ? "" : ", ") + key + " " + t.rows[row][c];
-  }
+  for (int c : cols) s += (s.empty() ? "" : ", ") + axis_value_label(t.header[c], t.rows[row][c]);
   return s;
 }
 
@@ -69,10 +69,12 @@ std::string gp_quote(const std::string& s) {
   return out + "'";
 }
 
-// Enhanced-text titles: a literal underscore must be escaped (else it is a subscript).
+// Enhanced-text titles: a literal underscore must be escaped (else it is a subscript);
+// "_{" is a subscript meant as one.
 std::string literal(const std::string& s) {
   std::string out;
-  for (char c : s) out += c == '_' ? std::string("\\_") : std::string(1, c);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    out += s[i] == '_' && (i + 1 == s.size() || s[i + 1] != '{') ? std::string("\\_") : std::string(1, s[i]);
   return out;
 }
 
@@ -102,7 +104,38 @@ std::string phi_text(double phi) {
 
 }  // namespace
 
-GnuplotFigure figure3(const CsvTable& t, Band band, const std::string& data_name, const std::string& png_name) {
+PlotFormat plot_format(const std::string& out, const std::string& option) {
+  std::string ext = std::filesystem::path(out).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".png") return PlotFormat::Png;
+  if (ext == ".pdf") return PlotFormat::Pdf;
+  if (ext == ".svg") return PlotFormat::Svg;
+  throw InputError(option + " " + out + ": the file name must end in .png, .pdf or .svg");
+}
+
+std::string terminal_name(PlotFormat format) {
+  switch (format) {
+    case PlotFormat::Pdf: return "pdfcairo";
+    case PlotFormat::Svg: return "svg";
+    default: return "pngcairo";
+  }
+}
+
+std::string terminal_line(PlotFormat format, int w_px, int h_px, int font_pt) {
+  const std::string font = " enhanced font 'DejaVu Sans," + std::to_string(font_pt) + "'";
+  char size[64];
+  if (format == PlotFormat::Pdf)
+    std::snprintf(size, sizeof size, "%.3gin,%.3gin", w_px / 72.0, h_px / 72.0);
+  else
+    std::snprintf(size, sizeof size, "%d,%d", w_px, h_px);
+  std::string line = "set terminal " + terminal_name(format) + " size " + size;
+  if (format == PlotFormat::Svg) line += " dynamic";
+  return line + font + "\n";
+}
+
+GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const std::string& data_name,
+                      const std::string& out_name) {
+  const Band band = options.band;
   const int c_mix = t.column("mixture"), c_mu = t.column("dipole_ratio"), c_phi = t.column("mix_ratio");
   const int c_mean = t.column("k1_mean"), c_sd = t.column("k1_sd"), c_se = t.column("k1_se"), c_n = t.column("n");
   const auto extras = extra_columns(t);
@@ -127,13 +160,9 @@ GnuplotFigure figure3(const CsvTable& t, Band band, const std::string& data_name
     n_min = std::min(n_min, static_cast<int>(t.number(r, c_n)));
     n_max = std::max(n_max, static_cast<int>(t.number(r, c_n)));
   }
-  const std::vector<std::string> order = {"DD", "TT", "DT", "TD"};
   std::stable_sort(curve_keys.begin(), curve_keys.end(), [&](const std::string& a, const std::string& b) {
-    auto rank = [&](const std::string& k) {
-      auto it = std::find(order.begin(), order.end(), curves[k].mixture);
-      return it - order.begin();
-    };
-    if (rank(a) != rank(b)) return rank(a) < rank(b);
+    const int ra = mixture_rank(curves[a].mixture), rb = mixture_rank(curves[b].mixture);
+    if (ra != rb) return ra < rb;
     return natural_less(curves[a].extras, curves[b].extras);
   });
   std::vector<std::string> extra_list;
@@ -143,21 +172,22 @@ GnuplotFigure figure3(const CsvTable& t, Band band, const std::string& data_name
     if (std::find(extra_list.begin(), extra_list.end(), curves[k].extras) == extra_list.end())
       extra_list.push_back(curves[k].extras);
   }
-  // One mixture: colour by extra-axis value instead (the mixture is in the title).
+  // One mixture: colour by extra-axis value instead (the mixture is in the title). Every
+  // curve has its own marker and dash (plot_style.hpp).
   const bool colour_by_extra = mixtures_present.size() == 1 && extra_list.size() > 1;
-  const char* extra_palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
 
-  std::ostringstream data, plot_cmds;
+  std::ostringstream data;
   data << "# magrains Figure 3 data: <k_1> against mu_1/mu_2; band = mean -+ " << (band == Band::Sd ? "sd" : "se")
        << "\n# columns: mu_1/mu_2  k1_mean  band_low  band_high  k1_sd  k1_se  n\n";
   int block = 0;
   double ymax = 0;
   std::vector<std::string> panels;
+  std::set<std::string> keyed;  // curve titles already in a key: a panel repeats none
   for (std::size_t p = 0; p < phis.size(); ++p) {
     std::ostringstream cmds;
-    bool first = true;
-    for (const auto& key : curve_keys) {
-      const Curve& cv = curves[key];
+    bool first = true, new_titles = false;
+    for (std::size_t k = 0; k < curve_keys.size(); ++k) {
+      const Curve& cv = curves[curve_keys[k]];
       std::vector<std::size_t> rows;
       for (std::size_t r : cv.rows)
         if (std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phis[p]) < 1e-9) rows.push_back(r);
@@ -168,44 +198,59 @@ GnuplotFigure figure3(const CsvTable& t, Band band, const std::string& data_name
       for (std::size_t r : rows) {
         const double mean = t.number(r, c_mean), sd = t.number(r, c_sd), se = t.number(r, c_se);
         const double w = band == Band::Sd ? sd : se;
-        const double half = std::isnan(w) ? 0 : w;
+        const double half = std::isnan(w) || options.spread == Spread::None ? 0 : w;
         ymax = std::max(ymax, mean + half);
         data << num(t.number(r, c_mu)) << " " << num(mean) << " " << num(mean - half) << " " << num(mean + half) << " "
              << num(sd) << " " << num(se) << " " << num(t.number(r, c_n)) << "\n";
       }
       data << "\n\n";
-      const auto variant = std::find(extra_list.begin(), extra_list.end(), cv.extras) - extra_list.begin();
-      const std::string color = colour_by_extra ? extra_palette[variant % 7] : mixture_color(cv.mixture);
-      const auto dash = colour_by_extra ? 1 : variant + 1;
-      const std::string title = literal(cv.mixture + (cv.extras.empty() ? "" : " (" + cv.extras + ")"));
-      cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
-           << " using 1:3:4 with filledcurves lc rgb '" << color << "' notitle, \\\n     '' index " << block
-           << " using 1:2 with linespoints lw 2 pt 7 ps 0.8 dt " << dash << " lc rgb '" << color << "' title "
-           << gp_quote(title);
+      const auto variant = static_cast<int>(std::find(extra_list.begin(), extra_list.end(), cv.extras) - extra_list.begin());
+      const SeriesStyle style = series_style(colour_by_extra ? variant : mixture_rank(cv.mixture), static_cast<int>(k));
+      const std::string title =
+          colour_by_extra ? literal(cv.extras) : literal(mixture_label(cv.mixture) + (cv.extras.empty() ? "" : ", " + cv.extras));
+      const std::string color = "lc rgb '" + style.color + "'";
+      cmds << (first ? "plot " : ", \\\n     ");
+      if (options.spread == Spread::Band)
+        cmds << gp_quote(data_name) << " index " << block << " using 1:3:4 with filledcurves " << color
+             << " notitle, \\\n     ";
+      if (options.spread == Spread::Bars)
+        cmds << gp_quote(data_name) << " index " << block << " using 1:2:3:4 with yerrorbars " << color
+             << " pt " << style.point_type << " ps 0.8 lw 1.5 notitle, \\\n     ";
+      cmds << gp_quote(data_name) << " index " << block << " using 1:2 with linespoints lw 2 ps 1.1 "
+           << gnuplot_style(style) << " title " << gp_quote(title);
+      new_titles = keyed.insert(title).second || new_titles;
       first = false;
       ++block;
     }
     char title[128];
     std::snprintf(title, sizeof title, "(%c) φ_1/φ_2 = %s", char('a' + p), phi_text(phis[p]).c_str());
-    panels.push_back(std::string("set title ") + gp_quote(title) + "\n" + cmds.str() + "\n");
+    panels.push_back(std::string("set title ") + gp_quote(title) + "\n" + (new_titles ? "set key on\n" : "set key off\n") +
+                     cmds.str() + "\n");
   }
-  const std::string band_text = band == Band::Sd ? "shaded: mean ± 1 sd over seeds" : "shaded: mean ± 1 standard error";
+  const std::string spread_text = options.spread == Spread::None ? "means only"
+                                  : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
+                                        (band == Band::Sd ? ": mean ± 1 sd over seeds" : ": mean ± 1 standard error");
   const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
+  std::string key_title = "type 1 + type 2";
+  if (colour_by_extra) key_title = literal(mixture_label(*mixtures_present.begin()));
   std::ostringstream s;
-  s << "# magrains plot: Figure 3 (regenerate the PNG with `gnuplot " << "<this file>`)\n"
-    << "set terminal pngcairo size " << 520 * phis.size() + 60 << ",560 enhanced font 'DejaVu Sans,12'\n"
-    << "set output " << gp_quote(png_name) << "\n"
+  s << "# magrains plot: Figure 3 (regenerate the figure with `gnuplot " << "<this file>`)\n"
+    << terminal_line(options.format, 520 * static_cast<int>(phis.size()) + 60, 560, 12)
+    << "set output " << gp_quote(out_name) << "\n"
     << "set multiplot layout 1," << phis.size() << " title "
-    << gp_quote("⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + band_text + ")") << "\n"
+    << gp_quote("⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + spread_text + ")") << "\n"
     << "set xlabel 'μ_1/μ_2'\nset ylabel '⟨k_1⟩'\nset xrange [0.8:5.2]\nset xtics 1\n"
-    << "set yrange [0:" << num(std::ceil(std::max(ymax, 1.0) * 1.1 * 2) / 2) << "]\n"
-    << "set grid\nset key top left font ',10'\nset style fill transparent solid 0.18 noborder\n";
+    // Head room above the curves for the key (about a third of the height).
+    << "set yrange [0:" << num(std::ceil(std::max(ymax, 1.0) * 1.5 * 2) / 2) << "]\n"
+    << "set grid\nset key top left font ',10' spacing 1.1 title " << gp_quote(key_title) << " left opaque\n"
+    << "set style fill transparent solid 0.15 noborder\n";
   for (const auto& p : panels) s << p;
   s << "unset multiplot\n";
   return {data.str(), s.str()};
 }
 
-GnuplotFigure cluster_size_figure(const CsvTable& t, const std::string& data_name, const std::string& png_name) {
+GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const std::string& data_name,
+                                  const std::string& out_name) {
   const int c_mix = t.column("mixture"), c_mu = t.column("dipole_ratio"), c_phi = t.column("mix_ratio");
   const int c_size = t.column("size"), c_frac = t.column("grain_fraction"), c_n = t.column("n");
   const auto extras = extra_columns(t);
@@ -218,21 +263,33 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, const std::string& data_nam
         mixtures.push_back(m);
         break;
       }
-  const auto mus = distinct(t, c_mu);
+  // Series: one per mu_1/mu_2 (and extra-axis value), styled by their order in the table.
+  std::vector<std::string> series;
+  auto series_key = [&](std::size_t r) {
+    return "μ_1/μ_2 = " + t.rows[r][c_mu] + (extras.empty() ? "" : ", " + literal(extras_label(t, r, extras)));
+  };
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (std::find(series.begin(), series.end(), series_key(r)) == series.end()) series.push_back(series_key(r));
+  std::stable_sort(series.begin(), series.end(), natural_less);
   std::ostringstream data, s;
   data << "# magrains cluster-size data: fraction of grains in clusters of s grains (mean over seeds)\n"
        << "# columns: s  grain_fraction  clusters_per_run  n\n";
   s << "# magrains plot: cluster-size distribution\n"
-    << "set terminal pngcairo size " << 380 * mixtures.size() + 60 << "," << 300 * phis.size() + 60
-    << " enhanced font 'DejaVu Sans,10'\n"
-    << "set output " << gp_quote(png_name) << "\n"
+    << terminal_line(format, 380 * static_cast<int>(mixtures.size()) + 60, 300 * static_cast<int>(phis.size()) + 60, 10)
+    << "set output " << gp_quote(out_name) << "\n"
     << "set multiplot layout " << phis.size() << "," << mixtures.size()
     << " title 'Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2'\n"
-    << "set logscale x\nset xrange [0.8:300]\nset yrange [0:1]\nset grid\nset key top right font ',9'\n"
+    << "set logscale x\nset xrange [0.8:300]\nset grid\n"
     << "set xlabel 'cluster size s (grains)'\nset ylabel 'grain fraction'\n";
   int block = 0;
-  const char* palette[] = {"#440154", "#3b528b", "#21918c", "#5ec962", "#c8a800", "#fde725"};
+  bool key_drawn = false;
   for (double phi : phis) {
+    // The row's y range: its largest fraction, rounded up to a tenth.
+    double row_max = 0;
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+      if (std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phi) < 1e-9 && !std::isnan(t.number(r, c_frac)))
+        row_max = std::max(row_max, t.number(r, c_frac));
+    s << "set yrange [0:" << num(std::min(1.0, std::max(0.1, std::ceil(row_max * 1.08 * 10) / 10))) << "]\n";
     for (const auto& mix : mixtures) {
       std::ostringstream cmds;
       bool first = true;
@@ -240,27 +297,32 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, const std::string& data_nam
       std::map<std::string, std::vector<std::size_t>> rows_of;
       for (std::size_t r = 0; r < t.rows.size(); ++r) {
         if (t.rows[r][c_mix] != mix || std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phi) > 1e-9) continue;
-        const std::string key = "μ_1/μ_2 = " + t.rows[r][c_mu] +
-                                (extras.empty() ? "" : " (" + literal(extras_label(t, r, extras)) + ")");
+        const std::string key = series_key(r);
         if (!rows_of.count(key)) keys.push_back(key);
         rows_of[key].push_back(r);
       }
       for (const auto& key : keys) {
         const auto& rows = rows_of[key];
-        const double mu = t.number(rows.front(), c_mu);
-        const auto mi = std::find(mus.begin(), mus.end(), std::round(mu * 1000) / 1000) - mus.begin();
+        const int k = static_cast<int>(std::find(series.begin(), series.end(), key) - series.begin());
         data << "# " << mix << ", phi_1/phi_2 = " << phi_text(phi) << ", " << key << "\n";
         for (std::size_t r : rows)
           data << num(t.number(r, c_size)) << " " << num(t.number(r, c_frac)) << " "
                << num(t.number(r, t.column("clusters_per_run"))) << " " << num(t.number(r, c_n)) << "\n";
         data << "\n\n";
         cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
-             << " using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb '" << palette[mi % 6] << "' title "
+             << " using 1:2 with linespoints ps 0.6 lw 1.5 " << gnuplot_style(series_style(k, k)) << " title "
              << gp_quote(key);
         first = false;
         ++block;
       }
-      s << "set title " << gp_quote(mix + ", φ_1/φ_2 = " + phi_text(phi)) << "\n";
+      s << "set title " << gp_quote(mixture_label(mix) + ", φ_1/φ_2 = " + phi_text(phi)) << "\n";
+      // One key for the whole figure, in the first panel that has curves.
+      if (!first && !key_drawn) {
+        s << "set key top right font ',9' opaque\n";
+        key_drawn = true;
+      } else {
+        s << "set key off\n";
+      }
       if (first) s << "set label 1 'no data' at graph 0.4,0.5\nplot NaN notitle\nunset label 1\n";
       else s << cmds.str() << "\n";
     }

@@ -13,18 +13,39 @@
 namespace mg::sweep {
 
 enum class Band { Sd, Se };
+// How the spread is drawn: a shaded band, error bars, or not at all.
+enum class Spread { Band, Bars, None };
+// The file written: PNG (pngcairo), PDF (pdfcairo) or SVG (svg), by the extension.
+enum class PlotFormat { Png, Pdf, Svg };
+
+// From the extension of `out` (.png, .pdf, .svg, any case); InputError naming `option` and
+// the file otherwise.
+PlotFormat plot_format(const std::string& out, const std::string& option = "--out");
+// "set terminal ..." for a figure of w x h pixels (PDF: at 72 points per inch) with text of
+// `font_pt` points: the same layout in every format.
+std::string terminal_line(PlotFormat format, int w_px, int h_px, int font_pt);
+// gnuplot's name of the terminal: pngcairo, pdfcairo or svg.
+std::string terminal_name(PlotFormat format);
+
+struct Figure3Options {
+  Band band = Band::Sd;
+  Spread spread = Spread::Band;
+  PlotFormat format = PlotFormat::Png;
+};
 
 struct GnuplotFigure {
   std::string data;    // the plotted numbers, blocks separated by two blank lines
-  std::string script;  // gnuplot script reading `data_name` and writing `png_name`
+  std::string script;  // gnuplot script reading `data_name` and writing `out_name`
 };
 
 // From aggregate.csv. Throws InputError when a column is missing or no row is usable.
-GnuplotFigure figure3(const CsvTable& aggregate, Band band, const std::string& data_name,
-                      const std::string& png_name);
+GnuplotFigure figure3(const CsvTable& aggregate, const Figure3Options& options, const std::string& data_name,
+                      const std::string& out_name);
 
 // From cluster_sizes.csv: rows phi_1/phi_2, columns mixtures; fraction of grains in
 // clusters of size s against s, one curve per mu_1/mu_2 (and extra-axis value).
-GnuplotFigure cluster_size_figure(const CsvTable& sizes, const std::string& data_name, const std::string& png_name);
+// Each row of panels has its own y range; one key, in the first panel.
+GnuplotFigure cluster_size_figure(const CsvTable& sizes, PlotFormat format, const std::string& data_name,
+                                  const std::string& out_name);
 
 }  // namespace mg::sweep

@@ -39,15 +39,16 @@ std::string first_line(const std::string& s) {
 
 }  // namespace
 
-void render_with_gnuplot(const fs::path& png,
+void render_with_gnuplot(const fs::path& png, PlotFormat format,
                          const std::function<GnuplotFigure(const std::string&, const std::string&)>& make) {
+  const std::string terminal = terminal_name(format);
   std::string out;
   if (run_capture("command -v gnuplot", out) != 0)
-    throw RuntimeFailure("gnuplot not found: `magrains plot` needs gnuplot with the pngcairo terminal "
-                         "(Debian/Ubuntu: apt-get install gnuplot-nox)");
+    throw RuntimeFailure("gnuplot not found: `magrains plot` needs gnuplot with the " + terminal +
+                         " terminal (Debian/Ubuntu: apt-get install gnuplot-nox)");
   out.clear();
-  if (run_capture("gnuplot -e 'set terminal pngcairo'", out) != 0)
-    throw RuntimeFailure("gnuplot has no pngcairo terminal: " + first_line(out) +
+  if (run_capture("gnuplot -e 'set terminal " + terminal + "'", out) != 0)
+    throw RuntimeFailure("gnuplot has no " + terminal + " terminal: " + first_line(out) +
                          " (Debian/Ubuntu: gnuplot-nox provides it)");
   const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
   ensure_directory(dir);

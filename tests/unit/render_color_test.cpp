@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "cvd_support.hpp"
 #include "render/color.hpp"
 #include "render/grain_colors.hpp"
 #include "render/render_options.hpp"
@@ -11,19 +12,12 @@
 namespace mg::render {
 namespace {
 
-double to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+using mg::testing::to_linear;
 double luminance(const Rgba& c) {
   return 0.2126 * to_linear(c.r) + 0.7152 * to_linear(c.g) + 0.0722 * to_linear(c.b);
 }
-
-// Machado, Oliveira & Fernandes (2009) full-severity simulation matrices, linear RGB.
-std::array<double, 3> simulate(const Rgba& c, const double m[3][3]) {
-  const double v[3] = {to_linear(c.r), to_linear(c.g), to_linear(c.b)};
-  std::array<double, 3> out{};
-  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
-  return out;
-}
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+mg::testing::Rgb linear(const Rgba& c) { return mg::testing::linear_rgb(c.r, c.g, c.b); }
+double distance(const mg::testing::Rgb& a, const mg::testing::Rgb& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
@@ -49,13 +43,10 @@ TEST(RenderColor, ViridisLuminanceRisesMonotonically) {
 // The two type colours stay apart for deuteranopes and protanopes: simulated distance in
 // linear RGB at least 0.2 (white to black is 1.73).
 TEST(RenderColor, TypeColoursStayDistinctUnderSimulatedColourBlindness) {
-  const double deutan[3][3] = {{0.367322, 0.860646, -0.227968}, {0.280085, 0.672501, 0.047413},
-                               {-0.011820, 0.042940, 0.968881}};
-  const double protan[3][3] = {{0.152286, 1.052583, -0.204868}, {0.114503, 0.786281, 0.099216},
-                               {-0.003882, -0.048116, 1.051998}};
-  const Rgba a = palette::type_color(1), b = palette::type_color(2);
-  EXPECT_GT(distance(simulate(a, deutan), simulate(b, deutan)), 0.2);
-  EXPECT_GT(distance(simulate(a, protan), simulate(b, protan)), 0.2);
+  using mg::testing::simulate;
+  const auto a = linear(palette::type_color(1)), b = linear(palette::type_color(2));
+  EXPECT_GT(distance(simulate(a, mg::testing::kDeuteranopia), simulate(b, mg::testing::kDeuteranopia)), 0.2);
+  EXPECT_GT(distance(simulate(a, mg::testing::kProtanopia), simulate(b, mg::testing::kProtanopia)), 0.2);
 }
 
 TEST(RenderColor, ClusterPaletteHasTwelveDistinctColoursAndMonomerGreyIsNotOne) {

@@ -17,21 +17,21 @@ const char* kAggregate =
 // mixture; the band is mean -+ sd (or se) exactly as in the table.
 TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
   const CsvTable t = parse_csv(kAggregate, "agg.csv");
-  const GnuplotFigure sd = figure3(t, Band::Sd, "f.dat", "f.png");
+  const GnuplotFigure sd = figure3(t, {Band::Sd}, "f.dat", "f.png");
   EXPECT_NE(sd.script.find("set multiplot layout 1,2"), std::string::npos);
   EXPECT_NE(sd.script.find("(a) φ_1/φ_2 = 0.053"), std::string::npos);
   EXPECT_NE(sd.script.find("(b) φ_1/φ_2 = 1.00"), std::string::npos);
   EXPECT_NE(sd.script.find("4 seeds per point; shaded: mean ± 1 sd over seeds"), std::string::npos);
   EXPECT_NE(sd.data.find("\n1 3 2.6 3.4 0.4 0.2 4\n5 4.5 4.3 4.7 0.2 0.1 4\n"), std::string::npos) << sd.data;
   EXPECT_NE(sd.data.find("\n1 1.5 0.9 2.1 0.6 0.3 4\n"), std::string::npos) << sd.data;
-  const GnuplotFigure se = figure3(t, Band::Se, "f.dat", "f.png");
+  const GnuplotFigure se = figure3(t, {Band::Se}, "f.dat", "f.png");
   EXPECT_NE(se.data.find("\n1 3 2.8 3.2 0.4 0.2 4\n"), std::string::npos) << se.data;
   EXPECT_NE(se.script.find("standard error"), std::string::npos);
 }
 
 TEST(SweepFigures, MissingColumnIsAnInputError) {
   const CsvTable t = parse_csv("point,mixture\nx,DD\n", "bad.csv");
-  EXPECT_THROW(figure3(t, Band::Sd, "f.dat", "f.png"), mg::InputError);
+  EXPECT_THROW(figure3(t, {Band::Sd}, "f.dat", "f.png"), mg::InputError);
 }
 
 }  // namespace
