@@ -22,6 +22,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MAGRAINS_SANITIZE)
@@ -58,7 +59,7 @@ target_compile_definitions(magrains_lib PUBLIC
   MAGRAINS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::OSMESA PkgConfig::FFMPEG
-  Threads::Threads)
+  PkgConfig::CAIRO Threads::Threads)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(magrains ${CLI_SOURCES})

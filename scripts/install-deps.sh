@@ -9,6 +9,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libfreetype-dev fonts-dejavu-core gnuplot-nox
+  libcairo2-dev poppler-utils librsvg2-bin
   clang libclang-rt-14-dev
 )
 

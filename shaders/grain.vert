@@ -5,12 +5,13 @@ uniform vec2 u_canvas_px;  // canvas size in pixels
 layout(location = 0) in vec4 a_center_size_angle;  // centre (px), size (px), angle (rad, screen)
 layout(location = 1) in vec4 a_fill;               // sRGB, straight alpha
 layout(location = 2) in vec4 a_outline;            // sRGB, straight alpha
-layout(location = 3) in vec2 a_outline_marker;     // outline width (px), dipole marker -1/0/+1
+layout(location = 3) in vec3 a_outline_marker;     // outline width (px), dipole marker -1/0/+1, heading 0/1
 
 out vec2 v_local_px;        // fragment position relative to the centre, in px (y down)
 flat out vec4 v_fill;
 flat out vec4 v_outline;
 flat out vec4 v_params;     // outline width (px), marker, marker half length (px), disk radius (px)
+flat out vec3 v_heading;    // heading mark 0/1, direction of vertex 0 (unit, screen)
 #ifdef TRIANGLE
 out vec3 v_edge_px;         // signed distances to the three edges, positive inside, in px
 #endif
@@ -28,10 +29,11 @@ void main() {
   float angle = a_center_size_angle.w;
   v_fill = a_fill;
   v_outline = a_outline;
+  v_heading = vec3(a_outline_marker.z, cos(angle), sin(angle));
 #ifdef DISK
   vec2 corner = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
   v_local_px = corner * (size + kAaMarginPx);
-  v_params = vec4(a_outline_marker, 0.38 * size, size);
+  v_params = vec4(a_outline_marker.xy, 0.38 * size, size);
 #endif
 #ifdef TRIANGLE
   // Vertex j of the grain lies at angle - 2 pi j / 3 in screen space (the y flip reverses
@@ -44,7 +46,7 @@ void main() {
     float ak = angle - 2.0943951 * float(k);
     v_edge_px[k] = inradius + dot(v_local_px, vec2(cos(ak), sin(ak)));
   }
-  v_params = vec4(a_outline_marker, 0.5 * inradius, 0.0);
+  v_params = vec4(a_outline_marker.xy, 0.5 * inradius, size);
 #endif
   gl_Position = to_clip(center + v_local_px);
 }

@@ -1,4 +1,4 @@
-// magrains gallery RUN_DIR... [--out FILE.png]: representative clusters of saved states
+// magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf]: representative clusters of saved states
 // (globular, linear, branched, square and triangular arrangements, the TD triangle), picked
 // by the analysis' own measures (render/gallery_pick.hpp) and drawn zoomed with captions.
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include "render/gallery.hpp"
 #include "render/gallery_pick.hpp"
 #include "render/image.hpp"
+#include "render/picture_file.hpp"
 
 namespace mg::cli {
 
@@ -20,21 +21,24 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>("gallery.png");
   auto color = std::make_shared<std::string>("type");
   auto no_contacts = std::make_shared<bool>(false);
+  auto no_headings = std::make_shared<bool>(false);
   auto columns = std::make_shared<int>(3);
   auto title = std::make_shared<std::string>("Cluster structures");
   cmd->add_option("runs", *inputs, "Run folders (or .xyz states)")->required();
-  cmd->add_option("--out", *out, "Output PNG")->capture_default_str();
+  cmd->add_option("--out", *out, "Output .png, .svg or .pdf")->capture_default_str();
   cmd->add_option("--color", *color, "Colour mode: type, cluster or degree")->capture_default_str();
   cmd->add_flag("--no-contacts", *no_contacts, "Leave out the contact network");
+  cmd->add_flag("--no-headings", *no_headings, "Leave out the heading marks (triangle vertex 0, disk axis)");
   cmd->add_option("--columns", *columns, "Cells per row")->capture_default_str();
   cmd->add_option("--title", *title, "Title")->capture_default_str();
   cmd->callback([=, &exit_code] {
     render::GallerySpec spec;
     spec.cell_options.color = render::parse_color_mode(*color);
     spec.cell_options.contacts = !*no_contacts;
+    spec.cell_options.headings = !*no_headings;
     spec.columns = *columns;
     spec.title = *title;
-    check_output_path(*out, ".png");
+    check_picture_output(*out);
     std::vector<LoadedState> loaded;
     for (const auto& in : *inputs) loaded.push_back(load_saved_state(in));
     std::vector<analysis::Analysis> analyses;
@@ -55,13 +59,13 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       std::fprintf(stderr, "gallery: %-24s %s\n", p.category.c_str(), p.detail.c_str());
     }
     render::Renderer renderer(64, 64, 4);
-    const render::Image image = render::render_gallery(renderer, spec, items);
+    const render::Canvas canvas = render::layout_gallery(renderer.fonts(), spec, items);
     try {
-      render::write_png(*out, image);
+      render::write_picture(*out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background);
     } catch (const RuntimeFailure& e) {
       throw InputError(std::string("--out: ") + e.what());
     }
-    std::fprintf(stderr, "magrains: wrote %s (%dx%d, %zu clusters)\n", out->c_str(), image.width, image.height,
+    std::fprintf(stderr, "magrains: wrote %s (%dx%d, %zu clusters)\n", out->c_str(), canvas.width, canvas.height,
                  items.size());
     exit_code = 0;
   });

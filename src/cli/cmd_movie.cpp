@@ -1,5 +1,6 @@
 // magrains movie [CONFIG] [--fps 30] [--every K] [--size WxH] [--color type|cluster]
 //                [--crf N] [--out FILE.mp4]: a scene simulated and filmed (docs/video.md).
+// magrains movie --from RUN_DIR/trajectory.xyz [...]: the saved frames filmed, no simulation.
 #include <cstdio>
 #include <filesystem>
 #include <regex>
@@ -9,6 +10,7 @@
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "io/xyz.hpp"
 #include "render/render_options.hpp"
 #include "video/movie.hpp"
 
@@ -33,7 +35,10 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   auto color = std::make_shared<std::string>("type");
   auto out = std::make_shared<std::string>("movie.mp4");
   auto poster = std::make_shared<std::string>();
+  auto from = std::make_shared<std::string>();
   add_scene_args(*cmd, *args);
+  cmd->add_option("--from", *from,
+                  "Film this trajectory.xyz (one frame per saved state; its config.toml beside it) instead of simulating");
   cmd->add_option("--fps", opt->fps, "Frames per second of the movie")->capture_default_str()->check(CLI::Range(1, 240));
   cmd->add_option("--every", opt->every_steps, "A frame every K steps (default: real time, 1/(fps dt))")->check(CLI::Range(1, 100000000));
   cmd->add_option("--size", *size, "Frame size WIDTHxHEIGHT in pixels (odd sizes padded to even)")->capture_default_str();
@@ -44,8 +49,18 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str();
   cmd->add_option("--poster", *poster, "Also write the last frame as this PNG");
   cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str();
-  cmd->callback([args, opt, size, color, out, poster, &exit_code] {
-    const SceneConfig config = resolve_scene(*args);
+  cmd->callback([args, opt, size, color, out, poster, from, &exit_code] {
+    std::vector<State> frames;
+    SceneConfig config;
+    if (from->empty()) {
+      config = resolve_scene(*args);
+    } else {
+      if (!args->config_path.empty() || args->seed || !args->sets.empty())
+        throw InputError("movie: --from films a saved trajectory; CONFIG, --seed and --set do not apply");
+      const std::filesystem::path beside = std::filesystem::path(*from).parent_path() / "config.toml";
+      frames = io::read_xyz_frames(*from);
+      config = std::filesystem::exists(beside) ? load_config_file(beside.string()) : default_config({});
+    }
     check_output_extension(*out, ".mp4");
     if (!poster->empty()) check_output_extension(*poster, ".png", "--poster");
     parse_size(*size, opt->width, opt->height);
@@ -56,7 +71,8 @@ void add_movie_command(CLI::App& app, int& exit_code) {
     opt->poster = *poster;
     install_interrupt_handler();
     opt->interrupt = interrupt_flag();
-    const video::MovieResult r = video::make_movie(config, *opt);
+    const video::MovieResult r =
+        from->empty() ? video::make_movie(config, *opt) : video::make_movie_from_frames(frames, config, *opt);
     const double n = r.rendered > 0 ? r.rendered : 1;
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(*out, ec);

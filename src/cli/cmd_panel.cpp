@@ -1,4 +1,4 @@
-// magrains panel GRID.toml [--out FILE.png] [-j N]: a labelled grid of final states like the
+// magrains panel GRID.toml [--out FILE.png|.svg|.pdf] [-j N]: a labelled grid of final states like the
 // paper's Figs. 1 and 2 (docs/rendering.md, "Panels"). Run folders that already hold the
 // state of a cell's exact config are reused; the others are simulated, in parallel.
 #include <toml++/toml.h>
@@ -21,6 +21,7 @@
 #include "core/interrupt.hpp"
 #include "io/xyz.hpp"
 #include "render/image.hpp"
+#include "render/picture_file.hpp"
 #include "render/panel.hpp"
 #include "run/run_scene.hpp"
 
@@ -40,6 +41,7 @@ struct GridSpec {
   std::vector<fs::path> reuse;        // more folders whose run folders are reused when they match
   std::string color = "type";
   bool contacts = false;
+  bool headings = true;               // heading marks on the grains
   int cell_px = 440;
   fs::path out;                       // default: <grid stem>.png beside the grid file
 };
@@ -64,7 +66,7 @@ GridSpec parse_grid(const fs::path& path) {
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
     static const char* known[] = {"title", "mixtures", "mix_ratios", "dipole_ratio", "base_config", "set",
-                                  "seed", "runs", "reuse", "color", "contacts", "cell_px", "out"};
+                                  "seed", "runs", "reuse", "color", "contacts", "headings", "cell_px", "out"};
     if (std::find_if(std::begin(known), std::end(known), [&](const char* s) { return key == s; }) == std::end(known))
       bad(file, &v, key, "unknown key");
   }
@@ -116,10 +118,11 @@ GridSpec parse_grid(const fs::path& path) {
     if (!n->is_integer() || n->value<std::int64_t>().value() < 0) bad(file, n, "seed", "expected an integer >= 0");
     g.seed = static_cast<std::uint64_t>(n->value<std::int64_t>().value());
   }
-  if (const toml::node* n = t.get("contacts")) {
-    if (!n->is_boolean()) bad(file, n, "contacts", "expected true or false");
-    g.contacts = n->value<bool>().value();
-  }
+  for (auto [key, into] : {std::pair{"contacts", &g.contacts}, std::pair{"headings", &g.headings}})
+    if (const toml::node* n = t.get(key)) {
+      if (!n->is_boolean()) bad(file, n, key, "expected true or false");
+      *into = n->value<bool>().value();
+    }
   if (const toml::node* n = t.get("cell_px")) {
     if (!n->is_integer() || *n->value<std::int64_t>() < 100 || *n->value<std::int64_t>() > 2000)
       bad(file, n, "cell_px", "expected an integer 100..2000");
@@ -233,7 +236,7 @@ void add_panel_command(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(2);
   cmd->add_option("grid", *grid, "GRID.toml (docs/rendering.md, \"Panels\")")->required();
-  cmd->add_option("--out", *out, "Output PNG (default: the grid's out key, else GRID.png)");
+  cmd->add_option("--out", *out, "Output .png, .svg or .pdf (default: the grid's out key, else GRID.png)");
   cmd->add_option("-j,--jobs", *jobs, "Simulations run in parallel")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->callback([grid, out, jobs, &exit_code] {
     GridSpec g = parse_grid(*grid);
@@ -244,7 +247,7 @@ void add_panel_command(CLI::App& app, int& exit_code) {
     } catch (const InputError& e) {
       throw InputError(*grid + ": color: " + e.what());
     }
-    check_output_path(g.out, ".png");
+    check_picture_output(g.out);
     std::vector<Cell> cells;
     for (const std::string& mix : g.mixtures)
       for (double ratio : g.mix_ratios) {
@@ -275,17 +278,18 @@ void add_panel_command(CLI::App& app, int& exit_code) {
     spec.cell_px = g.cell_px;
     spec.cell_options.color = color;
     spec.cell_options.contacts = g.contacts;
+    spec.cell_options.headings = g.headings;
     std::vector<render::PanelCell> pcs;
     for (std::size_t i = 0; i < cells.size(); ++i)
       pcs.push_back({&cells[i].state, &analyses[i], time_caption(cells[i].state)});
     render::Renderer renderer(64, 64, 4);
-    const render::Image image = render::render_panel(renderer, spec, pcs);
+    const render::Canvas canvas = render::layout_panel(renderer.fonts(), spec, pcs);
     try {
-      render::write_png(g.out, image);
+      render::write_picture(g.out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background);
     } catch (const RuntimeFailure& e) {
       throw InputError(std::string("--out: ") + e.what());
     }
-    std::fprintf(stderr, "magrains: wrote %s (%dx%d)\n", g.out.c_str(), image.width, image.height);
+    std::fprintf(stderr, "magrains: wrote %s (%dx%d)\n", g.out.c_str(), canvas.width, canvas.height);
     exit_code = 0;
   });
 }

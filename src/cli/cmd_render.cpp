@@ -1,8 +1,10 @@
 // magrains render RUN_DIR|STATE.xyz|CONFIG [--color type|cluster|degree] [--contacts]
-//                [--size WxH] [--out FILE.png] [--msaa N] [--title T] [--transparent]
+//                [--size WxH] [--out FILE.png|.svg|.pdf] [--msaa N] [--title T] [--transparent]
 // magrains render --bench: the renderer benchmark of docs/rendering.md.
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "analysis/analysis.hpp"
 #include "bench/render_bench.hpp"
@@ -12,7 +14,9 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "render/image.hpp"
+#include "render/picture_file.hpp"
 #include "render/renderer.hpp"
+#include "render/scene_layout.hpp"
 #include "run/run_scene.hpp"
 
 namespace mg::cli {
@@ -23,18 +27,21 @@ struct RenderArgs {
   std::string color = "type";
   bool contacts = false;
   bool no_markers = false;
+  bool no_headings = false;
   bool transparent = false;
   std::string size = "1600x1200";
   std::string out;
   std::string title;
   int msaa = 4;
+  std::optional<double> time_s;      // --time: the trajectory frame nearest this time
+  std::optional<long long> frame;    // --frame: this trajectory frame (0 = the first)
   bool bench = false;
   int bench_frames = 30;
   SceneArgs scene;  // --seed / --set when INPUT is a config
 };
 
-std::filesystem::path default_out(const std::filesystem::path& input) {
-  if (std::filesystem::is_directory(input)) return input / "final.png";
+std::filesystem::path default_out(const std::filesystem::path& input, bool from_trajectory) {
+  if (std::filesystem::is_directory(input)) return input / (from_trajectory ? "frame.png" : "final.png");
   if (input.extension() == ".xyz") return std::filesystem::path(input).replace_extension(".png");
   return std::filesystem::path(input.stem().string() + ".png");
 }
@@ -57,18 +64,33 @@ void run_render(const RenderArgs& a) {
   opt.color = render::parse_color_mode(a.color);
   opt.contacts = a.contacts;
   opt.dipole_markers = !a.no_markers;
+  opt.headings = !a.no_headings;
   if (a.transparent) opt.background = render::with_alpha(render::palette::background(), 0);
   const auto [w, h] = parse_size(a.size);
   if (a.input.empty()) throw InputError("render: give a run folder, a state .xyz or a config .toml");
   const std::filesystem::path input(a.input);
-  const std::filesystem::path out = a.out.empty() ? default_out(input) : std::filesystem::path(a.out);
-  check_output_path(out, ".png");
+  const bool moment = a.time_s || a.frame;
+  if (a.time_s && a.frame) throw InputError("render: give --time or --frame, not both");
+  if (a.time_s && !(std::isfinite(*a.time_s) && *a.time_s >= 0))
+    throw InputError("--time " + std::to_string(*a.time_s) + ": expected a finite time >= 0 s");
+  if (a.frame && *a.frame < 0) throw InputError("--frame " + std::to_string(*a.frame) + ": expected a frame index >= 0");
+  if (moment && !is_saved_state(input))
+    throw InputError("--time/--frame: " + a.input + " is not a run folder or a trajectory .xyz");
+  const std::filesystem::path out =
+      a.out.empty() ? default_out(input, moment) : std::filesystem::path(a.out);
+  check_picture_output(out);
   if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8 && a.msaa != 16)
     throw InputError("--msaa " + std::to_string(a.msaa) + ": expected 1, 2, 4, 8 or 16 samples per pixel");
 
   State state;
   std::optional<SceneConfig> config;
-  if (is_saved_state(input)) {
+  std::string moment_caption;
+  if (moment) {
+    TrajectoryMoment m = load_trajectory_moment(input, a.time_s, a.frame);
+    state = std::move(m.state);
+    config = std::move(m.config);
+    moment_caption = m.caption;
+  } else if (is_saved_state(input)) {
     LoadedState loaded = load_saved_state(input);
     state = std::move(loaded.state);
     config = std::move(loaded.config);
@@ -84,12 +106,14 @@ void run_render(const RenderArgs& a) {
   }
   const analysis::Analysis analysis = analysis::analyse(state);
   opt.title = !a.title.empty() ? a.title : config ? scene_title(*config) : std::string();
-  opt.caption = time_caption(state);
+  opt.caption = moment ? moment_caption : time_caption(state);
 
   render::Renderer renderer(w, h, a.msaa);
-  const render::Image image = renderer.render(state, &analysis, opt);
+  render::DrawList list;
+  render::add_scene(list, renderer.fonts(), state, &analysis, opt,
+                    render::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
   try {
-    render::write_png(out, image, render::PngOptions{a.transparent, false});
+    render::write_picture(out, renderer, list, w, h, opt.background, render::PngOptions{a.transparent, false});
   } catch (const RuntimeFailure& e) {
     throw InputError(std::string("--out: ") + e.what());  // the path was the user's choice
   }
@@ -100,16 +124,19 @@ void run_render(const RenderArgs& a) {
 }  // namespace
 
 void add_render_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("render", "Draw a saved state (run folder or .xyz) or a simulated config as PNG");
+  auto* cmd = app.add_subcommand("render", "Draw a saved state (run folder or .xyz) or a simulated config as PNG, SVG or PDF");
   auto a = std::make_shared<RenderArgs>();
   cmd->add_option("input", a->input, "RUN_DIR, STATE.xyz or CONFIG.toml");
   cmd->add_option("--color", a->color, "Colour mode: type, cluster or degree")->capture_default_str();
   cmd->add_flag("--contacts", a->contacts, "Overlay the contact network");
   cmd->add_flag("--no-markers", a->no_markers, "Leave out the dipole-sign markers");
+  cmd->add_flag("--no-headings", a->no_headings, "Leave out the heading marks (triangle vertex 0, disk axis)");
   cmd->add_flag("--transparent", a->transparent, "Transparent background (RGBA PNG)");
   cmd->add_option("--size", a->size, "Image size WxH in pixels")->capture_default_str();
-  cmd->add_option("--out", a->out, "Output PNG (default: RUN_DIR/final.png, STATE.png, CONFIG.png)");
+  cmd->add_option("--out", a->out, "Output .png, .svg or .pdf (default: RUN_DIR/final.png, STATE.png, CONFIG.png)");
   cmd->add_option("--title", a->title, "Title (default: mixture and ratios from the config)");
+  cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)");
+  cmd->add_option("--frame", a->frame, "Draw this trajectory frame (0 = the first)");
   cmd->add_option("--msaa", a->msaa, "Samples per pixel (1 = shader anti-aliasing only)")->capture_default_str();
   cmd->add_option("--seed", a->scene.seed, "Scene seed when INPUT is a config");
   cmd->add_option("--set", a->scene.sets, "key=value overrides when INPUT is a config");

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "io/xyz.hpp"
+#include "render/picture_file.hpp"
 
 namespace mg::cli {
 
@@ -34,6 +35,37 @@ LoadedState load_saved_state(const std::filesystem::path& input) {
   return out;
 }
 
+TrajectoryMoment load_trajectory_moment(const std::filesystem::path& input, std::optional<double> time_s,
+                                        std::optional<long long> frame) {
+  const bool folder = std::filesystem::is_directory(input);
+  const auto xyz = folder ? input / "trajectory.xyz" : input;
+  if (!std::filesystem::exists(xyz))
+    throw InputError(folder ? input.string() + ": no trajectory.xyz (run with --set output.trajectory_every_steps=N)"
+                            : input.string() + ": no such file");
+  const std::vector<State> frames = io::read_xyz_frames(xyz);
+  std::size_t k = 0;
+  if (frame) {
+    if (*frame >= static_cast<long long>(frames.size()))
+      throw InputError("--frame " + std::to_string(*frame) + ": " + xyz.string() + " has " +
+                       std::to_string(frames.size()) + " frames (0.." + std::to_string(frames.size() - 1) + ")");
+    k = static_cast<std::size_t>(*frame);
+  } else {
+    k = io::nearest_frame(frames, *time_s);
+  }
+  TrajectoryMoment m;
+  m.state = frames[k];
+  const auto toml = (folder ? input : input.parent_path()) / "config.toml";
+  if (std::filesystem::exists(toml)) m.config = load_config_file(toml.string());
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "t = %.2f s   frame %zu of 0..%zu", m.state.time_s, k, frames.size() - 1);
+  m.caption = buf;
+  if (time_s) {
+    std::snprintf(buf, sizeof buf, " (nearest to %.3g s)", *time_s);
+    m.caption += buf;
+  }
+  return m;
+}
+
 void check_output_extension(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
   std::string ext = out.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -41,9 +73,9 @@ void check_output_extension(const std::filesystem::path& out, const std::string&
     throw InputError(option + " " + out.string() + ": the file name must end in " + extension + " (the only format written)");
 }
 
-void check_output_path(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
-  if (out.empty()) throw InputError(option + ": empty path");
-  check_output_extension(out, extension, option);
+namespace {
+// The checks of check_output_path that do not depend on the format.
+void check_output_location(const std::filesystem::path& out, const std::string& option) {
   if (std::filesystem::is_directory(out))
     throw InputError(option + " " + out.string() + ": is a folder, expected a file name");
   const auto dir = out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
@@ -51,6 +83,20 @@ void check_output_path(const std::filesystem::path& out, const std::string& exte
     throw InputError(option + " " + out.string() + ": folder " + dir.string() + " does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
     throw InputError(option + " " + out.string() + ": folder " + dir.string() + " is not writable");
+}
+}  // namespace
+
+void check_output_path(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
+  if (out.empty()) throw InputError(option + ": empty path");
+  check_output_extension(out, extension, option);
+  check_output_location(out, option);
+}
+
+void check_picture_output(const std::filesystem::path& out, const std::string& option) {
+  if (out.empty()) throw InputError(option + ": empty path");
+  if (!render::picture_format(out))
+    throw InputError(option + " " + out.string() + ": the file name must end in .png, .svg or .pdf");
+  check_output_location(out, option);
 }
 
 std::pair<int, int> parse_size(const std::string& text) {

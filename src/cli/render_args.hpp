@@ -23,6 +23,18 @@ struct LoadedState {
 LoadedState load_saved_state(const std::filesystem::path& input);
 bool is_saved_state(const std::filesystem::path& input);  // a folder or an .xyz file
 
+// One frame of a trajectory: RUN_DIR/trajectory.xyz (with RUN_DIR/config.toml) or a
+// trajectory .xyz file, the frame nearest `time_s` or frame `frame` (exactly one given).
+// The caption says which: "t = 4.00 s   frame 8 of 0..22 (nearest to 4.2 s)". InputError
+// naming the file or the flag (no trajectory, a frame out of range).
+struct TrajectoryMoment {
+  State state;
+  std::optional<SceneConfig> config;
+  std::string caption;
+};
+TrajectoryMoment load_trajectory_moment(const std::filesystem::path& input, std::optional<double> time_s,
+                                        std::optional<long long> frame);
+
 // Throws InputError (exit 2) unless the name of `out` ends in `extension` (".png", ".mp4";
 // any case): the only format written to it.
 void check_output_extension(const std::filesystem::path& out, const std::string& extension,
@@ -33,6 +45,9 @@ void check_output_extension(const std::filesystem::path& out, const std::string&
 // Checked before any work is done.
 void check_output_path(const std::filesystem::path& out, const std::string& extension,
                        const std::string& option = "--out");
+
+// check_output_path for a picture: the name ends in .png, .svg or .pdf (render/picture_file.hpp).
+void check_picture_output(const std::filesystem::path& out, const std::string& option = "--out");
 
 // "WxH" -> (W, H), each 16..16384; InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

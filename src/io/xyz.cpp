@@ -63,15 +63,16 @@ void write_xyz_file(const std::filesystem::path& path, const State& s, const Gra
   write_file_atomically(path, os.str());
 }
 
-State read_xyz_text(const std::string& text, const std::string& source, GrainLabels* labels) {
+namespace {
+// Calls on_frame(state, labels) for every frame of `text`, in order.
+template <class Fn>
+void for_each_frame(const std::string& text, const std::string& source, Fn&& on_frame) {
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
   auto bad = [&](const std::string& what) -> InputError {
     return InputError(source + ":" + std::to_string(line_no) + ": " + what);
   };
-  State last;
-  GrainLabels last_labels;
   bool any = false;
   while (std::getline(in, line)) {
     ++line_no;
@@ -138,23 +139,49 @@ State read_xyz_text(const std::string& text, const std::string& source, GrainLab
       lab.degree.push_back(integer(13));
       s.grains.push_back(g);
     }
-    last = std::move(s);
-    last_labels = std::move(lab);
+    on_frame(std::move(s), std::move(lab));
     any = true;
   }
   if (!any) throw InputError(source + ": holds no state (empty file)");
-  if (labels) *labels = std::move(last_labels);
-  return last;
 }
 
-State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels) {
+std::string slurp_state_file(const std::filesystem::path& path) {
   // A folder opens as an empty stream on Linux ("holds no state" would mislead).
   if (std::filesystem::is_directory(path)) throw InputError(path.string() + ": is a folder, not a state file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open state file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return read_xyz_text(ss.str(), path.string(), labels);
+  return ss.str();
+}
+}  // namespace
+
+State read_xyz_text(const std::string& text, const std::string& source, GrainLabels* labels) {
+  State last;
+  GrainLabels last_labels;
+  for_each_frame(text, source, [&](State s, GrainLabels lab) {
+    last = std::move(s);
+    last_labels = std::move(lab);
+  });
+  if (labels) *labels = std::move(last_labels);
+  return last;
+}
+
+State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels) {
+  return read_xyz_text(slurp_state_file(path), path.string(), labels);
+}
+
+std::vector<State> read_xyz_frames(const std::filesystem::path& path) {
+  std::vector<State> frames;
+  for_each_frame(slurp_state_file(path), path.string(), [&](State s, GrainLabels) { frames.push_back(std::move(s)); });
+  return frames;
+}
+
+std::size_t nearest_frame(const std::vector<State>& frames, double time_s) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k)
+    if (std::abs(frames[k].time_s - time_s) < std::abs(frames[best].time_s - time_s)) best = k;
+  return best;
 }
 
 }  // namespace mg::io

@@ -32,5 +32,9 @@ void write_xyz_file(const std::filesystem::path& path, const State& s, const Gra
 State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels = nullptr);
 // Same, from text; `source` names it in messages.
 State read_xyz_text(const std::string& text, const std::string& source, GrainLabels* labels = nullptr);
+// Every frame of a trajectory (trajectory.xyz), in file order; the same errors.
+std::vector<State> read_xyz_frames(const std::filesystem::path& path);
+// The index of the frame whose time is nearest `time_s` (ties: the earlier); frames non-empty.
+std::size_t nearest_frame(const std::vector<State>& frames, double time_s);
 
 }  // namespace mg::io

@@ -35,6 +35,7 @@ void DrawList::clear() {
   segments_.clear();
   solids_.clear();
   glyphs_.clear();
+  texts_.clear();
   commands_.clear();
 }
 

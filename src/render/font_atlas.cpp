@@ -30,6 +30,28 @@ const char* file_of(FontFace f) {
 int whole_px(float size_px) { return std::max(1, static_cast<int>(std::lround(size_px))); }
 }  // namespace
 
+std::string encode_utf8(char32_t cp) {
+  std::string out;
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+  return out;
+}
+
+std::filesystem::path FontAtlas::font_file(FontFace f) const { return font_dir_ / file_of(f); }
+
 std::vector<char32_t> decode_utf8(std::string_view s) {
   std::vector<char32_t> out;
   for (std::size_t i = 0; i < s.size();) {
@@ -72,7 +94,7 @@ FontAtlas::Face& FontAtlas::face(FontFace f, int size_px) {
   auto& slot = faces_[f];
   if (!slot) {
     slot = std::make_unique<Face>();
-    const auto path = font_dir_ / file_of(f);
+    const auto path = font_file(f);
     if (FT_New_Face(static_cast<FT_Library>(library_), path.c_str(), 0, &slot->ft)) {
       slot.reset();
       throw RuntimeFailure("cannot load font " + path.string() +
@@ -155,7 +177,18 @@ float FontAtlas::add_text(DrawList& out, std::string_view utf8, float x_px, floa
   origin = std::round(origin);
   const float baseline = std::round(baseline_y_px);
   const float inv = 1.0f / static_cast<float>(atlas_px_);
+  TextRun run;
+  run.utf8 = std::string(utf8);
+  run.baseline_y_px = baseline;
+  run.size_px = whole_px(style.size_px);
+  run.face = style.face;
+  run.color = style.color;
+  run.first_glyph = static_cast<int>(out.glyphs().size());
+  for (char32_t cp : decode_utf8(utf8))
+    run.utf8_bytes.push_back(cp < 0x80 ? 1 : cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4);
   layout(utf8, style, [&](const Glyph& g, float pen) {
+    run.glyph_index.push_back(g.index);
+    run.x_px.push_back(std::round(origin + pen));
     if (g.w == 0 || g.h == 0) return;
     GlyphInstance q;
     q.x0_px = std::round(origin + pen) + static_cast<float>(g.left);
@@ -169,6 +202,15 @@ float FontAtlas::add_text(DrawList& out, std::string_view utf8, float x_px, floa
     q.color = style.color;
     out.add_glyph(q);
   });
+  run.glyph_count = static_cast<int>(out.glyphs().size()) - run.first_glyph;
+  // Invalid bytes decode to U+FFFD (3 bytes): the byte counts then describe the run's own
+  // text, which is what a backend writes.
+  if (run.utf8_bytes.size() == run.glyph_index.size()) {
+    std::string text;
+    for (char32_t cp : decode_utf8(utf8)) text += encode_utf8(cp);
+    run.utf8 = std::move(text);
+    out.add_text_run(std::move(run));
+  }
   return width;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <vector>
@@ -15,7 +16,6 @@
 
 namespace mg::render {
 
-enum class FontFace { Regular, Bold, Oblique };
 enum class Align { Left, Center, Right };
 
 struct TextStyle {
@@ -42,6 +42,9 @@ class FontAtlas {
   // Distance from the baseline up to the top of capitals, and a line height, in px.
   float cap_height(const TextStyle& style);
   float line_height(const TextStyle& style);
+
+  // The font file of a face (what a vector backend embeds).
+  std::filesystem::path font_file(FontFace f) const;
 
   int atlas_size() const { return atlas_px_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }  // atlas_px^2 coverage
@@ -72,5 +75,6 @@ class FontAtlas {
 
 // Decodes UTF-8 (invalid bytes become U+FFFD).
 std::vector<char32_t> decode_utf8(std::string_view s);
+std::string encode_utf8(char32_t cp);
 
 }  // namespace mg::render

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/cluster_coloring.hpp"
+
 namespace mg::render {
 
 std::vector<Rgba> grain_fill_colors(const State& s, const analysis::Analysis* a,
@@ -32,10 +34,11 @@ std::vector<Rgba> grain_fill_colors(const State& s, const analysis::Analysis* a,
       }
       if (!a) throw std::invalid_argument("cluster colours need an Analysis");
       check_length(a->cluster.size(), "Analysis::cluster");
-      for (std::size_t i = 0; i < n; ++i) {
-        const int c = a->cluster[i];
-        const bool monomer = a->clusters.at(static_cast<std::size_t>(c)).members.size() < 2;
-        out[i] = monomer ? palette::monomer_color() : palette::cluster_color(c);
+      {
+        // Neighbouring clusters get different colours (cluster_coloring.hpp).
+        const std::vector<int> slots = greedy_cluster_slots(s, *a, palette::kClusterColors);
+        for (std::size_t i = 0; i < n; ++i)
+          out[i] = slots[i] < 0 ? palette::monomer_color() : palette::cluster_color(slots[i]);
       }
       break;
     case ColorMode::Degree:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "render/grain_colors.hpp"
 #include "scene/geometry.hpp"
@@ -19,14 +20,15 @@ TextStyle label_style(float text_px) {
 
 // A grain-shaped swatch centred at (cx, cy) with the given diameter-ish size.
 void add_swatch(DrawList& out, Shape shape, const Rgba& fill, float cx, float cy, float size_px,
-                float marker) {
+                float marker, bool heading = false) {
   GrainInstance g;
   g.x_px = cx;
   g.y_px = cy;
   g.fill = fill;
-  g.outline = darker(fill, 0.62f);
+  g.outline = darker(fill, 0.5f);
   g.outline_px = std::max(0.8f, 0.06f * size_px);
   g.marker = size_px >= 10 ? marker : 0;
+  g.heading = size_px >= 10 && heading ? 1.0f : 0.0f;
   if (shape == Shape::Disk) {
     g.size_px = 0.5f * size_px;
     out.add_disk(g);
@@ -69,9 +71,12 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
         int disks = 0, triangles = 0;
         for (const Grain& g : s.grains)
           if (g.type == type) (g.shape == Shape::Disk ? disks : triangles)++;
-        if (!with_counts) disks = 1, triangles = 0;
+        // Without counts (a panel's shared key) the type may be either shape: both are shown.
+        if (!with_counts) disks = triangles = 1;
         if (disks + triangles == 0) continue;
-        const Shape shape = disks >= triangles ? Shape::Disk : Shape::Triangle;
+        std::vector<Shape> shapes;
+        if (disks) shapes.push_back(Shape::Disk);
+        if (triangles) shapes.push_back(Shape::Triangle);
         const double mu = type == 1 ? 1 : -1;
         auto counted = [](int n, const char* one, const char* many) {
           return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -84,9 +89,11 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
           if (triangles) label += counted(triangles, "triangle", "triangles");
         }
         const Rgba fill = palette::type_color(type);
-        row(swatch, label, [&](float sx, float cy) {
-          add_swatch(*out, shape, fill, sx + 0.5f * swatch, cy, swatch,
-                     options.dipole_markers ? static_cast<float>(mu > 0 ? 1 : -1) : 0.0f);
+        const float pitch = std::round(1.25f * swatch);
+        row(pitch * static_cast<float>(shapes.size() - 1) + swatch, label, [&](float sx, float cy) {
+          for (std::size_t k = 0; k < shapes.size(); ++k)
+            add_swatch(*out, shapes[k], fill, sx + static_cast<float>(k) * pitch + 0.5f * swatch, cy, swatch,
+                       options.dipole_markers ? static_cast<float>(mu > 0 ? 1 : -1) : 0.0f, options.headings);
         });
       }
       break;

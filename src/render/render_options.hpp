@@ -25,6 +25,7 @@ struct RenderOptions {
   ColorMode color = ColorMode::Type;
   bool contacts = false;         // contact-network overlay (needs an Analysis)
   bool dipole_markers = true;    // "+" on grains of positive dipole, "-" on negative
+  bool headings = true;          // heading marks: a dot toward a triangle's vertex 0, a tick on a disk's axis
   bool scale_bar = true;         // a bar of length d, labelled
   bool legend = true;            // colour key of the colour mode
   bool arena = true;             // the platform's floor and wall

@@ -211,7 +211,7 @@ struct Renderer::Impl {
                            {{0, 4, offsetof(GrainInstance, x_px)},
                             {1, 4, offsetof(GrainInstance, fill)},
                             {2, 4, offsetof(GrainInstance, outline)},
-                            {3, 2, offsetof(GrainInstance, outline_px)}},
+                            {3, 3, offsetof(GrainInstance, outline_px)}},
                            1);
           if (is_disk)
             glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, c.count);

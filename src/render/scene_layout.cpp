@@ -11,6 +11,11 @@
 namespace mg::render {
 namespace {
 
+// Outline ring of a grain: its fill darkened to 50 %, 0.07 d wide (0.9 to 3.5 px), so that
+// touching grains of one colour keep a visible seam of two rings.
+constexpr double kOutlineWidth_d = 0.07;
+constexpr float kOutlineDarkening = 0.5f;
+
 // Distance from a point to an axis-aligned box (0 inside).
 double distance_to_box(double px, double py, const Rect& r) {
   const double dx = std::max({r.x - px, 0.0, px - r.right()});
@@ -50,10 +55,14 @@ void add_arena(DrawList& out, const Arena& arena, const WorldView& view) {
 
 // Grain bodies, or (markers_only) just their dipole signs over a transparent body: the
 // overlay that keeps the signs readable above the contact network.
+struct Marks {
+  bool signs = false, headings = false;
+};
+
 void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
-                const std::vector<Rgba>& fills, bool markers, bool markers_only, const WorldView& view) {
+                const std::vector<Rgba>& fills, Marks marks, bool markers_only, const WorldView& view) {
   const double scale = view.px_per_d;
-  const float outline_px = static_cast<float>(std::clamp(0.05 * scale, 0.7, 3.0));
+  const float outline_px = static_cast<float>(std::clamp(kOutlineWidth_d * scale, 0.9, 3.5));
   for (int i : ids) {
     const Grain& g = s.grains[static_cast<std::size_t>(i)];
     GrainInstance inst;
@@ -61,10 +70,11 @@ void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
     inst.y_px = static_cast<float>(view.to_y_px(g.y_d));
     inst.angle_rad = static_cast<float>(WorldView::to_screen_angle(g.angle_rad));
     inst.fill = fills[static_cast<std::size_t>(i)];
-    inst.outline = darker(inst.fill, 0.62f);
+    inst.outline = darker(inst.fill, kOutlineDarkening);
     if (markers_only) inst.fill.a = inst.outline.a = 0;
     inst.outline_px = outline_px;
-    inst.marker = markers ? static_cast<float>(g.mu > 0 ? 1 : g.mu < 0 ? -1 : 0) : 0.0f;
+    inst.marker = marks.signs ? static_cast<float>(g.mu > 0 ? 1 : g.mu < 0 ? -1 : 0) : 0.0f;
+    inst.heading = marks.headings ? 1.0f : 0.0f;
     if (g.shape == Shape::Disk) {
       inst.size_px = static_cast<float>(geometry::kDiskRadius_d * scale);
       out.add_disk(inst);
@@ -155,11 +165,14 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
   if (o.arena) add_arena(out, s.arena, view);
   const std::vector<int> ids = visible_grains(s, o);
   const std::vector<Rgba> fills = grain_fill_colors(s, a, o);
-  const bool markers = o.dipole_markers && geometry::kDiskRadius_d * view.px_per_d >= 5.0;
-  add_grains(out, s, ids, fills, markers && !o.contacts, false, view);
+  // Marks need a disk of at least 5 px radius to be read.
+  const bool big_enough = geometry::kDiskRadius_d * view.px_per_d >= 5.0;
+  const Marks marks{o.dipole_markers && big_enough, o.headings && big_enough};
+  const bool any_marks = marks.signs || marks.headings;
+  add_grains(out, s, ids, fills, o.contacts ? Marks{} : marks, false, view);
   if (o.contacts) {
     add_contacts(out, s, *a, ids, view);
-    if (markers) add_grains(out, s, ids, fills, true, true, view);
+    if (any_marks) add_grains(out, s, ids, fills, marks, true, view);
   }
   out.reset_clip();
 

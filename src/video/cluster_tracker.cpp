@@ -5,6 +5,8 @@
 #include <map>
 #include <tuple>
 
+#include "render/cluster_coloring.hpp"
+
 namespace mg::video {
 
 std::vector<int> ClusterTracker::update(const std::vector<int>& cluster_of_grain) {
@@ -45,7 +47,7 @@ std::vector<int> ClusterTracker::update(const std::vector<int>& cluster_of_grain
   return identity_of;
 }
 
-std::vector<int> ClusterTracker::color_slots(int n_slots) {
+std::vector<int> ClusterTracker::color_slots(int n_slots, const std::vector<std::vector<int>>& neighbours) {
   if (n_slots < 1) n_slots = 1;
   if (n_slots != slots_palette_) slot_of_identity_.clear();  // another palette: start over
   slots_palette_ = n_slots;
@@ -65,7 +67,11 @@ std::vector<int> ClusterTracker::color_slots(int n_slots) {
   std::sort(fresh.begin(), fresh.end(),
             [&](int a, int b) { return cluster_identity_[a] < cluster_identity_[b]; });
   for (int c : fresh) {
-    const int slot = static_cast<int>(std::min_element(use.begin(), use.end()) - use.begin());
+    std::vector<int> around;
+    if (static_cast<std::size_t>(c) < neighbours.size())
+      for (int m : neighbours[static_cast<std::size_t>(c)])
+        if (m >= 0 && m < n_clusters) around.push_back(slot_of_identity_[cluster_identity_[m]]);
+    const int slot = render::free_slot(around, n_slots, use);
     slot_of_identity_[cluster_identity_[c]] = slot;
     ++use[slot];
   }

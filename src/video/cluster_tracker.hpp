@@ -30,9 +30,10 @@ class ClusterTracker {
   // Palette slot per grain after the last update(), for a palette of `n_slots` colours
   // (render::RenderOptions::color_slot): -1 for monomers; a cluster of two or more grains
   // gets a slot when it first forms and keeps it with its identity. A new cluster takes
-  // the slot least used by the clusters present (ties: the lowest), so neighbours rarely
-  // share a colour while fewer than n_slots clusters exist.
-  std::vector<int> color_slots(int n_slots);
+  // a slot none of its `neighbours` holds (render::free_slot: per cluster index of the
+  // last update, e.g. render::cluster_neighbours; empty = none known), among those the
+  // least used by the clusters present (ties: the lowest).
+  std::vector<int> color_slots(int n_slots, const std::vector<std::vector<int>>& neighbours = {});
 
  private:
   std::vector<int> grain_identity_;

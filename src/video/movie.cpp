@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "render/cluster_coloring.hpp"
 #include "render/color.hpp"
 #include "render/renderer.hpp"
 #include "run/run_scene.hpp"
@@ -26,8 +28,9 @@ int real_time_every_steps(int fps, double dt_s) {
   return std::max(1, static_cast<int>(std::lround(1.0 / (fps * dt_s))));
 }
 
-MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
-  const auto t_start = Clock::now();
+namespace {
+
+void check_options(const MovieOptions& o) {
   if (o.color != render::ColorMode::Type && o.color != render::ColorMode::Cluster)
     throw InputError("movie: --color must be type or cluster");
   if (o.every_steps < 0) throw InputError("movie: --every must be >= 1 (0 = real time)");
@@ -35,87 +38,138 @@ MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
     throw InputError("movie: --size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                      " must be between 16x16 and 7680x4320");
   if (o.hold_s < 0 || o.hold_s > 60) throw InputError("movie: --hold must be in 0..60 s");
+}
 
+// What every movie does with a state: analyse it, colour it (stable cluster colours),
+// write the overlay, draw it and feed the encoder; then hold the last frame and finish.
+class Filming {
+ public:
+  Filming(const SceneConfig& config, const MovieOptions& o, MovieResult& res, int expected_frames, double t_expect_s)
+      : config_(config), o_(o), res_(res), expected_frames_(expected_frames), t_expect_s_(t_expect_s),
+        progress_("movie", "frames", o.progress) {
+    // The encoder first: an unwritable path fails before any simulation time is spent.
+    EncoderSettings es;
+    es.fps = o.fps;
+    es.crf = o.crf;
+    es.preset = o.preset;
+    es.threads = o.threads;
+    auto encoder = std::make_unique<Mp4Encoder>(o.out, o.width, o.height, es);
+    res.codec = encoder->codec_name();
+    res.width = encoder->encoded_width();
+    res.height = encoder->encoded_height();
+    renderer_ = std::make_unique<render::Renderer>(o.width, o.height, o.msaa);
+    pipe_ = std::make_unique<FramePipeline>(std::move(encoder), ConvertOn::Producer);
+    ro_.color = o.color;
+  }
+
+  void emit(const State& s) {
+    const auto t0 = Clock::now();
+    const analysis::Analysis a = analysis::analyse(s);
+    if (o_.color == render::ColorMode::Cluster) {
+      tracker_.update(a.cluster);
+      ro_.color_slot = tracker_.color_slots(render::palette::kClusterColors, render::cluster_neighbours(s, a));
+    }
+    const OverlayText text = movie_overlay(config_.mixture, static_cast<int>(s.grains.size()), s.time_s,
+                                           config_.t_off_s, a.mean_degree_type1, a.cluster_count);
+    ro_.title = text.title;
+    ro_.caption = text.caption;
+    const auto t1 = Clock::now();
+    res_.analyse_s += std::chrono::duration<double>(t1 - t0).count();
+    renderer_->render_into(frame_, s, &a, ro_);
+    res_.render_s += since_s(t1);
+    if (o_.on_frame) o_.on_frame(res_.rendered, s, frame_);
+    pipe_->push(frame_.rgba.data());
+    ++res_.rendered;
+    ++res_.frames;
+    last_step_ = s.step;
+    emit_s_ += since_s(t0);
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "t %.2f s, %s", s.time_s, movie_phase(s.time_s, config_.t_off_s));
+    // The length is known while the grains are propelled; after that the energy decides.
+    progress_.update(res_.frames, s.time_s < t_expect_s_ ? expected_frames_ : 0, detail);
+  }
+
+  // Holds the last frame (unless interrupted), finishes the file, then the poster.
+  void finish(bool hold) {
+    if (hold)
+      for (int i = 0, n = static_cast<int>(std::lround(o_.hold_s * o_.fps)); i < n; ++i) {
+        pipe_->push(frame_.rgba.data());
+        ++res_.frames;
+      }
+    pipe_->finish();  // the movie first: a failing poster must not cost it
+    if (!o_.poster.empty()) render::write_png(o_.poster, frame_);
+    progress_.finish(std::to_string(res_.frames) + " frames, " + res_.stop_reason);
+    res_.pipeline = pipe_->stats();
+  }
+
+  std::int64_t last_step() const { return last_step_; }
+  double emit_s() const { return emit_s_; }
+
+ private:
+  const SceneConfig& config_;
+  const MovieOptions& o_;
+  MovieResult& res_;
+  int expected_frames_;
+  double t_expect_s_;
+  Progress progress_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<FramePipeline> pipe_;
+  ClusterTracker tracker_;
+  render::Image frame_;
+  render::RenderOptions ro_;
+  std::int64_t last_step_ = -1;
+  double emit_s_ = 0;  // everything the producer does per frame besides stepping
+};
+
+}  // namespace
+
+MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
+  const auto t_start = Clock::now();
+  check_options(o);
   MovieResult res;
   res.every_steps = o.every_steps > 0 ? o.every_steps : real_time_every_steps(o.fps, config.dt_s);
   const int K = res.every_steps;
-
-  // The encoder first: an unwritable path fails before any simulation time is spent.
-  EncoderSettings es;
-  es.fps = o.fps;
-  es.crf = o.crf;
-  es.preset = o.preset;
-  es.threads = o.threads;
-  auto encoder = std::make_unique<Mp4Encoder>(o.out, o.width, o.height, es);
-  res.codec = encoder->codec_name();
-  res.width = encoder->encoded_width();
-  res.height = encoder->encoded_height();
-  render::Renderer renderer(o.width, o.height, o.msaa);
-  FramePipeline pipe(std::move(encoder), ConvertOn::Producer);
-
-  ClusterTracker tracker;
-  render::Image frame;
-  render::RenderOptions ro;
-  ro.color = o.color;
-  std::int64_t last_step = -1;
   const double t_expect_s = std::max(config.t_off_s, config.min_time_s);
   const int hold_frames = static_cast<int>(std::lround(o.hold_s * o.fps));
-  const int expected_frames =
-      static_cast<int>(std::floor(t_expect_s / config.dt_s / K)) + 1 + hold_frames;
-  Progress progress("movie", "frames", o.progress);
+  const int expected_frames = static_cast<int>(std::floor(t_expect_s / config.dt_s / K)) + 1 + hold_frames;
+  Filming film(config, o, res, expected_frames, t_expect_s);
 
-  double emit_s = 0;  // everything the producer does per frame besides stepping
-  auto emit = [&](const State& s) {
-    const auto t0 = Clock::now();
-    const analysis::Analysis a = analysis::analyse(s);
-    if (o.color == render::ColorMode::Cluster) {
-      tracker.update(a.cluster);
-      ro.color_slot = tracker.color_slots(render::palette::kClusterColors);
-    }
-    const OverlayText text = movie_overlay(config.mixture, static_cast<int>(s.grains.size()), s.time_s,
-                                           config.t_off_s, a.mean_degree_type1, a.cluster_count);
-    ro.title = text.title;
-    ro.caption = text.caption;
-    const auto t1 = Clock::now();
-    res.analyse_s += std::chrono::duration<double>(t1 - t0).count();
-    renderer.render_into(frame, s, &a, ro);
-    res.render_s += since_s(t1);
-    if (o.on_frame) o.on_frame(res.rendered, s, frame);
-    pipe.push(frame.rgba.data());
-    ++res.rendered;
-    ++res.frames;
-    last_step = s.step;
-    emit_s += since_s(t0);
-    char detail[96];
-    std::snprintf(detail, sizeof detail, "t %.2f s, %s", s.time_s, movie_phase(s.time_s, config.t_off_s));
-    // The length is known while the grains are propelled; after that the energy decides.
-    progress.update(res.frames, s.time_s < t_expect_s ? expected_frames : 0, detail);
-  };
-
-  const State initial = initial_state(config);
-  emit(initial);
+  film.emit(initial_state(config));
   run::RunOptions run_opts;
   run_opts.progress = false;
   run_opts.label = "movie";
   run_opts.interrupt = o.interrupt;
   run_opts.on_step = [&](const physics::Simulation& sim) {
-    if (sim.state().step % K == 0) emit(sim.state());
+    if (sim.state().step % K == 0) film.emit(sim.state());
   };
-  const double emit_before_s = emit_s;
+  const double emit_before_s = film.emit_s();
   const run::RunResult run = run::run_scene(config, run_opts);
-  res.simulate_s = run.outcome.wall_s - (emit_s - emit_before_s);
+  res.simulate_s = run.outcome.wall_s - (film.emit_s() - emit_before_s);
   res.stop_reason = physics::stop_reason_name(run.outcome.reason);
   res.interrupted = run.outcome.reason == physics::StopReason::Interrupted;
-  if (run.final_state.step != last_step) emit(run.final_state);
-  if (!res.interrupted)
-    for (int i = 0; i < hold_frames; ++i) {
-      pipe.push(frame.rgba.data());
-      ++res.frames;
+  if (run.final_state.step != film.last_step()) film.emit(run.final_state);
+  film.finish(!res.interrupted);
+  res.wall_s = since_s(t_start);
+  return res;
+}
+
+MovieResult make_movie_from_frames(const std::vector<State>& frames, const SceneConfig& config,
+                                   const MovieOptions& o) {
+  const auto t_start = Clock::now();
+  check_options(o);
+  if (frames.empty()) throw InputError("movie: the trajectory holds no frame");
+  MovieResult res;
+  res.every_steps = frames.size() > 1 ? static_cast<int>(frames[1].step - frames[0].step) : 0;
+  res.stop_reason = "trajectory";
+  Filming film(config, o, res, static_cast<int>(frames.size()), frames.back().time_s + 1);
+  for (const State& s : frames) {
+    if (o.interrupt && o.interrupt->load()) {
+      res.interrupted = true;
+      break;
     }
-  pipe.finish();  // the movie first: a failing poster must not cost it
-  if (!o.poster.empty()) render::write_png(o.poster, frame);
-  progress.finish(std::to_string(res.frames) + " frames, " + res.stop_reason);
-  res.pipeline = pipe.stats();
+    film.emit(s);
+  }
+  film.finish(!res.interrupted);
   res.wall_s = since_s(t_start);
   return res;
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "render/image.hpp"
 #include "render/render_options.hpp"
@@ -54,6 +55,12 @@ struct MovieResult {
 // Throws RuntimeFailure when GL is unavailable or the file cannot be written, InputError
 // for bad options; in both cases no file is left behind.
 MovieResult make_movie(const SceneConfig& config, const MovieOptions& options);
+
+// A movie of saved frames (a run's trajectory.xyz), one movie frame each, without
+// simulating: the same overlay, colours and encoding as make_movie; `config` gives the
+// overlay's mixture and t_off. every_steps in the result: the steps between frames.
+MovieResult make_movie_from_frames(const std::vector<State>& frames, const SceneConfig& config,
+                                   const MovieOptions& options);
 
 // K for `fps` and `dt_s` when every_steps = 0: one second of simulated time per second of
 // movie, at least 1.

@@ -102,19 +102,65 @@ TEST(RenderCli, UnwritableOutputPathIsOneLineExit2NoPng) {
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
 }
 
-// Only what is written can be asked for: PNG (the file name says so) and a sample count
-// the renderer has (1, 2, 4, 8, 16). Anything else is refused before drawing.
-TEST(RenderCli, NonPngOutputOrOddSampleCountIsOneLineExit2NoFile) {
+// Only what is written can be asked for: PNG, SVG or PDF (the file name says so) and a
+// sample count the renderer has (1, 2, 4, 8, 16). Anything else is refused before drawing.
+TEST(RenderCli, UnknownOutputFormatOrOddSampleCountIsOneLineExit2NoFile) {
   const fs::path dir = fresh_dir("cli_format");
   const fs::path state = small_state(dir);
   const Result jpg = run("render " + state.string() + " --out " + (dir / "out.jpg").string());
-  expect_refused(jpg, "must end in .png");
+  expect_refused(jpg, "must end in .png, .svg or .pdf");
   EXPECT_FALSE(fs::exists(dir / "out.jpg"));
   const Result msaa = run("render " + state.string() + " --msaa 3 --out " + (dir / "out.png").string());
   expect_refused(msaa, "--msaa 3");
   EXPECT_TRUE(no_png_in(dir));
   // Upper-case extensions are PNG names too.
   EXPECT_EQ(run("render " + state.string() + " --size 64x48 --out " + (dir / "OUT.PNG").string()).status, 0);
+}
+
+// --out FILE.svg and FILE.pdf write vector files of the canvas size: an SVG document whose
+// text is <text>, a PDF whose first page is the size in points (1 px = 1 pt).
+TEST(RenderCli, SvgAndPdfOutputsAreWrittenAtTheCanvasSize) {
+  const fs::path dir = fresh_dir("cli_vector");
+  const fs::path state = small_state(dir);
+  ASSERT_EQ(run("render " + state.string() + " --size 200x150 --title probe --out " + (dir / "out.svg").string()).status, 0);
+  std::ifstream svg(dir / "out.svg");
+  const std::string doc((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(doc.find("width=\"200\" height=\"150\""), std::string::npos);
+  EXPECT_NE(doc.find(">probe</text>"), std::string::npos);
+  ASSERT_EQ(run("render " + state.string() + " --size 200x150 --out " + (dir / "out.pdf").string()).status, 0);
+  std::ifstream pdf(dir / "out.pdf", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(pdf)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(bytes.find("/MediaBox [ 0 0 200 150 ]"), std::string::npos);
+}
+
+// Any moment of a trajectory: --time picks the nearest saved frame and the caption says
+// which; --frame beyond the last, a negative time, or both flags are refused in one line.
+TEST(RenderCli, TimeAndFrameDrawTheNearestTrajectoryFrame) {
+  const fs::path dir = fresh_dir("cli_moment");
+  fs::create_directories(dir / "run");
+  std::ofstream traj(dir / "run" / "trajectory.xyz");
+  for (int k = 0; k < 3; ++k) {
+    State s;
+    s.grains = {testing::disk(k, 0, 1), testing::triangle(0, k, 0.3 * k, 2)};
+    s.time_s = k;
+    s.step = 1000 * k;
+    io::write_xyz_frame(traj, s);
+  }
+  traj.close();
+  const std::string run_dir = (dir / "run").string();
+  const Result ok = run("render " + run_dir + " --time 1.2 --size 120x90");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(dir / "run" / "frame.png"));
+  const Result svg = run("render " + run_dir + " --time 1.2 --size 120x90 --out " + (dir / "m.svg").string());
+  ASSERT_EQ(svg.status, 0) << svg.err;
+  std::ifstream in(dir / "m.svg");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(doc.find(">t = 1.00 s   frame 1 of 0..2 (nearest to 1.2 s)</text>"), std::string::npos);
+  expect_refused(run("render " + run_dir + " --frame 3 --out " + (dir / "x.png").string()), "--frame 3");
+  expect_refused(run("render " + run_dir + " --time -1 --out " + (dir / "x.png").string()), "--time");
+  expect_refused(run("render " + run_dir + " --time 1 --frame 1 --out " + (dir / "x.png").string()), "not both");
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 TEST(RenderCli, StateFileWithABadLineNamesTheLineExit2NoPng) {

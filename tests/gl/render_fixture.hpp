@@ -29,12 +29,14 @@ inline Grain triangle(double x, double y, double angle, int type) {
   return g;
 }
 
-// Options for probes: no legend, bar or markers, so only the grains and arena are drawn.
+// Options for probes: no legend, bar, signs or heading marks, so only the grains and arena
+// are drawn.
 inline RenderOptions bare_options() {
   RenderOptions o;
   o.legend = false;
   o.scale_bar = false;
   o.dipole_markers = false;
+  o.headings = false;
   return o;
 }
 

@@ -82,6 +82,30 @@ TEST(RenderProbe, TriangleVertexPointsWhereItsAngleSays) {
   }
 }
 
+// The heading mark shows the propulsion axis: a white dot (on the dark type-1 blue) at
+// 0.55 R_c from a triangle's centre toward vertex 0 and at 0.34 d along a disk's body +x
+// axis; the point as far the other way keeps the fill. For 5 angles, 8-bit tolerances.
+TEST(RenderProbe, HeadingDotLiesOnTheBodyAxisTowardVertexZero) {
+  for (double angle_deg : {0.0, 60.0, 145.0, 200.0, 300.0}) {
+    const double a = angle_deg * units::kPi / 180.0;
+    for (bool is_disk : {false, true}) {
+      State s;
+      s.grains = {is_disk ? disk(0, 0, 1) : triangle(0, 0, a, 1)};
+      s.grains[0].angle_rad = a;
+      RenderOptions o = zoomed(bare_options(), kHalf_d);
+      o.headings = true;
+      const auto v = view_for(s, o);
+      const Image img = shared_renderer().render(s, nullptr, o);
+      const double r = is_disk ? 0.34 : 0.55 * geometry::kTriangleCircumradius_d;
+      const double back = is_disk ? 0.34 : 0.2;  // inside the grain, clear of the mark
+      EXPECT_LE(rgb_distance(img, to_px(v, r * std::cos(a), r * std::sin(a)), Rgba{1, 1, 1, 1}), 30)
+          << (is_disk ? "disk" : "triangle") << " heading at " << angle_deg << " deg";
+      EXPECT_LE(rgb_distance(img, to_px(v, -back * std::cos(a), -back * std::sin(a)), palette::type_color(1)), 2)
+          << (is_disk ? "disk" : "triangle") << " opposite at " << angle_deg << " deg";
+    }
+  }
+}
+
 TEST(RenderProbe, RowsAreTopDownAGrainAtPositiveYIsInTheUpperHalf) {
   State s;
   s.grains = {disk(0, 2.5, 1)};

@@ -5,7 +5,11 @@
 #include <atomic>
 #include <filesystem>
 
+#include "analysis/analysis.hpp"
 #include "core/error.hpp"
+#include "render/renderer.hpp"
+#include "scene/placement.hpp"
+#include "video/movie_overlay.hpp"
 #include "render/image.hpp"
 #include "scene/config.hpp"
 #include "video/mp4_decoder.hpp"
@@ -118,4 +122,48 @@ TEST(VideoMovie, UnwritableOutputFailsFirstAndLeavesNothing) {
   }
   EXPECT_FALSE(rendered);
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// A movie of a saved trajectory (movie --from) is the frames rendered one by one: 4 saved
+// states of a drifting 40-grain scene, filmed at crf 18 in type colours, decoded back;
+// each decoded frame k matches the renderer's own picture of state k (the movie's overlay
+// text) at PSNR >= 35 dB, and matches it better than the picture of any other state.
+TEST(VideoMovie, MovieFromSavedFramesMatchesTheFramesRenderedOneByOne) {
+  const fs::path dir = test_dir("movie_from_frames");
+  const SceneConfig config = small_scene();
+  std::vector<State> frames;
+  State s = initial_state(config);
+  for (int k = 0; k < 4; ++k) {
+    frames.push_back(s);
+    for (Grain& g : s.grains) g.x_d += 0.6, g.angle_rad += 0.5;
+    s.time_s += 0.1;
+    s.step += 100;
+  }
+  video::MovieOptions o;
+  o.out = dir / "from.mp4";
+  o.width = 320;
+  o.height = 240;
+  o.hold_s = 0;
+  o.progress = false;
+  const video::MovieResult r = video::make_movie_from_frames(frames, config, o);
+  EXPECT_EQ(r.frames, 4);
+  EXPECT_EQ(r.every_steps, 100);
+  const video::DecodedVideo v = video::decode_mp4(o.out);
+  ASSERT_EQ(v.frames.size(), 4u);
+  render::Renderer renderer(320, 240, 4);
+  std::vector<render::Image> one_by_one;
+  for (const State& f : frames) {
+    const analysis::Analysis a = analysis::analyse(f);
+    render::RenderOptions ro;
+    const video::OverlayText text = video::movie_overlay(config.mixture, static_cast<int>(f.grains.size()), f.time_s,
+                                                         config.t_off_s, a.mean_degree_type1, a.cluster_count);
+    ro.title = text.title;
+    ro.caption = text.caption;
+    one_by_one.push_back(renderer.render(f, &a, ro));
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_GE(psnr_rgb(one_by_one[k], v.frames[k]), 35.0) << "frame " << k;
+    for (std::size_t j = 0; j < 4; ++j)
+      if (j != k) EXPECT_LT(psnr_rgb(one_by_one[j], v.frames[k]), psnr_rgb(one_by_one[k], v.frames[k])) << k << " " << j;
+  }
 }
