@@ -1,6 +1,7 @@
 // magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf]: representative clusters of saved states
 // (globular, linear, branched, square and triangular arrangements, the TD triangle), picked
 // by the analysis' own measures (render/gallery_pick.hpp) and drawn zoomed with captions.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -23,13 +24,21 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
   auto no_contacts = std::make_shared<bool>(false);
   auto no_headings = std::make_shared<bool>(false);
   auto columns = std::make_shared<int>(3);
+  auto cell_px = std::make_shared<int>(380);
+  auto font_scale = std::make_shared<double>(1.0);
   auto title = std::make_shared<std::string>("Cluster structures");
   cmd->add_option("runs", *inputs, "Run folders (or .xyz states)")->required();
   cmd->add_option("--out", *out, "Output .png, .svg or .pdf")->capture_default_str();
   cmd->add_option("--color", *color, "Colour mode: type, cluster or degree")->capture_default_str();
   cmd->add_flag("--no-contacts", *no_contacts, "Leave out the contact network");
   cmd->add_flag("--no-headings", *no_headings, "Leave out the heading marks (triangle vertex 0, disk axis)");
-  cmd->add_option("--columns", *columns, "Cells per row")->capture_default_str();
+  cmd->add_option("--columns", *columns, "Cells per row")->capture_default_str()->check(CLI::Range(1, 12));
+  cmd->add_option("--cell-px", *cell_px, "Side of a cell in pixels (PDF/SVG: points)")
+      ->capture_default_str()
+      ->check(CLI::Range(100, 2000));
+  cmd->add_option("--font-scale", *font_scale, "Multiplies every text size")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 4.0));
   cmd->add_option("--title", *title, "Title")->capture_default_str();
   cmd->callback([=, &exit_code] {
     render::GallerySpec spec;
@@ -37,6 +46,8 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
     spec.cell_options.contacts = !*no_contacts;
     spec.cell_options.headings = !*no_headings;
     spec.columns = *columns;
+    spec.cell_px = *cell_px;
+    spec.cell_options.font_scale = *font_scale;
     spec.title = *title;
     check_picture_output(*out);
     std::vector<LoadedState> loaded;
@@ -47,8 +58,11 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
     for (std::size_t i = 0; i < loaded.size(); ++i) {
       std::string label = std::filesystem::path((*inputs)[i]).filename().string();
       if (label.empty()) label = std::filesystem::path((*inputs)[i]).parent_path().filename().string();
-      if (loaded[i].config)
-        label = loaded[i].config->mixture + " φ₁/φ₂ = " + ratio_text(loaded[i].config->mix_ratio);
+      if (loaded[i].config) {
+        char mu[32];
+        std::snprintf(mu, sizeof mu, "%.3g", loaded[i].config->dipole_ratio);
+        label = loaded[i].config->mixture + " · μ₁/μ₂ = " + mu + " · φ₁/φ₂ = " + ratio_text(loaded[i].config->mix_ratio);
+      }
       sources.push_back({&loaded[i].state, &analyses[i], label});
     }
     const auto picks = render::pick_gallery_clusters(sources);
@@ -56,7 +70,9 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
     std::vector<render::GalleryItem> items;
     for (const auto& p : picks) {
       items.push_back({sources[p.source].state, sources[p.source].analysis, p.cluster, p.category, p.detail});
-      std::fprintf(stderr, "gallery: %-24s %s\n", p.category.c_str(), p.detail.c_str());
+      std::string one_line = p.detail;
+      std::replace(one_line.begin(), one_line.end(), '\n', ' ');
+      std::fprintf(stderr, "gallery: %-24s %s\n", p.category.c_str(), one_line.c_str());
     }
     render::Renderer renderer(64, 64, 4);
     const render::Canvas canvas = render::layout_gallery(renderer.fonts(), spec, items);

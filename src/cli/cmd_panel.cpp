@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -42,6 +43,8 @@ struct GridSpec {
   std::string color = "type";
   bool contacts = false;
   bool headings = true;               // heading marks on the grains
+  bool figures = true;                // each cell's caption: <k_1>, clusters, seed (else its time)
+  double font_scale = 1.0;            // every text size, 0.5..4
   int cell_px = 440;
   fs::path out;                       // default: <grid stem>.png beside the grid file
 };
@@ -66,7 +69,8 @@ GridSpec parse_grid(const fs::path& path) {
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
     static const char* known[] = {"title", "mixtures", "mix_ratios", "dipole_ratio", "base_config", "set",
-                                  "seed", "runs", "reuse", "color", "contacts", "headings", "cell_px", "out"};
+                                  "seed", "runs", "reuse", "color", "contacts", "headings", "figures", "font_scale",
+                                  "cell_px", "out"};
     if (std::find_if(std::begin(known), std::end(known), [&](const char* s) { return key == s; }) == std::end(known))
       bad(file, &v, key, "unknown key");
   }
@@ -118,11 +122,17 @@ GridSpec parse_grid(const fs::path& path) {
     if (!n->is_integer() || n->value<std::int64_t>().value() < 0) bad(file, n, "seed", "expected an integer >= 0");
     g.seed = static_cast<std::uint64_t>(n->value<std::int64_t>().value());
   }
-  for (auto [key, into] : {std::pair{"contacts", &g.contacts}, std::pair{"headings", &g.headings}})
+  for (auto [key, into] : {std::pair{"contacts", &g.contacts}, std::pair{"headings", &g.headings},
+                           std::pair{"figures", &g.figures}})
     if (const toml::node* n = t.get(key)) {
       if (!n->is_boolean()) bad(file, n, key, "expected true or false");
       *into = n->value<bool>().value();
     }
+  if (const toml::node* n = t.get("font_scale")) {
+    const double v = n->value<double>().value_or(-1);
+    if (!n->is_number() || !std::isfinite(v) || v < 0.5 || v > 4) bad(file, n, "font_scale", "expected a number 0.5..4");
+    g.font_scale = v;
+  }
   if (const toml::node* n = t.get("cell_px")) {
     if (!n->is_integer() || *n->value<std::int64_t>() < 100 || *n->value<std::int64_t>() > 2000)
       bad(file, n, "cell_px", "expected an integer 100..2000");
@@ -279,9 +289,11 @@ void add_panel_command(CLI::App& app, int& exit_code) {
     spec.cell_options.color = color;
     spec.cell_options.contacts = g.contacts;
     spec.cell_options.headings = g.headings;
+    spec.cell_options.font_scale = g.font_scale;
     std::vector<render::PanelCell> pcs;
     for (std::size_t i = 0; i < cells.size(); ++i)
-      pcs.push_back({&cells[i].state, &analyses[i], time_caption(cells[i].state)});
+      pcs.push_back({&cells[i].state, &analyses[i],
+                     g.figures ? figures_caption(analyses[i], cells[i].config.seed) : time_caption(cells[i].state)});
     render::Renderer renderer(64, 64, 4);
     const render::Canvas canvas = render::layout_panel(renderer.fonts(), spec, pcs);
     try {

@@ -126,6 +126,15 @@ std::string scene_title(const SceneConfig& c) {
          "   N = " + std::to_string(c.total_grains());
 }
 
+std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed) {
+  int clusters = 0;
+  for (const auto& c : a.clusters) clusters += c.members.size() >= 2;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "⟨k₁⟩ = %.2f · %d clusters · seed %llu", a.mean_degree_type1, clusters,
+                static_cast<unsigned long long>(seed));
+  return buf;
+}
+
 std::string time_caption(const State& s) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "t = %.0f s", s.time_s);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "render/legend.hpp"
@@ -52,8 +54,26 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
   detail.color = palette::muted_ink();
   detail.align = Align::Center;
 
+  // Detail lines: the most any item has.
+  auto lines_of = [](const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1)
+      lines.push_back(text.substr(start, nl - start));
+    if (start < text.size()) lines.push_back(text.substr(start));
+    return lines;
+  };
+  std::size_t detail_lines = 0;
+  double half_extent_d = 0;  // one scale for every cell: the largest cluster's window
+  for (const GalleryItem& it : items) {
+    detail_lines = std::max(detail_lines, lines_of(it.detail).size());
+    if (it.state && it.analysis && it.cluster >= 0 && static_cast<std::size_t>(it.cluster) < it.analysis->clusters.size())
+      half_extent_d = std::max(half_extent_d,
+                               cluster_window(*it.state, it.analysis->clusters[static_cast<std::size_t>(it.cluster)]).half_extent_d);
+  }
   const float title_h = spec.title.empty() ? 0.0f : std::round(fonts.line_height(title) + pad);
-  const float caption_h = std::round(fonts.line_height(caption) + fonts.line_height(detail) + 0.5f * pad);
+  const float caption_h = std::round(fonts.line_height(caption) +
+                                     static_cast<float>(detail_lines) * fonts.line_height(detail) + 0.5f * pad);
   const float pitch_x = cell + pad, pitch_y = cell + caption_h + pad;
   Canvas canvas;
   canvas.width = static_cast<int>(pad + cols * pitch_x);
@@ -78,11 +98,13 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
     o.scale_bar = true;
     o.subset = cl.members;
     o.window = cluster_window(*it.state, cl);
+    o.window->half_extent_d = half_extent_d;
     add_scene(out, fonts, *it.state, it.analysis, o, box);
     const float base = box.bottom() + 0.4f * pad + fonts.cap_height(caption);
     fonts.add_text(out, it.caption, box.x + 0.5f * cell, base, caption);
-    if (!it.detail.empty())
-      fonts.add_text(out, it.detail, box.x + 0.5f * cell, base + fonts.line_height(detail), detail);
+    float y = base;
+    for (const std::string& line : lines_of(it.detail))
+      fonts.add_text(out, line, box.x + 0.5f * cell, y += fonts.line_height(detail), detail);
   }
   return canvas;
 }

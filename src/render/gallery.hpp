@@ -16,7 +16,7 @@ struct GalleryItem {
   const analysis::Analysis* analysis = nullptr;
   int cluster = 0;        // index into analysis->clusters
   std::string caption;    // first line, bold: e.g. "branched"
-  std::string detail;     // second line: e.g. "DT · 23 grains · 4 branch points"
+  std::string detail;     // lines beneath ('\n' between): e.g. "DT · μ₁/μ₂ = 5\n23 grains · 4 branch points"
 };
 
 struct GallerySpec {
@@ -27,7 +27,8 @@ struct GallerySpec {
 };
 
 // The smallest square window (half side, in d) about the cluster's centroid that holds all
-// its members with a margin of one grain diameter.
+// its members with a margin of one grain diameter. A gallery shows every cluster at the
+// scale of the largest such window, so that sizes compare across its cells.
 ViewWindow cluster_window(const State& s, const analysis::Cluster& c);
 
 Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vector<GalleryItem>& items);

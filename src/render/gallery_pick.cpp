@@ -5,6 +5,8 @@
 #include <functional>
 #include <optional>
 
+#include "analysis/shape_class.hpp"
+
 namespace mg::render {
 namespace {
 
@@ -15,7 +17,7 @@ struct Candidate {
 };
 
 std::string format_detail(const GallerySource& src, const analysis::Cluster& c, const std::string& extra) {
-  std::string s = src.label.empty() ? std::string() : src.label + " · ";
+  std::string s = src.label.empty() ? std::string() : src.label + "\n";
   s += std::to_string(c.members.size()) + " grains";
   if (!extra.empty()) s += " · " + extra;
   return s;
@@ -45,6 +47,25 @@ std::optional<Candidate> best(const std::vector<GallerySource>& sources,
 
 }  // namespace
 
+bool thick(const analysis::Cluster& c) {
+  const double cycles = static_cast<double>(c.n_contacts - static_cast<int>(c.members.size()) + 1);
+  return cycles / static_cast<double>(c.members.size()) >= analysis::kThinMaxCyclesPerGrain;
+}
+
+bool clear_example(const analysis::Cluster& c) {
+  const double n = static_cast<double>(c.members.size());
+  switch (c.shape) {
+    case analysis::ShapeClass::Globular:
+      return thick(c) && c.asphericity < analysis::kElongatedAsphericity;
+    case analysis::ShapeClass::Linear:
+      return c.backbone_grains >= analysis::kChainBackboneFraction * n - 1e-9;
+    case analysis::ShapeClass::Branched:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>& sources) {
   using analysis::Analysis;
   using analysis::Cluster;
@@ -61,7 +82,7 @@ std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>&
                              std::pair{ShapeClass::Branched, "branched"}}) {
     add(best(sources,
              [shape = shape](const State&, const Analysis&, const Cluster& c) -> std::optional<double> {
-               if (c.shape != shape || c.members.size() < 3) return std::nullopt;
+               if (c.shape != shape || c.members.size() < 3 || !clear_example(c)) return std::nullopt;
                return static_cast<double>(c.members.size());
              }),
         name, [](const Cluster& c) {
@@ -73,7 +94,7 @@ std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>&
   auto lattice = [](bool square) {
     return [square](const State&, const Analysis&, const Cluster& c) -> std::optional<double> {
       const double mine = square ? c.psi4 : c.psi6, other = square ? c.psi6 : c.psi4;
-      if (c.members.size() < 6 || c.n_branch_points < 2 || mine < 0.6) return std::nullopt;
+      if (c.members.size() < 6 || c.n_branch_points < 2 || mine < 0.6 || !thick(c)) return std::nullopt;
       return mine - other;
     };
   };

@@ -2,9 +2,11 @@
 // Picks the clusters a structure gallery shows (Fig. 4-like), by the analysis' own measures
 // (docs/rendering.md, "Gallery"). Pure: no GL.
 //
-//   globular / linear / branched: the largest cluster of that shape class (>= 3 grains);
-//   square arrangement:     >= 6 grains, >= 2 grains of degree >= 3, psi_4 >= 0.6, largest
-//                           psi_4 - psi_6 (a chain has psi_4 = psi_6 = 1 and is excluded);
+//   globular / linear / branched: the largest cluster of that shape class (>= 3 grains)
+//                           that is a clear example of it (clear_example);
+//   square arrangement:     >= 6 grains, >= 2 grains of degree >= 3, thick, psi_4 >= 0.6,
+//                           largest psi_4 - psi_6 (a chain has psi_4 = psi_6 = 1 and is
+//                           excluded, a zig-zag by being thin);
 //   triangular arrangement: the same with psi_6 and psi_4 exchanged;
 //   TD triangle:            one triangle and >= 3 disks, the triangle touching >= 3 of them,
 //                           size nearest 10 (a triangle with three disks along each side).
@@ -18,6 +20,15 @@
 
 namespace mg::render {
 
+// At least 1/4 independent cycles per grain (docs/analysis.md: what "thin" is not): a
+// patch, not a chain or a tree.
+bool thick(const analysis::Cluster& c);
+// A cluster a reader would name by its class at a glance: globular and thick and not
+// elongated (A < 0.64); linear with a chain backbone of at least 2/3 of its grains (not
+// only by the 2 sqrt(N) allowance or the elongation, which also admit long networks of
+// short side branches); branched as classified.
+bool clear_example(const analysis::Cluster& c);
+
 struct GallerySource {
   const State* state = nullptr;
   const analysis::Analysis* analysis = nullptr;
@@ -28,7 +39,7 @@ struct GalleryPick {
   std::size_t source = 0;  // index into the sources
   int cluster = 0;
   std::string category;    // "globular", "square arrangement", ...
-  std::string detail;      // "run_DT_0.333 · 23 grains · psi_6 = 0.91"
+  std::string detail;      // "DT · μ₁/μ₂ = 5 · φ₁/φ₂ = 0.333\n23 grains · ψ₆ = 0.91" (source label, then figures)
 };
 
 std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>& sources);

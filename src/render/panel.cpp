@@ -80,6 +80,7 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
       }
       RenderOptions o = cell_options;
       o.caption = pc.caption;
+      o.font_scale = cell_options.font_scale * spec.cell_caption_scale;
       const WorldView v = add_scene(out, fonts, *pc.state, pc.analysis, o, box);
       px_per_d = v.px_per_d;
     }

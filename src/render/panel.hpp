@@ -17,6 +17,10 @@ struct PanelSpec {
   std::vector<std::string> row_labels;      // e.g. DD, TT, DT, TD
   std::vector<std::string> column_labels;   // e.g. "φ₁/φ₂ = 0.053"
   int cell_px = 440;                        // side of a square cell
+  // Text of the cells' captions relative to a lone picture of the cell's size (readable
+  // at print size: 1.5 gives 17 px at cell_px 440); labels and key scale with
+  // cell_options.font_scale.
+  double cell_caption_scale = 1.5;
   RenderOptions cell_options;               // colour mode, contacts, markers (legend, title ignored)
 };
 
