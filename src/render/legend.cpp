@@ -47,6 +47,12 @@ std::string count_text(int n, const char* one, const char* many) {
 
 }  // namespace
 
+ClusterCounts cluster_counts(const analysis::Analysis& a) {
+  ClusterCounts n;
+  for (const auto& c : a.clusters) (c.members.size() >= 2 ? n.clusters : n.monomers)++;
+  return n;
+}
+
 BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
                    const RenderOptions& options, float x, float y, float text_px, bool with_counts) {
   const TextStyle text = label_style(text_px);
@@ -99,10 +105,8 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
       break;
     }
     case ColorMode::Cluster: {
-      int clusters = 0, monomers = 0;
-      if (a && with_counts) {
-        for (const auto& c : a->clusters) (c.members.size() >= 2 ? clusters : monomers)++;
-      }
+      const ClusterCounts counts = a && with_counts ? cluster_counts(*a) : ClusterCounts{};
+      const int clusters = counts.clusters, monomers = counts.monomers;
       const float dot = std::round(0.8f * swatch);
       const bool counted = a && with_counts;
       row(4 * dot, counted ? count_text(clusters, "cluster", "clusters") : std::string("clusters"),

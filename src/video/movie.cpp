@@ -10,6 +10,7 @@
 #include "core/progress.hpp"
 #include "render/cluster_coloring.hpp"
 #include "render/color.hpp"
+#include "render/legend.hpp"
 #include "render/renderer.hpp"
 #include "run/run_scene.hpp"
 #include "scene/placement.hpp"
@@ -22,6 +23,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
+
+OverlayScene overlay_scene(const SceneConfig& c) { return {c.mixture, c.dipole_ratio, c.mix_ratio, c.t_off_s}; }
 
 int real_time_every_steps(int fps, double dt_s) {
   if (fps < 1 || !(dt_s > 0)) return 1;
@@ -69,8 +72,9 @@ class Filming {
       tracker_.update(a.cluster);
       ro_.color_slot = tracker_.color_slots(render::palette::kClusterColors, render::cluster_neighbours(s, a));
     }
-    const OverlayText text = movie_overlay(config_.mixture, static_cast<int>(s.grains.size()), s.time_s,
-                                           config_.t_off_s, a.mean_degree_type1, a.cluster_count);
+    const render::ClusterCounts counts = render::cluster_counts(a);
+    const OverlayText text = movie_overlay(overlay_scene(config_), static_cast<int>(s.grains.size()), s.time_s,
+                                           a.mean_degree_type1, counts.clusters, counts.monomers);
     ro_.title = text.title;
     ro_.caption = text.caption;
     const auto t1 = Clock::now();

@@ -16,6 +16,7 @@
 #include "scene/config.hpp"
 #include "scene/state.hpp"
 #include "video/frame_pipeline.hpp"
+#include "video/movie_overlay.hpp"
 
 namespace mg::video {
 
@@ -61,6 +62,9 @@ MovieResult make_movie(const SceneConfig& config, const MovieOptions& options);
 // overlay's mixture and t_off. every_steps in the result: the steps between frames.
 MovieResult make_movie_from_frames(const std::vector<State>& frames, const SceneConfig& config,
                                    const MovieOptions& options);
+
+// What the overlay says of `config` (video/movie_overlay.hpp).
+OverlayScene overlay_scene(const SceneConfig& config);
 
 // K for `fps` and `dt_s` when every_steps = 0: one second of simulated time per second of
 // movie, at least 1.

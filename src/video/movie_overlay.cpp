@@ -10,13 +10,17 @@ const char* movie_phase(double time_s, double t_off_s) {
   return time_s < t_off_s ? "propelled" : "relaxing";
 }
 
-OverlayText movie_overlay(const std::string& mixture, int n_grains, double time_s, double t_off_s,
-                          double mean_k1, int clusters) {
+OverlayText movie_overlay(const OverlayScene& scene, int n_grains, double time_s, double mean_k1, int clusters,
+                          int monomers) {
   OverlayText t;
-  t.title = mixture + ", N = " + std::to_string(n_grains) + " \u2013 " + movie_phase(time_s, t_off_s);
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "t = %.2f s = %.2f \u221A(d/g)   <k\u2081> = %.2f   %d cluster%s",
-                time_s, time_s / units::kTimeUnit_s, mean_k1, clusters, clusters == 1 ? "" : "s");
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s   \u03BC\u2081/\u03BC\u2082 = %.3g   \u03C6\u2081/\u03C6\u2082 = %.3g   N = %d \u2013 %s",
+                scene.mixture.c_str(), scene.dipole_ratio, scene.mix_ratio, n_grains,
+                movie_phase(time_s, scene.t_off_s));
+  t.title = buf;
+  std::snprintf(buf, sizeof buf, "t = %.2f s = %.2f \u221A(d/g)   \u27E8k\u2081\u27E9 = %.2f   %d cluster%s, %d monomer%s",
+                time_s, time_s / units::kTimeUnit_s, mean_k1, clusters, clusters == 1 ? "" : "s", monomers,
+                monomers == 1 ? "" : "s");
   t.caption = buf;
   return t;
 }

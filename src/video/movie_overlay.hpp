@@ -1,7 +1,9 @@
 #pragma once
 // The text drawn on every movie frame (docs/video.md "Overlay"). Pure, GL-free.
-//   title:   "DD, N = 300 - propelled"            (phase: propelled while t < t_off, then relaxing)
-//   caption: "t = 3.20 s = 10.02 √(d/g)   <k₁> = 1.23   57 clusters"
+//   title:   "DD   μ₁/μ₂ = 5   φ₁/φ₂ = 0.333   N = 300 – propelled"
+//            (phase: propelled while t < t_off, then relaxing)
+//   caption: "t = 3.20 s = 10.02 √(d/g)   ⟨k₁⟩ = 1.23   40 clusters, 11 monomers"
+//            (clusters of two or more grains and single grains, as the cluster key counts)
 
 #include <string>
 
@@ -11,10 +13,15 @@ struct OverlayText {
   std::string title, caption;  // UTF-8
 };
 
-// `time_s` simulated time; `t_off_s` end of propulsion; `mean_k1` <k_1>, the mean contact
-// count of type-1 grains; `clusters` all connected components, monomers included.
-OverlayText movie_overlay(const std::string& mixture, int n_grains, double time_s, double t_off_s,
-                          double mean_k1, int clusters);
+// The scene's mixture, ratios and t_off (end of propulsion); `time_s` simulated time;
+// `mean_k1` <k_1>, the mean contact count of type-1 grains; `clusters` of two or more
+// grains and `monomers` (render::cluster_counts).
+struct OverlayScene {
+  std::string mixture;
+  double dipole_ratio = 1, mix_ratio = 1, t_off_s = 10;
+};
+OverlayText movie_overlay(const OverlayScene& scene, int n_grains, double time_s, double mean_k1, int clusters,
+                          int monomers);
 
 // "propelled" while time_s < t_off_s, else "relaxing".
 const char* movie_phase(double time_s, double t_off_s);
