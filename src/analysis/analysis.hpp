@@ -55,6 +55,17 @@ struct Analysis {
 };
 
 // Analyses `s` with the given contact graph (geometric or Box2D).
+// Clusters of two or more grains and single grains: what the cluster legend, a panel's
+// cell figures, the movie overlay and series.csv count, so their numbers agree.
+struct ClusterCounts {
+  int clusters = 0, monomers = 0;
+};
+inline ClusterCounts cluster_counts(const Analysis& a) {
+  ClusterCounts n;
+  for (const auto& c : a.clusters) (c.members.size() >= 2 ? n.clusters : n.monomers)++;
+  return n;
+}
+
 Analysis analyse(const State& s, const ContactGraph& g);
 // Analyses `s` with geometric contacts.
 inline Analysis analyse(const State& s) { return analyse(s, geometric_contacts(s)); }

@@ -1,3 +1,4 @@
+// magrains plot RUN_DIR/series.csv [--out FILE.png|.pdf|.svg]: a run over time.
 // magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
 //               [--clusters FILE.png|.pdf|.svg]
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "sweep/csv_table.hpp"
 #include "sweep/figures.hpp"
 #include "sweep/gnuplot.hpp"
+#include "sweep/series_figure.hpp"
 
 namespace mg::cli {
 
@@ -17,11 +19,17 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   struct Args {
     std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters;
     bool no_clusters = false;
+    bool out_given = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("aggregate", a->aggregate, "aggregate.csv written by `magrains sweep` or `collect`")->required();
-  cmd->add_option("--out", a->out, "Figure 3 as .png, .pdf or .svg (its .dat and .gp are written beside it)")
-      ->capture_default_str();
+  cmd->add_option("aggregate", a->aggregate,
+                  "aggregate.csv written by `magrains sweep` or `collect`, or a run's series.csv")
+      ->required();
+  cmd->add_option("--out", a->out,
+                  "Figure 3 as .png, .pdf or .svg (its .dat and .gp beside it); for a series.csv default "
+                  "series.png beside it")
+      ->capture_default_str()
+      ->each([a](const std::string&) { a->out_given = true; });
   cmd->add_option("--band", a->band, "Shaded band: sd (over seeds) or se (standard error of the mean)")
       ->check(CLI::IsMember({"sd", "se"}))
       ->capture_default_str();
@@ -36,9 +44,22 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     namespace fs = std::filesystem;
     sweep::Figure3Options options;
     options.format = sweep::plot_format(a->out);
+    const sweep::CsvTable table = sweep::load_csv(a->aggregate);
+    if (sweep::is_series_table(table)) {  // a run's series.csv: the time-series figure
+      const fs::path out = a->out_given ? fs::path(a->out)
+                                        : fs::path(a->aggregate).parent_path() / "series.png";
+      const sweep::PlotFormat format = sweep::plot_format(out.string());
+      const std::string title = fs::path(a->aggregate).parent_path().filename().string() + ": measured over time";
+      sweep::render_with_gnuplot(out, format, [&](const std::string& data, const std::string& name) {
+        return sweep::series_figure(table, title, format, data, name);
+      });
+      std::fprintf(stderr, "magrains: wrote %s\n", out.string().c_str());
+      exit_code = 0;
+      return;
+    }
     const sweep::PlotFormat cluster_format =
         a->clusters.empty() ? options.format : sweep::plot_format(a->clusters, "--clusters");
-    const sweep::CsvTable agg = sweep::load_csv(a->aggregate);
+    const sweep::CsvTable& agg = table;
     options.band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
     options.spread = a->spread == "bars" ? sweep::Spread::Bars : a->spread == "none" ? sweep::Spread::None : sweep::Spread::Band;
     sweep::render_with_gnuplot(a->out, options.format, [&](const std::string& data, const std::string& name) {

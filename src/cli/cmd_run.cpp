@@ -1,6 +1,7 @@
-// magrains run [CONFIG] [--seed N] [--out DIR] [--set key=value ...]
+// magrains run [CONFIG] [--seed N] [--out DIR] [--set key=value ...] [--series-every K]
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/scene_args.hpp"
@@ -8,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "run/run_scene.hpp"
+#include "run/time_series.hpp"
 
 namespace mg::cli {
 
@@ -15,18 +17,32 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "Simulate one scene and write config.toml, summary.json and final.xyz");
   auto args = std::make_shared<SceneArgs>();
   auto out = std::make_shared<std::string>("out/run");
+  auto series_every = std::make_shared<std::optional<int>>();
   add_scene_args(*cmd, *args);
   cmd->add_option("--out", *out, "Output folder")->capture_default_str();
-  cmd->callback([args, out, &exit_code] {
+  cmd->add_option("--series-every", *series_every,
+                  "series.csv: a row every K steps (default: every 0.1 s of simulated time; 0: no series)")
+      ->check(CLI::Range(0, 100000000));
+  cmd->callback([args, out, series_every, &exit_code] {
     const SceneConfig config = resolve_scene(*args);
+    const int every = series_every->value_or(run::default_series_every_steps(config.dt_s));
+    run::SeriesRecorder series(every);
     check_directory_writable(*out);  // found before the simulation, not after it
     install_interrupt_handler();
     run::RunOptions opt;
     opt.interrupt = interrupt_flag();
     opt.trajectory_path = std::filesystem::path(*out) / "trajectory.xyz";
+    if (every > 0) opt.on_step = [&](const physics::Simulation& sim) { series.sample(sim); };
     const run::RunResult r = run::run_scene(config, opt);
+    if (every > 0) {
+      // Before summary.json, whose presence marks a finished run folder.
+      series.finish(r.initial_state, r.final_state, r.final_kinetic_energy_J);
+      ensure_directory(*out);
+      write_file_atomically(std::filesystem::path(*out) / "series.csv", run::series_csv(series.rows()));
+    }
     run::write_run_folder(*out, r);
-    std::fprintf(stderr, "magrains: wrote %s/{config.toml,summary.json,final.xyz}\n", out->c_str());
+    std::fprintf(stderr, "magrains: wrote %s/{config.toml,summary.json,final.xyz%s}\n", out->c_str(),
+                 every > 0 ? ",series.csv" : "");
     exit_code = 0;
     if (r.outcome.reason == physics::StopReason::Interrupted) exit_code = kExitInterrupted;
     if (r.outcome.reason == physics::StopReason::Unstable) {

@@ -9,7 +9,6 @@
 
 #include "core/error.hpp"
 #include "io/xyz.hpp"
-#include "render/legend.hpp"
 #include "render/picture_file.hpp"
 
 namespace mg::cli {
@@ -128,7 +127,7 @@ std::string scene_title(const SceneConfig& c) {
 }
 
 std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed) {
-  const int clusters = render::cluster_counts(a).clusters;
+  const int clusters = analysis::cluster_counts(a).clusters;
   char buf[96];
   std::snprintf(buf, sizeof buf, "⟨k₁⟩ = %.2f · %d clusters · seed %llu", a.mean_degree_type1, clusters,
                 static_cast<unsigned long long>(seed));

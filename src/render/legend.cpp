@@ -47,12 +47,6 @@ std::string count_text(int n, const char* one, const char* many) {
 
 }  // namespace
 
-ClusterCounts cluster_counts(const analysis::Analysis& a) {
-  ClusterCounts n;
-  for (const auto& c : a.clusters) (c.members.size() >= 2 ? n.clusters : n.monomers)++;
-  return n;
-}
-
 BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
                    const RenderOptions& options, float x, float y, float text_px, bool with_counts) {
   const TextStyle text = label_style(text_px);
@@ -105,7 +99,7 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
       break;
     }
     case ColorMode::Cluster: {
-      const ClusterCounts counts = a && with_counts ? cluster_counts(*a) : ClusterCounts{};
+      const analysis::ClusterCounts counts = a && with_counts ? analysis::cluster_counts(*a) : analysis::ClusterCounts{};
       const int clusters = counts.clusters, monomers = counts.monomers;
       const float dot = std::round(0.8f * swatch);
       const bool counted = a && with_counts;

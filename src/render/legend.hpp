@@ -14,12 +14,6 @@ struct BoxSize {
   float w = 0, h = 0;
 };
 
-// Clusters of two or more grains and single grains: what the cluster key, the panel's cell
-// figures and the movie overlay count, so their numbers agree.
-struct ClusterCounts {
-  int clusters = 0, monomers = 0;
-};
-ClusterCounts cluster_counts(const analysis::Analysis& a);
 
 // Draws the legend of options.color with its top-left corner at (x, y), text of `text_px`,
 // into `out` (nullptr: only measures). Returns its size. Without counts (panels, where

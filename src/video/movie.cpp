@@ -10,9 +10,9 @@
 #include "core/progress.hpp"
 #include "render/cluster_coloring.hpp"
 #include "render/color.hpp"
-#include "render/legend.hpp"
 #include "render/renderer.hpp"
 #include "run/run_scene.hpp"
+#include "run/time_series.hpp"
 #include "scene/placement.hpp"
 #include "video/cluster_tracker.hpp"
 #include "video/movie_overlay.hpp"
@@ -72,9 +72,9 @@ class Filming {
       tracker_.update(a.cluster);
       ro_.color_slot = tracker_.color_slots(render::palette::kClusterColors, render::cluster_neighbours(s, a));
     }
-    const render::ClusterCounts counts = render::cluster_counts(a);
-    const OverlayText text = movie_overlay(overlay_scene(config_), static_cast<int>(s.grains.size()), s.time_s,
-                                           a.mean_degree_type1, counts.clusters, counts.monomers);
+    // The numbers of series.csv, from the same code (the kinetic energy is not shown).
+    const OverlayText text =
+        movie_overlay(overlay_scene(config_), static_cast<int>(s.grains.size()), run::series_row(s, a, 0.0));
     ro_.title = text.title;
     ro_.caption = text.caption;
     const auto t1 = Clock::now();

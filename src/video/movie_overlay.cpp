@@ -10,8 +10,9 @@ const char* movie_phase(double time_s, double t_off_s) {
   return time_s < t_off_s ? "propelled" : "relaxing";
 }
 
-OverlayText movie_overlay(const OverlayScene& scene, int n_grains, double time_s, double mean_k1, int clusters,
-                          int monomers) {
+OverlayText movie_overlay(const OverlayScene& scene, int n_grains, const run::SeriesRow& row) {
+  const double time_s = row.t_s, mean_k1 = row.k1_mean;
+  const int clusters = row.clusters, monomers = row.monomers;
   OverlayText t;
   char buf[200];
   std::snprintf(buf, sizeof buf, "%s   \u03BC\u2081/\u03BC\u2082 = %.3g   \u03C6\u2081/\u03C6\u2082 = %.3g   N = %d \u2013 %s",

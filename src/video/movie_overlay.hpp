@@ -7,21 +7,21 @@
 
 #include <string>
 
+#include "run/time_series.hpp"
+
 namespace mg::video {
 
 struct OverlayText {
   std::string title, caption;  // UTF-8
 };
 
-// The scene's mixture, ratios and t_off (end of propulsion); `time_s` simulated time;
-// `mean_k1` <k_1>, the mean contact count of type-1 grains; `clusters` of two or more
-// grains and `monomers` (render::cluster_counts).
+// The scene's mixture, ratios and t_off (end of propulsion), and the state's row of the
+// time series (run/time_series.hpp: its time, <k_1>, clusters of two or more, monomers).
 struct OverlayScene {
   std::string mixture;
   double dipole_ratio = 1, mix_ratio = 1, t_off_s = 10;
 };
-OverlayText movie_overlay(const OverlayScene& scene, int n_grains, double time_s, double mean_k1, int clusters,
-                          int monomers);
+OverlayText movie_overlay(const OverlayScene& scene, int n_grains, const run::SeriesRow& row);
 
 // "propelled" while time_s < t_off_s, else "relaxing".
 const char* movie_phase(double time_s, double t_off_s);

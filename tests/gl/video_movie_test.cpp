@@ -7,7 +7,6 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
-#include "render/legend.hpp"
 #include "render/renderer.hpp"
 #include "scene/placement.hpp"
 #include "video/movie_overlay.hpp"
@@ -156,9 +155,8 @@ TEST(VideoMovie, MovieFromSavedFramesMatchesTheFramesRenderedOneByOne) {
   for (const State& f : frames) {
     const analysis::Analysis a = analysis::analyse(f);
     render::RenderOptions ro;
-    const render::ClusterCounts counts = render::cluster_counts(a);
-    const video::OverlayText text = video::movie_overlay(video::overlay_scene(config), static_cast<int>(f.grains.size()),
-                                                         f.time_s, a.mean_degree_type1, counts.clusters, counts.monomers);
+    const video::OverlayText text =
+        video::movie_overlay(video::overlay_scene(config), static_cast<int>(f.grains.size()), run::series_row(f, a, 0));
     ro.title = text.title;
     ro.caption = text.caption;
     one_by_one.push_back(renderer.render(f, &a, ro));

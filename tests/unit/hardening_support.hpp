@@ -22,6 +22,8 @@
 #include "core/error.hpp"
 #include "io/xyz.hpp"
 #include "scene/config.hpp"
+#include "sweep/csv_table.hpp"
+#include "sweep/series_figure.hpp"
 
 namespace mg::hardening {
 namespace fs = std::filesystem;
@@ -111,7 +113,8 @@ class TmpfsMount {
 
 // The names a run folder may hold, and its temporary names ".NAME.tmp.PID".
 inline const std::vector<std::string>& run_file_names() {
-  static const std::vector<std::string> names = {"config.toml", "final.xyz", "summary.json", "trajectory.xyz"};
+  static const std::vector<std::string> names = {"config.toml", "final.xyz", "summary.json", "trajectory.xyz",
+                                                 "series.csv"};
   return names;
 }
 // Whether a kill test makes another attempt: the planned count first, then more (up to 4x
@@ -122,7 +125,7 @@ inline bool another_kill(int attempts, int killed, int planned) {
 }
 
 inline bool is_temporary_name(const std::string& name) {
-  static const std::regex tmp(R"(\.(config\.toml|final\.xyz|summary\.json|trajectory\.xyz)\.tmp\.[0-9]+)");
+  static const std::regex tmp(R"(\.(config\.toml|final\.xyz|summary\.json|trajectory\.xyz|series\.csv)\.tmp\.[0-9]+)");
   return std::regex_match(name, tmp);
 }
 
@@ -138,6 +141,9 @@ inline std::string incomplete_reason(const fs::path& file) {
     } else if (name == "summary.json") {
       const auto j = nlohmann::json::parse(slurp(file));
       if (!j.contains("stop_reason") || !j.contains("analysis")) return "lacks stop_reason or analysis";
+    } else if (name == "series.csv") {
+      const sweep::CsvTable t = sweep::load_csv(file.string());
+      if (!sweep::is_series_table(t) || t.rows.empty()) return "not a series table with rows";
     } else {
       return "not a file of a run folder";
     }
