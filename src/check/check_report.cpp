@@ -6,23 +6,12 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/xml_text.hpp"
 
 namespace mg::check {
 namespace {
 
-std::string escape_html(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape_html(std::string_view s) { return escape_xml(s); }
 
 // Markdown table cells: pipes escaped, nothing else needed for our text.
 std::string escape_md(std::string_view s) {

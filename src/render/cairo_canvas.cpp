@@ -122,6 +122,17 @@ void draw(cairo_t* cr, const DrawList& list, int width, int height, const Rgba& 
     throw RuntimeFailure(std::string("Cairo: ") + cairo_status_to_string(cairo_status(cr)));
 }
 
+// draw(), with its error (and Cairo's) as text: "" when all went well.
+std::string draw_reporting(cairo_t* cr, const DrawList& list, int width, int height, const Rgba& background,
+                           const FontAtlas& fonts) {
+  try {
+    draw(cr, list, width, height, background, fonts);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 void write_pdf(const std::filesystem::path& path, const DrawList& list, int width, int height,
@@ -130,12 +141,7 @@ void write_pdf(const std::filesystem::path& path, const DrawList& list, int widt
     cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), width, height);
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "magrains");
     cairo_t* cr = cairo_create(surface);
-    std::string error;
-    try {
-      draw(cr, list, width, height, background, fonts);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
+    std::string error = draw_reporting(cr, list, width, height, background, fonts);
     cairo_destroy(cr);
     cairo_surface_finish(surface);
     const cairo_status_t status = cairo_surface_status(surface);
@@ -149,12 +155,7 @@ Image rasterise_with_cairo(const DrawList& list, int width, int height, const Rg
                            const FontAtlas& fonts) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   cairo_t* cr = cairo_create(surface);
-  std::string error;
-  try {
-    draw(cr, list, width, height, background, fonts);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
+  const std::string error = draw_reporting(cr, list, width, height, background, fonts);
   cairo_destroy(cr);
   cairo_surface_flush(surface);
   Image out(width, height);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/xml_text.hpp"
 #include "render/vector_ops.hpp"
 
 namespace mg::render {
@@ -33,27 +34,13 @@ std::string paint(const char* what, const Rgba& c) {
   return s;
 }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
-
 void write_text(std::ostringstream& s, const TextRun& t) {
   s << "<text xml:space=\"preserve\" y=\"" << num(t.baseline_y_px) << "\" x=\"";
   for (std::size_t i = 0; i < t.x_px.size(); ++i) s << (i ? " " : "") << num(t.x_px[i]);
   s << "\" font-family=\"DejaVu Sans\" font-size=\"" << t.size_px << "\"";
   if (t.face == FontFace::Bold) s << " font-weight=\"bold\"";
   if (t.face == FontFace::Oblique) s << " font-style=\"oblique\"";
-  s << " " << paint("fill", t.color) << ">" << escaped(t.utf8) << "</text>\n";
+  s << " " << paint("fill", t.color) << ">" << escape_xml(t.utf8) << "</text>\n";
 }
 
 }  // namespace

@@ -4,22 +4,18 @@
 #include <gtest/gtest.h>
 
 #include "analysis/analysis.hpp"
+#include "analysis_states.hpp"
 #include "render/cluster_coloring.hpp"
 #include "video/cluster_tracker.hpp"
 
 namespace mg::render {
 namespace {
 
-Grain disk_at(double x, double y) {
-  Grain g;
-  g.x_d = x, g.y_d = y;
-  g.type = 1, g.mu = 1;
-  return g;
-}
+using analysis::test::disk;
 
 // A row of `n` touching disks starting at (x, y).
 void add_chain(State& s, double x, double y, int n) {
-  for (int k = 0; k < n; ++k) s.grains.push_back(disk_at(x + k, y));
+  for (int k = 0; k < n; ++k) s.grains.push_back(disk(x + k, y));
 }
 
 // Three dimers in a row 2 d apart (each a neighbour of the next) and one far away.
@@ -29,7 +25,7 @@ State dimers() {
   add_chain(s, -5, 0, 2);   // 2 d gap to the trimer's end
   add_chain(s, -1, 0, 2);   // 2 d gap again
   add_chain(s, 12, 12, 2);  // far from all
-  s.grains.push_back(disk_at(0, 10));  // a monomer
+  s.grains.push_back(disk(0, 10));  // a monomer
   return s;
 }
 

@@ -5,34 +5,30 @@
 #include <gtest/gtest.h>
 
 #include "analysis/analysis.hpp"
+#include "analysis_states.hpp"
 #include "analysis/shape_class.hpp"
 #include "render/gallery_pick.hpp"
 
 namespace mg::render {
 namespace {
 
-Grain disk_at(double x, double y) {
-  Grain g;
-  g.x_d = x, g.y_d = y;
-  g.type = 1, g.mu = 1;
-  return g;
-}
+using analysis::test::disk;
 
 // Far apart in one state: a straight chain of 12, a comb (a chain of 8 with a tooth on
 // each grain: 16 grains, backbone 10), a 3 x 3 square patch, a zig-zag of 10 with two
 // side grains.
 State scene() {
   State s;
-  for (int k = 0; k < 12; ++k) s.grains.push_back(disk_at(-20 + k, -20));
+  for (int k = 0; k < 12; ++k) s.grains.push_back(disk(-20 + k, -20));
   for (int k = 0; k < 8; ++k) {
-    s.grains.push_back(disk_at(-20 + k, 0));
-    s.grains.push_back(disk_at(-20 + k, 1));
+    s.grains.push_back(disk(-20 + k, 0));
+    s.grains.push_back(disk(-20 + k, 1));
   }
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s.grains.push_back(disk_at(10 + i, 10 + j));
-  for (int k = 0; k < 10; ++k) s.grains.push_back(disk_at(10 + (k + 1) / 2, -20 + k / 2));
-  s.grains.push_back(disk_at(9, -20));
-  s.grains.push_back(disk_at(16, -16));
+    for (int j = 0; j < 3; ++j) s.grains.push_back(disk(10 + i, 10 + j));
+  for (int k = 0; k < 10; ++k) s.grains.push_back(disk(10 + (k + 1) / 2, -20 + k / 2));
+  s.grains.push_back(disk(9, -20));
+  s.grains.push_back(disk(16, -16));
   return s;
 }
 
