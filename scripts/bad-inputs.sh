@@ -193,10 +193,16 @@ if "$bin" render --help >/dev/null 2>&1; then
   try "zero --size" render run1 --size 0x0 --out x.png
   try "huge --size" render run1 --size 100000x100000 --out x.png
   try "--msaa 3" render run1 --msaa 3 --out x.png
-  try "--out not a .png" render run1 --out x.jpg
+  try "--out not a .png, .svg or .pdf" render run1 --out x.jpg
   try "--out below a regular file" render run1 --out plain_file/x.png
   try "--out in a read-only folder" render run1 --out ro/x.png
   try "config with an unknown key" render unknown_key.toml --out x.png
+  try "--time in a run folder without trajectory.xyz" render run1 --time 1 --out x.png
+  try "--time negative" render run1 --time -1 --out x.png
+  try "--time and --frame together" render run1 --time 1 --frame 0 --out x.png
+  try "--frame beyond the last" render run1/final.xyz --frame 5 --out x.png
+  try "gallery: --cell-px 5" gallery run1 --cell-px 5 --out x.png
+  try "gallery: --out not a picture" gallery run1 --out x.jpg
 fi
 if "$bin" movie --help >/dev/null 2>&1; then
   heading "Other commands: movie"
@@ -209,6 +215,8 @@ if "$bin" movie --help >/dev/null 2>&1; then
   try "--out not an .mp4" movie "${fast[@]}" --out x.avi
   try "--out in a read-only folder" movie "${fast[@]}" --out ro/x.mp4
   try "config with a syntax error" movie syntax.toml
+  try "--from a missing trajectory" movie --from no_such.xyz --out x.mp4
+  try "--from with a CONFIG" movie syntax.toml --from no_such.xyz --out x.mp4
 fi
 if "$bin" sweep --help >/dev/null 2>&1; then
   heading "Other commands: sweep, collect, plot"
@@ -244,6 +252,8 @@ if "$bin" sweep --help >/dev/null 2>&1; then
   try "plot: missing aggregate.csv" plot no_such.csv
   printf 'a,b\n1,2\n' > bad_aggregate.csv
   try "plot: a CSV that is not an aggregate" plot bad_aggregate.csv --out fig.png
+  try "plot: --out not a .png, .pdf or .svg" plot bad_aggregate.csv --out fig.jpg
+  try "plot: --spread wide" plot bad_aggregate.csv --spread wide
 fi
 if "$bin" check --help >/dev/null 2>&1; then
   heading "Other commands: check"

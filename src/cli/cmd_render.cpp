@@ -71,8 +71,11 @@ void run_render(const RenderArgs& a) {
   const std::filesystem::path input(a.input);
   const bool moment = a.time_s || a.frame;
   if (a.time_s && a.frame) throw InputError("render: give --time or --frame, not both");
-  if (a.time_s && !(std::isfinite(*a.time_s) && *a.time_s >= 0))
-    throw InputError("--time " + std::to_string(*a.time_s) + ": expected a finite time >= 0 s");
+  if (a.time_s && !(std::isfinite(*a.time_s) && *a.time_s >= 0)) {
+    char given[32];
+    std::snprintf(given, sizeof given, "%g", *a.time_s);
+    throw InputError(std::string("--time ") + given + ": expected a finite time >= 0 s");
+  }
   if (a.frame && *a.frame < 0) throw InputError("--frame " + std::to_string(*a.frame) + ": expected a frame index >= 0");
   if (moment && !is_saved_state(input))
     throw InputError("--time/--frame: " + a.input + " is not a run folder or a trajectory .xyz");

@@ -47,7 +47,8 @@ TrajectoryMoment load_trajectory_moment(const std::filesystem::path& input, std:
   if (frame) {
     if (*frame >= static_cast<long long>(frames.size()))
       throw InputError("--frame " + std::to_string(*frame) + ": " + xyz.string() + " has " +
-                       std::to_string(frames.size()) + " frames (0.." + std::to_string(frames.size() - 1) + ")");
+                       std::to_string(frames.size()) + (frames.size() == 1 ? " frame" : " frames") + " (0.." +
+                       std::to_string(frames.size() - 1) + ")");
     k = static_cast<std::size_t>(*frame);
   } else {
     k = io::nearest_frame(frames, *time_s);
