@@ -55,8 +55,9 @@ void add_movie_command(CLI::App& app, int& exit_code) {
     if (from->empty()) {
       config = resolve_scene(*args);
     } else {
-      if (!args->config_path.empty() || args->seed || !args->sets.empty())
-        throw InputError("movie: --from films a saved trajectory; CONFIG, --seed and --set do not apply");
+      if (!args->config_path.empty() || args->seed || !args->sets.empty() || opt->every_steps != 0)
+        throw InputError("movie: --from films a saved trajectory (one frame per saved state); CONFIG, --seed, --set "
+                         "and --every do not apply");
       const std::filesystem::path beside = std::filesystem::path(*from).parent_path() / "config.toml";
       frames = io::read_xyz_frames(*from);
       config = std::filesystem::exists(beside) ? load_config_file(beside.string()) : default_config({});
