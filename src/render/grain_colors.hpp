@@ -12,8 +12,9 @@ namespace mg::render {
 
 // One colour per grain of `s`:
 //  type:    palette::type_color(grain.type);
-//  cluster: options.color_slot when given, else the grain's cluster rank (clusters of two or
-//           more grains by palette::cluster_color, monomers palette::monomer_color);
+//  cluster: options.color_slot when given, else greedy_cluster_slots (cluster_coloring.hpp:
+//           neighbouring clusters differ; palette::cluster_color, monomers
+//           palette::monomer_color);
 //  degree:  palette::degree_color(contact count).
 // options.grain_colors wins over all. Cluster and degree modes need `a` (unless overridden)
 // and throw std::invalid_argument without it; override vectors of the wrong length too.
