@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages magrains needs to build, run and test, when missing.
+# (Installing slurm-wlm and munge starts no daemon in a container whose policy-rc.d forbids
+# it; elsewhere it may start the system's own slurmd and munged, which the tests never use.)
 # Idempotent. As root it runs apt-get; otherwise it prints the apt line and exits 1.
 set -euo pipefail
 
@@ -11,6 +13,10 @@ packages=(
   libfreetype-dev fonts-dejavu-core gnuplot-nox
   clang libclang-rt-14-dev
 )
+# Only for the tests: a private single-node Slurm (tests/slurm/) and the independent readers
+# of the output files (tests/formats/). MAGRAINS_NO_TEST_DEPS=1 leaves them out.
+test_packages=(slurm-wlm munge python3-ase python3-jsonschema)
+if [ "${MAGRAINS_NO_TEST_DEPS:-0}" != 1 ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()
 for p in "${packages[@]}"; do

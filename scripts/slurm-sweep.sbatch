@@ -2,6 +2,9 @@
 # Spreads one magrains sweep over a Slurm job array: task I of N runs shard I/N.
 # Usage (from the repository, after building build/magrains):
 #   sbatch --array=1-16 scripts/slurm-sweep.sbatch configs/sweeps/fig3.toml out/fig3
+# The number of shards N is the array's task count; a task resubmitted alone (after a
+# cancel, a time-out or a node failure) must be told N, the third argument:
+#   sbatch --array=7 scripts/slurm-sweep.sbatch configs/sweeps/fig3.toml out/fig3 16
 # then, when every task has finished (e.g. sbatch --dependency=afterok:<jobid> ...):
 #   build/magrains collect out/fig3 && build/magrains plot out/fig3/aggregate.csv --out out/fig3/fig3.png
 # Every task writes its run folders into the one shared OUT folder (distinct names); a task
@@ -14,15 +17,24 @@
 #SBATCH --output=slurm-%A_%a.out
 #SBATCH --signal=B:INT@120
 set -euo pipefail
-SWEEP=${1:?usage: sbatch --array=1-N scripts/slurm-sweep.sbatch SWEEP.toml OUT}
-OUT=${2:?usage: sbatch --array=1-N scripts/slurm-sweep.sbatch SWEEP.toml OUT}
+usage="usage: sbatch --array=1-N scripts/slurm-sweep.sbatch SWEEP.toml OUT [N]"
+SWEEP=${1:?$usage}
+OUT=${2:?$usage}
 BIN=${MAGRAINS:-build/magrains}
 : "${SLURM_ARRAY_TASK_ID:?submit as a job array: sbatch --array=1-N ...}"
-N=${SLURM_ARRAY_TASK_COUNT:-$SLURM_ARRAY_TASK_MAX}
-# --signal=B:INT@120 sends Ctrl-C to this script 2 minutes before the time limit; pass it
-# on so the sweep stops cleanly (finished runs kept, running ones abandoned).
+N=${3:-${SLURM_ARRAY_TASK_COUNT:-$SLURM_ARRAY_TASK_MAX}}
+if [ "$SLURM_ARRAY_TASK_ID" -gt "$N" ]; then
+  echo "slurm-sweep.sbatch: task $SLURM_ARRAY_TASK_ID of $N shards: resubmit a single task with N," \
+    "the third argument ($usage)" >&2
+  exit 2
+fi
+# --signal=B:INT@120 sends Ctrl-C to this script only, 2 minutes before the time limit; pass
+# it on so the sweep stops cleanly (finished runs kept, running ones abandoned). SIGTERM
+# (scancel) is not passed on: Slurm sends it to every process of the task, the sweep
+# included, and a second signal would make the sweep exit at once instead of cleanly.
 "$BIN" sweep "$SWEEP" --out "$OUT" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
   --shard "${SLURM_ARRAY_TASK_ID}/${N}" &
 PID=$!
-trap 'kill -INT $PID' INT TERM
+trap 'kill -INT $PID' INT
+trap ':' TERM
 wait $PID || wait $PID

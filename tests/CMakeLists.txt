@@ -21,3 +21,9 @@ endif()
 
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
+
+# scripts/slurm-sweep.sbatch under a real single-node Slurm (tests/slurm/; needs root and
+# slurm-wlm, munge: scripts/install-deps.sh). About 30 s, most of it waiting for the jobs.
+add_test(NAME slurm_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh
+         $<TARGET_FILE:magrains> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 300)
