@@ -27,3 +27,20 @@ add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/gol
 add_test(NAME slurm_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh
          $<TARGET_FILE:magrains> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 300)
+
+# The output files read by readers other than the project's own (tests/formats/): ASE for
+# the XYZ states, jsonschema for summary.json, Python's csv module for the sweep tables.
+# Debian's python3-ase and python3-jsonschema are installed for Debian's python3.
+set(MAGRAINS_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with ASE and jsonschema, for tests/formats")
+add_executable(xyz_dump ${CMAKE_CURRENT_SOURCE_DIR}/formats/xyz_dump.cpp)
+target_link_libraries(xyz_dump PRIVATE magrains_lib)
+add_test(NAME formats_xyz_ase COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/xyz_ase_test.py
+         $<TARGET_FILE:magrains> $<TARGET_FILE:xyz_dump> ${CMAKE_CURRENT_BINARY_DIR}/formats-xyz)
+set_tests_properties(formats_xyz_ase PROPERTIES LABELS formats TIMEOUT 300)
+add_test(NAME formats_summary_schema COMMAND ${MAGRAINS_TEST_PYTHON}
+         ${CMAKE_CURRENT_SOURCE_DIR}/formats/summary_schema_test.py $<TARGET_FILE:magrains> ${CMAKE_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/formats-schema)
+add_test(NAME formats_sweep_csv COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/sweep_csv_test.py
+         $<TARGET_FILE:magrains> ${CMAKE_CURRENT_BINARY_DIR}/formats-csv)
+set_tests_properties(formats_summary_schema formats_sweep_csv PROPERTIES LABELS formats TIMEOUT 300)
+

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -13,7 +14,91 @@ namespace {
 constexpr const char* kProperties =
     "id:I:1:species:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:degree:I:1:"
     "velo:R:3:omega:R:1:angle:R:1";
-constexpr int kColumns = 19;
+
+// One entry of Properties=name:type:count:...; `first` is its first word on a grain line.
+struct Column {
+  std::string name;
+  char type = 'R';
+  int count = 1;
+  int first = 0;
+};
+
+// The columns of a Properties= value; empty, with *error set, when it is not name:type:count
+// triples.
+std::vector<Column> parse_properties(const std::string& value, std::string* error) {
+  std::vector<std::string> f;
+  std::size_t pos = 0;
+  while (true) {
+    const auto colon = value.find(':', pos);
+    f.push_back(value.substr(pos, colon == std::string::npos ? std::string::npos : colon - pos));
+    if (colon == std::string::npos) break;
+    pos = colon + 1;
+  }
+  std::vector<Column> cols;
+  int first = 0;
+  if (value.empty() || f.size() % 3 != 0) {
+    *error = "Properties= must be name:type:count triples, got \"" + value.substr(0, 80) + "\"";
+    return {};
+  }
+  for (std::size_t i = 0; i < f.size(); i += 3) {
+    Column c;
+    c.name = f[i];
+    const bool type_ok = f[i + 1].size() == 1 && std::string("RISL").find(f[i + 1][0]) != std::string::npos;
+    const bool count_ok = f[i + 2].size() == 1 && f[i + 2][0] >= '1' && f[i + 2][0] <= '9';
+    if (c.name.empty() || !type_ok || !count_ok) {
+      *error = "Properties= entry " + f[i] + ":" + f[i + 1] + ":" + f[i + 2] + " is not name:R|I|S|L:count";
+      return {};
+    }
+    c.type = f[i + 1][0];
+    c.count = f[i + 2][0] - '0';
+    c.first = first;
+    first += c.count;
+    cols.push_back(c);
+  }
+  return cols;
+}
+
+// Where the columns a state is read from start on a grain line (-1: absent).
+struct Layout {
+  int species = -1, pos = -1, shape = -1, mu = -1, angle = -1, orientation = -1;
+  int velo = -1, omega = -1, cluster = -1, degree = -1;
+  int words = 0;
+};
+
+// Columns are found by name, in any order, among any others (ASE writes species and pos
+// first and may add its own): required species:S:1, pos:R:3, shape:S:1, mu:R:1 and
+// angle:R:1 or orientation:R:4; optional velo:R:3, omega:R:1, cluster:I:1, degree:I:1.
+Layout layout_of(const std::vector<Column>& cols, std::string* error) {
+  Layout l;
+  struct Want {
+    const char* name;
+    char type;
+    int count;
+    int* at;
+  };
+  const Want wants[] = {{"species", 'S', 1, &l.species}, {"pos", 'R', 3, &l.pos},       {"shape", 'S', 1, &l.shape},
+                        {"mu", 'R', 1, &l.mu},           {"angle", 'R', 1, &l.angle},   {"orientation", 'R', 4, &l.orientation},
+                        {"velo", 'R', 3, &l.velo},       {"omega", 'R', 1, &l.omega},   {"cluster", 'I', 1, &l.cluster},
+                        {"degree", 'I', 1, &l.degree}};
+  for (const Column& c : cols) {
+    l.words = c.first + c.count;
+    for (const Want& w : wants) {
+      if (c.name != w.name) continue;
+      if (c.type != w.type || c.count != w.count) {
+        *error = std::string("Properties= column ") + w.name + " must be " + w.name + ":" + w.type + ":" +
+                 std::to_string(w.count) + ", got " + c.name + ":" + c.type + ":" + std::to_string(c.count);
+        return {};
+      }
+      *w.at = c.first;
+    }
+  }
+  const char* missing = l.species < 0 ? "species:S:1" : l.pos < 0 ? "pos:R:3" : l.shape < 0 ? "shape:S:1"
+                        : l.mu < 0 ? "mu:R:1" : l.angle < 0 && l.orientation < 0 ? "angle:R:1 or orientation:R:4" : nullptr;
+  if (missing)
+    *error = std::string("Properties= lacks ") + missing +
+             " (a magrains state needs species, pos, shape, mu and angle or orientation; docs/file-formats.md)";
+  return missing ? Layout{} : l;
+}
 
 std::string g17(double v) {
   char buf[40];
@@ -87,8 +172,10 @@ State read_xyz_text(const std::string& text, const std::string& source, GrainLab
     }
     if (!std::getline(in, line)) throw bad("missing the comment line after the grain count");
     ++line_no;
-    if (comment_value(line, "Properties") != kProperties)
-      throw bad("Properties= is not that of a magrains state (expected " + std::string(kProperties) + ")");
+    std::string layout_error;
+    const auto columns = parse_properties(comment_value(line, "Properties"), &layout_error);
+    const Layout lay = layout_error.empty() ? layout_of(columns, &layout_error) : Layout{};
+    if (!layout_error.empty()) throw bad(layout_error);
     State s;
     GrainLabels lab;
     try {
@@ -106,15 +193,17 @@ State read_xyz_text(const std::string& text, const std::string& source, GrainLab
       std::istringstream ls(line);
       std::vector<std::string> col;
       for (std::string w; ls >> w;) col.push_back(w);
-      if (col.size() != kColumns)
-        throw bad("expected " + std::to_string(kColumns) + " columns, got " + std::to_string(col.size()));
+      if (col.size() != static_cast<std::size_t>(lay.words))
+        throw bad("expected " + std::to_string(lay.words) + " columns, got " + std::to_string(col.size()));
       Grain g;
-      if (col[1] == "type1") g.type = 1;
-      else if (col[1] == "type2") g.type = 2;
-      else throw bad("species must be type1 or type2, got \"" + col[1] + "\"");
-      if (col[10] == "disk") g.shape = Shape::Disk;
-      else if (col[10] == "triangle") g.shape = Shape::Triangle;
-      else throw bad("shape must be disk or triangle, got \"" + col[10] + "\"");
+      const std::string& species = col[lay.species];
+      if (species == "type1") g.type = 1;
+      else if (species == "type2") g.type = 2;
+      else throw bad("species must be type1 or type2, got \"" + species + "\"");
+      const std::string& shape = col[lay.shape];
+      if (shape == "disk") g.shape = Shape::Disk;
+      else if (shape == "triangle") g.shape = Shape::Triangle;
+      else throw bad("shape must be disk or triangle, got \"" + shape + "\"");
       auto num = [&](int c) {
         try {
           std::size_t used = 0;
@@ -125,17 +214,20 @@ State read_xyz_text(const std::string& text, const std::string& source, GrainLab
           throw bad("column " + std::to_string(c + 1) + " is not a finite number: \"" + col[c] + "\"");
         }
       };
-      g.x_d = num(2), g.y_d = num(3), g.mu = num(11);
-      g.vx_dps = num(14), g.vy_dps = num(15), g.omega_radps = num(17);
-      g.angle_rad = num(18);
+      g.x_d = num(lay.pos), g.y_d = num(lay.pos + 1), g.mu = num(lay.mu);
+      if (lay.velo >= 0) g.vx_dps = num(lay.velo), g.vy_dps = num(lay.velo + 1);
+      if (lay.omega >= 0) g.omega_radps = num(lay.omega);
+      // angle repeats the orientation exactly; a file with only the quaternion (0 0 sin cos
+      // of half the angle about z) gives the angle to rounding.
+      g.angle_rad = lay.angle >= 0 ? num(lay.angle) : 2 * std::atan2(num(lay.orientation + 2), num(lay.orientation + 3));
       auto integer = [&](int c) {  // a value outside int would make the cast undefined
         const double v = num(c);
         if (v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0)
           throw bad("column " + std::to_string(c + 1) + " is not an integer: \"" + col[c] + "\"");
         return static_cast<int>(v);
       };
-      lab.cluster.push_back(integer(12));
-      lab.degree.push_back(integer(13));
+      lab.cluster.push_back(lay.cluster < 0 ? -1 : integer(lay.cluster));
+      lab.degree.push_back(lay.degree < 0 ? 0 : integer(lay.degree));
       s.grains.push_back(g);
     }
     last = std::move(s);

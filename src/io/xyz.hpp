@@ -27,7 +27,10 @@ void write_xyz_frame(std::ostream& os, const State& s, const GrainLabels& labels
 // A single-frame file, written atomically.
 void write_xyz_file(const std::filesystem::path& path, const State& s, const GrainLabels& labels = {});
 
-// Reads the last frame of an XYZ file written by magrains.
+// Reads the last frame of an extended XYZ file: one written by magrains, or by another
+// program (ASE, OVITO) with the columns a state needs, found by name in any order among
+// others: species (type1|type2), pos, shape (disk|triangle), mu, and angle or orientation;
+// velo, omega, cluster and degree when present (else 0, 0, -1, 0).
 // Throws InputError "<path>:<line>: <what is wrong>".
 State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels = nullptr);
 // Same, from text; `source` names it in messages.
