@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(magrains VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,10 +53,15 @@ file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/check/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
      ${CMAKE_SOURCE_DIR}/src/run/*.cpp)
 add_library(magrains_lib STATIC ${LIB_SOURCES} ${EMBED_CPP})
-target_include_directories(magrains_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(magrains_lib PUBLIC
-  MAGRAINS_FONT_DIR="/usr/share/fonts/truetype/dejavu"
-  MAGRAINS_VERSION="${PROJECT_VERSION}")
+# Installed as libmagrains.a, imported by find_package(magrains) as magrains::magrains.
+set_target_properties(magrains_lib PROPERTIES OUTPUT_NAME magrains EXPORT_NAME magrains)
+target_include_directories(magrains_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/magrains>)
+# Only a default: the environment variable MAGRAINS_FONT_DIR overrides it at run time.
+set(MAGRAINS_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
+    "Folder of the DejaVu fonts when the environment variable MAGRAINS_FONT_DIR is not set")
+target_compile_definitions(magrains_lib PRIVATE MAGRAINS_DEFAULT_FONT_DIR="${MAGRAINS_FONT_DIR}")
+target_compile_definitions(magrains_lib PUBLIC MAGRAINS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::OSMESA PkgConfig::FFMPEG
   Threads::Threads)
@@ -63,6 +69,8 @@ target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplu
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(magrains ${CLI_SOURCES})
 target_link_libraries(magrains PRIVATE magrains_lib CLI11::CLI11)
+
+include(cmake/install.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -44,3 +44,7 @@ add_test(NAME formats_sweep_csv COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_
          $<TARGET_FILE:magrains> ${CMAKE_CURRENT_BINARY_DIR}/formats-csv)
 set_tests_properties(formats_summary_schema formats_sweep_csv PROPERTIES LABELS formats TIMEOUT 300)
 
+# cmake --install and an outside project built against the installed package (tests/install/).
+add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_package PROPERTIES LABELS install TIMEOUT 600)

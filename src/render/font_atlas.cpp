@@ -4,6 +4,7 @@
 #include FT_FREETYPE_H
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -52,6 +53,11 @@ std::vector<char32_t> decode_utf8(std::string_view s) {
     i += ok ? extra + 1 : 1;
   }
   return out;
+}
+
+std::filesystem::path default_font_dir() {
+  const char* env = std::getenv("MAGRAINS_FONT_DIR");
+  return env && *env ? std::filesystem::path(env) : std::filesystem::path(MAGRAINS_DEFAULT_FONT_DIR);
 }
 
 FontAtlas::FontAtlas(std::filesystem::path font_dir, int atlas_px)

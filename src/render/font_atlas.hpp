@@ -25,11 +25,16 @@ struct TextStyle {
   Align align = Align::Left;
 };
 
+// The folder the DejaVu fonts are read from, decided at run time: the environment variable
+// MAGRAINS_FONT_DIR when set and not empty, else the CMake cache variable MAGRAINS_FONT_DIR
+// of the build (default: Debian's /usr/share/fonts/truetype/dejavu).
+std::filesystem::path default_font_dir();
+
 class FontAtlas {
  public:
   // Fonts from `font_dir` (DejaVuSans.ttf, -Bold, -Oblique). Throws RuntimeFailure naming a
   // missing or unreadable font file (when it is first needed).
-  explicit FontAtlas(std::filesystem::path font_dir = MAGRAINS_FONT_DIR, int atlas_px = 2048);
+  explicit FontAtlas(std::filesystem::path font_dir = default_font_dir(), int atlas_px = 2048);
   ~FontAtlas();
   FontAtlas(const FontAtlas&) = delete;
   FontAtlas& operator=(const FontAtlas&) = delete;

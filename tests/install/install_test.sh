@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Checks `cmake --install`: the executable, the library, its headers and a CMake package land
+# under a prefix, with no path of the build machine in them; an outside project
+# (tests/install/consumer: find_package(magrains), magrains::magrains) builds against the
+# installed package, runs a scene and gets the analysis the installed `magrains run` writes
+# for the same scene; and the installed binary finds its fonts at run time through
+# MAGRAINS_FONT_DIR (a copy elsewhere works, a wrong folder is named in the error).
+# Usage: install_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+BUILD=$(realpath "$1")
+SRC=$(realpath "$2")
+work=$(mktemp -d /tmp/magrains-install-test.XXXXXX)
+failed=1
+trap '[ "$failed" = 0 ] && rm -rf "$work" || echo "install_test: files kept in $work" >&2' EXIT
+fail() { echo "install_test: FAIL: $*" >&2; exit 1; }
+
+prefix=$work/prefix
+cmake --install "$BUILD" --prefix "$prefix" >"$work/install.log" || fail "cmake --install: $(tail -n 3 "$work/install.log")"
+for f in bin/magrains lib/libmagrains.a include/magrains/run/run_scene.hpp include/magrains/analysis/analysis.hpp \
+  lib/cmake/magrains/magrainsConfig.cmake lib/cmake/magrains/magrainsConfigVersion.cmake; do
+  [ -s "$prefix/$f" ] || fail "$f not installed"
+done
+[ ! -e "$prefix/include/magrains/cli" ] || fail "the command line's own headers were installed"
+leaks=$(grep -rlaF -e "$SRC" -e "$BUILD" "$prefix" || true)
+[ -z "$leaks" ] || fail "a path of the build machine ($SRC or $BUILD) is in: $leaks"
+
+cmake -S "$SRC/tests/install/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" >"$work/consumer.log" 2>&1 || fail "configuring the outside project: $(tail -n 5 "$work/consumer.log")"
+cmake --build "$work/consumer" -j2 >>"$work/consumer.log" 2>&1 || fail "building the outside project: $(tail -n 5 "$work/consumer.log")"
+got=$("$work/consumer/consumer")
+
+"$prefix/bin/magrains" run --set scene.n_grains=30 --set scene.arena_diameter_d=14 --set propulsion.t_off_s=0.5 \
+  --out "$work/run" 2>/dev/null || fail "the installed magrains run failed"
+want=$(python3 -c 'import json, sys
+a = json.load(open(sys.argv[1]))["analysis"]
+print(a["cluster_count"], a["edge_count"], repr(a["mean_degree"]))' "$work/run/summary.json")
+# The same three figures: printed with 17 digits by the consumer, by Python's repr from JSON.
+got_norm=$(python3 -c 'import sys; c, e, k = sys.argv[1:]; print(c, e, repr(float(k)))' $got)
+[ "$got_norm" = "$want" ] || fail "the outside project's analysis ($got) differs from magrains run's ($want)"
+
+mkdir "$work/fonts"
+cp /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf \
+  /usr/share/fonts/truetype/dejavu/DejaVuSans-Oblique.ttf "$work/fonts/"
+MAGRAINS_FONT_DIR=$work/fonts "$prefix/bin/magrains" render "$work/run" --out "$work/a.png" 2>"$work/render.err" ||
+  fail "render with MAGRAINS_FONT_DIR=$work/fonts: $(cat "$work/render.err")"
+[ -s "$work/a.png" ] || fail "render wrote no picture"
+if MAGRAINS_FONT_DIR=$work/no-fonts "$prefix/bin/magrains" render "$work/run" --out "$work/b.png" 2>"$work/render.err"; then
+  fail "render with MAGRAINS_FONT_DIR naming an empty place succeeded: the variable is not used"
+fi
+grep -qF "$work/no-fonts/DejaVuSans" "$work/render.err" || fail "the font error does not name MAGRAINS_FONT_DIR's folder: $(cat "$work/render.err")"
+
+failed=0
+echo "install_test: PASS (outside project: $got)"
