@@ -76,10 +76,11 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
     int count;
     int* at;
   };
-  const Want wants[] = {{"species", 'S', 1, &l.species}, {"pos", 'R', 3, &l.pos},       {"shape", 'S', 1, &l.shape},
-                        {"mu", 'R', 1, &l.mu},           {"angle", 'R', 1, &l.angle},   {"orientation", 'R', 4, &l.orientation},
-                        {"velo", 'R', 3, &l.velo},       {"omega", 'R', 1, &l.omega},   {"cluster", 'I', 1, &l.cluster},
-                        {"degree", 'I', 1, &l.degree}};
+  const Want wants[] = {
+      {"species", 'S', 1, &l.species}, {"pos", 'R', 3, &l.pos},     {"shape", 'S', 1, &l.shape},
+      {"mu", 'R', 1, &l.mu},           {"angle", 'R', 1, &l.angle}, {"orientation", 'R', 4, &l.orientation},
+      {"velo", 'R', 3, &l.velo},       {"omega", 'R', 1, &l.omega}, {"cluster", 'I', 1, &l.cluster},
+      {"degree", 'I', 1, &l.degree}};
   for (const Column& c : cols) {
     l.words = c.first + c.count;
     for (const Want& w : wants) {
@@ -92,8 +93,12 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
       *w.at = c.first;
     }
   }
-  const char* missing = l.species < 0 ? "species:S:1" : l.pos < 0 ? "pos:R:3" : l.shape < 0 ? "shape:S:1"
-                        : l.mu < 0 ? "mu:R:1" : l.angle < 0 && l.orientation < 0 ? "angle:R:1 or orientation:R:4" : nullptr;
+  const char* missing = l.species < 0                       ? "species:S:1"
+                        : l.pos < 0                           ? "pos:R:3"
+                        : l.shape < 0                         ? "shape:S:1"
+                        : l.mu < 0                            ? "mu:R:1"
+                        : l.angle < 0 && l.orientation < 0    ? "angle:R:1 or orientation:R:4"
+                                                              : nullptr;
   if (missing)
     *error = std::string("Properties= lacks ") + missing +
              " (a magrains state needs species, pos, shape, mu and angle or orientation; docs/file-formats.md)";

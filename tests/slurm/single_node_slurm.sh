@@ -1,6 +1,6 @@
 # Sourced by the Slurm tests: a private single-node Slurm cluster (munged, slurmctld,
 # slurmd) under one folder, with its own munge key and socket, slurm.conf, state, spool and
-# logs. Nothing under /etc or /run is read or written: clients find the cluster through
+# logs. Nothing under /etc or /run is configured or written: clients find the cluster through
 # SLURM_CONF. Needs root (slurmd starts jobs as their user) and Debian's slurm-wlm and munge.
 #   slurm_start DIR   start it (about 2 s); exports SLURM_CONF; fails with one line if it cannot.
 #                     DIR's parents must be searchable by all (munged checks its socket's path).
