@@ -27,7 +27,7 @@ leaks=$(grep -rlaF -e "$SRC" -e "$BUILD" "$prefix" || true)
 cmake -S "$SRC/tests/install/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" >"$work/consumer.log" 2>&1 || fail "configuring the outside project: $(tail -n 5 "$work/consumer.log")"
 cmake --build "$work/consumer" -j2 >>"$work/consumer.log" 2>&1 || fail "building the outside project: $(tail -n 5 "$work/consumer.log")"
-got=$("$work/consumer/consumer")
+got=$("$work/consumer/consumer") || fail "the outside project failed to run"
 
 "$prefix/bin/magrains" run --set scene.n_grains=30 --set scene.arena_diameter_d=14 --set propulsion.t_off_s=0.5 \
   --out "$work/run" 2>/dev/null || fail "the installed magrains run failed"
