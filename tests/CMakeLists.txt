@@ -22,7 +22,34 @@ endif()
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
 
+# scripts/slurm-sweep.sbatch under a real single-node Slurm (tests/slurm/; needs root and
+# slurm-wlm, munge: scripts/install-deps.sh). About 30 s, most of it waiting for the jobs.
+add_test(NAME slurm_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh
+         $<TARGET_FILE:magrains> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 300)
+
+# The output files read by readers other than the project's own (tests/formats/): ASE for
+# the XYZ states, jsonschema for summary.json, Python's csv module for the sweep tables.
+# Debian's python3-ase and python3-jsonschema are installed for Debian's python3.
+set(MAGRAINS_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with ASE and jsonschema, for tests/formats")
+add_executable(xyz_dump ${CMAKE_CURRENT_SOURCE_DIR}/formats/xyz_dump.cpp)
+target_link_libraries(xyz_dump PRIVATE magrains_lib)
+add_test(NAME formats_xyz_ase COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/xyz_ase_test.py
+         $<TARGET_FILE:magrains> $<TARGET_FILE:xyz_dump> ${CMAKE_CURRENT_BINARY_DIR}/formats-xyz)
+set_tests_properties(formats_xyz_ase PROPERTIES LABELS formats TIMEOUT 300)
+add_test(NAME formats_summary_schema COMMAND ${MAGRAINS_TEST_PYTHON}
+         ${CMAKE_CURRENT_SOURCE_DIR}/formats/summary_schema_test.py $<TARGET_FILE:magrains> ${CMAKE_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/formats-schema)
+add_test(NAME formats_sweep_csv COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/sweep_csv_test.py
+         $<TARGET_FILE:magrains> ${CMAKE_CURRENT_BINARY_DIR}/formats-csv)
+set_tests_properties(formats_summary_schema formats_sweep_csv PROPERTIES LABELS formats TIMEOUT 300)
+
+# cmake --install and an outside project built against the installed package (tests/install/).
+add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_package PROPERTIES LABELS install TIMEOUT 600)
+
 # The distribution comparison with the authors' program: its converter, analysis and test.
 add_test(NAME authors_compare_script
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/authors_compare_test.py $<TARGET_FILE:magrains>
+         COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/authors_compare_test.py $<TARGET_FILE:magrains>
                  ${CMAKE_SOURCE_DIR}/scripts)

@@ -1,4 +1,6 @@
-// magrains plot AGGREGATE.csv [--out FILE.png] [--band sd|se] [--clusters FILE.png]
+// magrains plot RUN_DIR/series.csv [--out FILE.png|.pdf|.svg]: a run over time.
+// magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
+//               [--clusters FILE.png|.pdf|.svg]
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,30 +10,60 @@
 #include "sweep/csv_table.hpp"
 #include "sweep/figures.hpp"
 #include "sweep/gnuplot.hpp"
+#include "sweep/series_figure.hpp"
 
 namespace mg::cli {
 
 void add_plot_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("plot", "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv");
   struct Args {
-    std::string aggregate, out = "fig3.png", band = "sd", clusters;
+    std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters;
     bool no_clusters = false;
+    bool out_given = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("aggregate", a->aggregate, "aggregate.csv written by `magrains sweep` or `collect`")->required();
-  cmd->add_option("--out", a->out, "Figure 3 PNG (its .dat and .gp are written beside it)")->capture_default_str();
+  cmd->add_option("aggregate", a->aggregate,
+                  "aggregate.csv written by `magrains sweep` or `collect`, or a run's series.csv")
+      ->required();
+  cmd->add_option("--out", a->out,
+                  "Figure 3 as .png, .pdf or .svg (its .dat and .gp beside it); for a series.csv default "
+                  "series.png beside it")
+      ->capture_default_str()
+      ->each([a](const std::string&) { a->out_given = true; });
   cmd->add_option("--band", a->band, "Shaded band: sd (over seeds) or se (standard error of the mean)")
       ->check(CLI::IsMember({"sd", "se"}))
       ->capture_default_str();
+  cmd->add_option("--spread", a->spread, "The spread drawn: band (shaded), bars (error bars) or none")
+      ->check(CLI::IsMember({"band", "bars", "none"}))
+      ->capture_default_str();
   cmd->add_option("--clusters", a->clusters,
-                  "Cluster-size PNG, from cluster_sizes.csv beside AGGREGATE (default: cluster-sizes.png beside --out)");
+                  "Cluster-size figure (.png, .pdf, .svg), from cluster_sizes.csv beside AGGREGATE "
+                  "(default: cluster-sizes beside --out, in its format)");
   cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
   cmd->callback([a, &exit_code] {
     namespace fs = std::filesystem;
-    const sweep::CsvTable agg = sweep::load_csv(a->aggregate);
-    const sweep::Band band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
-    sweep::render_with_gnuplot(a->out, [&](const std::string& data, const std::string& png) {
-      return sweep::figure3(agg, band, data, png);
+    sweep::Figure3Options options;
+    options.format = sweep::plot_format(a->out);
+    const sweep::CsvTable table = sweep::load_csv(a->aggregate);
+    if (sweep::is_series_table(table)) {  // a run's series.csv: the time-series figure
+      const fs::path out = a->out_given ? fs::path(a->out)
+                                        : fs::path(a->aggregate).parent_path() / "series.png";
+      const sweep::PlotFormat format = sweep::plot_format(out.string());
+      const std::string title = fs::path(a->aggregate).parent_path().filename().string() + ": measured over time";
+      sweep::render_with_gnuplot(out, format, [&](const std::string& data, const std::string& name) {
+        return sweep::series_figure(table, title, format, data, name);
+      });
+      std::fprintf(stderr, "magrains: wrote %s\n", out.string().c_str());
+      exit_code = 0;
+      return;
+    }
+    const sweep::PlotFormat cluster_format =
+        a->clusters.empty() ? options.format : sweep::plot_format(a->clusters, "--clusters");
+    const sweep::CsvTable& agg = table;
+    options.band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
+    options.spread = a->spread == "bars" ? sweep::Spread::Bars : a->spread == "none" ? sweep::Spread::None : sweep::Spread::Band;
+    sweep::render_with_gnuplot(a->out, options.format, [&](const std::string& data, const std::string& name) {
+      return sweep::figure3(agg, options, data, name);
     });
     std::fprintf(stderr, "magrains: wrote %s (band: %s)\n", a->out.c_str(), a->band.c_str());
     if (!a->no_clusters) {
@@ -39,10 +71,12 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       if (!fs::exists(sizes)) {
         if (!a->clusters.empty()) throw InputError(sizes.string() + ": missing (needed for --clusters)");
       } else {
-        const fs::path png = a->clusters.empty() ? fs::path(a->out).parent_path() / "cluster-sizes.png" : fs::path(a->clusters);
+        const fs::path png = a->clusters.empty()
+                                 ? fs::path(a->out).parent_path() / ("cluster-sizes" + fs::path(a->out).extension().string())
+                                 : fs::path(a->clusters);
         const sweep::CsvTable table = sweep::load_csv(sizes.string());
-        sweep::render_with_gnuplot(png, [&](const std::string& data, const std::string& name) {
-          return sweep::cluster_size_figure(table, data, name);
+        sweep::render_with_gnuplot(png, cluster_format, [&](const std::string& data, const std::string& name) {
+          return sweep::cluster_size_figure(table, cluster_format, data, name);
         });
         std::fprintf(stderr, "magrains: wrote %s\n", png.string().c_str());
       }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <vector>
@@ -15,7 +16,6 @@
 
 namespace mg::render {
 
-enum class FontFace { Regular, Bold, Oblique };
 enum class Align { Left, Center, Right };
 
 struct TextStyle {
@@ -25,11 +25,16 @@ struct TextStyle {
   Align align = Align::Left;
 };
 
+// The folder the DejaVu fonts are read from, decided at run time: the environment variable
+// MAGRAINS_FONT_DIR when set and not empty, else the CMake cache variable MAGRAINS_FONT_DIR
+// of the build (default: Debian's /usr/share/fonts/truetype/dejavu).
+std::filesystem::path default_font_dir();
+
 class FontAtlas {
  public:
   // Fonts from `font_dir` (DejaVuSans.ttf, -Bold, -Oblique). Throws RuntimeFailure naming a
   // missing or unreadable font file (when it is first needed).
-  explicit FontAtlas(std::filesystem::path font_dir = MAGRAINS_FONT_DIR, int atlas_px = 2048);
+  explicit FontAtlas(std::filesystem::path font_dir = default_font_dir(), int atlas_px = 2048);
   ~FontAtlas();
   FontAtlas(const FontAtlas&) = delete;
   FontAtlas& operator=(const FontAtlas&) = delete;
@@ -42,6 +47,9 @@ class FontAtlas {
   // Distance from the baseline up to the top of capitals, and a line height, in px.
   float cap_height(const TextStyle& style);
   float line_height(const TextStyle& style);
+
+  // The font file of a face (what a vector backend embeds).
+  std::filesystem::path font_file(FontFace f) const;
 
   int atlas_size() const { return atlas_px_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }  // atlas_px^2 coverage
@@ -72,5 +80,6 @@ class FontAtlas {
 
 // Decodes UTF-8 (invalid bytes become U+FFFD).
 std::vector<char32_t> decode_utf8(std::string_view s);
+std::string encode_utf8(char32_t cp);
 
 }  // namespace mg::render
