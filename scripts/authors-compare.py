@@ -204,6 +204,14 @@ def table(authors_csv, results_csvs):
             dec = 1 if fig in ("cluster_count", "largest_cluster") else 3
             print(f"| {mix} mu {mu:g}, N_1/N_2 {phi} | {LABELS[fig]} | {ma:.{dec}f} ± {sa:.{dec}f} ({na}) | "
                   f"{mb:.{dec}f} ± {sb:.{dec}f} ({nb}) | {t:+.2f}{flag} | {p:.3f} |")
+    print("\n| point | CPU s per run, authors' program | magrains | ratio |")
+    print("|---|---|---|---|")
+    for key in sorted(theirs):
+        if key not in ours:
+            continue
+        a = mean_se([float(r["cpu_seconds"]) for r in theirs[key]])[0]
+        b = mean_se([float(r["cpu_seconds"]) for r in ours[key]])[0]
+        print(f"| {key[0]} mu {key[1]:g}, N_1/N_2 {key[2]}/{300 - key[2]} | {a:.1f} | {b:.1f} | {a / b:.2f} |")
     print(f"\nLargest |t|: {worst:.2f}", file=sys.stderr)
 
 

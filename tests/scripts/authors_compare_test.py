@@ -70,9 +70,9 @@ with tempfile.TemporaryDirectory() as d:
         p = os.path.join(d, name)
         cols = ["k1", "k2", "k"] if k1_column == "k1" else ["k1_mean", "k2_mean", "k_mean"]
         with open(p, "w") as f:
-            f.write("mixture,dipole_ratio,n_type1,seed," + ",".join(cols + ac.FIGURES[3:]) + "\n")
+            f.write("mixture,dipole_ratio,n_type1,seed," + ",".join(cols + ac.FIGURES[3:]) + ",cpu_seconds\n")
             for i, k in enumerate(k1s):
-                f.write(f"DD,5,15,{i + 1},{k},0.1,0.2,200,5,0.9\n")
+                f.write(f"DD,5,15,{i + 1},{k},0.1,0.2,200,5,0.9,2.0\n")
         return p
     theirs = write("a.csv", [1.0, 1.1, 0.9, 1.0], "k1")
     same = write("b.csv", [1.05, 0.95, 1.0, 1.0], "k1_mean")
