@@ -27,6 +27,17 @@ int overlapping_pairs(const State& s) {
     for (std::size_t j = i + 1; j < s.grains.size(); ++j) n += analysis::surface_gap_d(s.grains[i], s.grains[j]) < 0;
   return n;
 }
+// One grain at rest, kicked once along +x by J = F_imp dt (F_imp = 5.41 F_w): its speed in
+// d/s after the first step.
+double speed_after_one_kick(SceneConfig c) {
+  c.impulse_force_fw = 5.41;
+  c.t_off_s = 10;
+  c.period_steps = 1000;
+  c.grains = {grain(1, 0, 0)};
+  physics::Simulation sim(c, initial_state(c));
+  sim.step();
+  return sim.state().grains[0].vx_dps;
+}
 }  // namespace
 
 // The authors' start: every centre in the square |x|, |y| <= 0.707107 R (R = 22.5 d), the
@@ -104,14 +115,8 @@ TEST(Gravity, CoulombSlideUsesTheConfiguredG) {
 // (friction already acts in the kick's step), within 1e-5 m/s.
 TEST(StepOrder, SeedFrictionSeesTheVelocityAfterTheImpulse) {
   SceneConfig c = bare_scene(BaseFriction::Seed);
-  c.impulse_force_fw = 5.41;
-  c.t_off_s = 10;
-  c.period_steps = 10;
-  c.grains = {grain(1, 0, 0)};
-  physics::Simulation sim(c, initial_state(c));
-  sim.step();
   const double expected = 5.41 * units::kG_mps2 * c.dt_s - 0.5 * units::kG_mps2 * c.dt_s;
-  EXPECT_NEAR(sim.state().grains[0].vx_dps, expected, 1e-5);
+  EXPECT_NEAR(speed_after_one_kick(c), expected, 1e-5);
 }
 
 // stop.check_every_steps = K: the energy test runs only on multiples of K, so a scene at rest
@@ -162,12 +167,6 @@ TEST(PolygonSkin, ShrunkTriangleKeepsItsMass) {
   SceneConfig c = bare_scene(BaseFriction::None);
   c.mixture = "TT";
   c.polygon_skin = PolygonSkin::Shrunk;
-  c.impulse_force_fw = 5.41;
-  c.t_off_s = 10;
-  c.period_steps = 1000;
-  c.grains = {grain(1, 0, 0)};
-  physics::Simulation sim(c, initial_state(c));
-  sim.step();
   const double expected = 5.41 * units::kG_mps2 * c.dt_s;
-  EXPECT_NEAR(sim.state().grains[0].vx_dps, expected, 1e-5 * expected);
+  EXPECT_NEAR(speed_after_one_kick(c), expected, 1e-5 * expected);
 }
