@@ -1,6 +1,7 @@
 // magrains run end to end: outputs, determinism, and bad input at the command line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -126,4 +127,39 @@ TEST(CliRun, OverlappingExplicitGrainsRunWithAWarning) {
   EXPECT_EQ(r.err.rfind("magrains: warning: " + cfg.string() + ": [[grains]] overlap by up to 0.8 d", 0), 0u) << r.err;
   EXPECT_TRUE(fs::exists(out / "final.xyz"));
   fs::remove(cfg), fs::remove_all(out);
+}
+
+// magrains analyse on a run folder prints the figures of the run's own summary.json (the
+// same analysis of the same final.xyz: equal to 1e-9), and refuses a missing input and
+// --json with two inputs in one line with exit 2.
+TEST(CliAnalyse, RunFolderGivesTheFiguresOfItsSummary) {
+  const fs::path a = fresh_dir("analyse");
+  ASSERT_EQ(run(std::string("run --seed 2 --out ") + a.string() + kShort).status, 0);
+  const fs::path csv = a / "analyse.csv";
+  ASSERT_EQ(std::system((std::string(MAGRAINS_BINARY) + " analyse " + a.string() + " > " + csv.string()).c_str()), 0);
+  std::istringstream lines(slurp(csv));
+  std::string header, row;
+  std::getline(lines, header);
+  std::getline(lines, row);
+  EXPECT_EQ(header, "source,n_grains,n_type1,k1,k2,k,cluster_count,largest_cluster,monomer_fraction");
+  std::vector<std::string> cells;
+  std::stringstream ss(row);
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 9u);
+  const std::string summary = slurp(a / "summary.json");
+  auto json_number = [&](const std::string& key) {
+    const auto at = summary.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key;
+    return std::stod(summary.substr(at + key.size() + 4));
+  };
+  EXPECT_NEAR(std::stod(cells[3]), json_number("mean_degree_type1"), 1e-9);
+  EXPECT_NEAR(std::stod(cells[6]), json_number("cluster_count"), 1e-9);
+  EXPECT_NEAR(std::stod(cells[7]), json_number("largest_cluster"), 1e-9);
+  const Result missing = run("analyse " + (a / "nothing.xyz").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("nothing.xyz: no such file"), std::string::npos) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1);
+  const Result two = run("analyse --json " + a.string() + " " + a.string());
+  EXPECT_EQ(two.status, 2);
+  EXPECT_NE(two.err.find("--json: takes exactly one input"), std::string::npos) << two.err;
 }
