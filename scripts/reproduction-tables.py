@@ -15,12 +15,34 @@ columns propulsion.period_steps, physics.base_friction and stop.min_time_s; an e
 column means the scene default (Coulomb, min_time 0).
 """
 import csv
+import os
 import sys
 
-AUTHORS = [  # the authors' program as quoted by an earlier calibration (3 seeds; superseded by docs/reproduction.md section 0)
-    ("0.053", "3.07", "3.91", "4.60"),
-    ("1", "1.57", "1.77", "1.73"),
-]
+# The authors' program's own runs (docs/reproduction.md section 0), beside the aggregate.
+AUTHORS_RUNS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "media", "authors-program-runs.csv")
+
+
+def authors_dd_rows():
+    """<k_1> of the authors' program at the DD points: mean ± standard error (seeds)."""
+    try:
+        runs = list(csv.DictReader(open(AUTHORS_RUNS)))
+    except OSError as e:
+        sys.exit(f"reproduction-tables: {AUTHORS_RUNS}: {e.strerror}")
+    out = []
+    for n1, phi in ((15, "0.053"), (150, "1")):
+        cells = []
+        for mu in (1, 3, 5):
+            k = [float(r["k1"]) for r in runs
+                 if r["mixture"] == "DD" and int(r["n_type1"]) == n1 and float(r["dipole_ratio"]) == mu]
+            if len(k) < 2:
+                cells.append("-")
+                continue
+            m = sum(k) / len(k)
+            se = (sum((x - m) ** 2 for x in k) / (len(k) - 1) / len(k)) ** 0.5
+            cells.append("%.2f ± %.2f (%d)" % (m, se, len(k)))
+        out.append((phi, cells))
+    return out
+
 COLUMN = {"P": "propulsion.period_steps", "fr": "physics.base_friction", "mt": "stop.min_time_s"}
 
 
@@ -53,8 +75,8 @@ def main(path, mode):
             for phi in [0.053, 1.0]:
                 cells = [cell(pick("DD", phi, mu, P=(P,), fr=coulomb, mt=no_min_time)) for mu in [1, 3, 5]]
                 out.append("| %s | %.3f | %g | %s |" % (P, 5.41 / int(P), phi, " | ".join(cells)))
-        for phi, *k1 in AUTHORS:
-            out.append("| authors (seed, P=10, 3 seeds) | 0.541 | %s | %s |" % (phi, " | ".join(k1)))
+        for phi, k1 in authors_dd_rows():
+            out.append("| the authors' program (section 0) | 0.541 | %s | %s |" % (phi, " | ".join(k1)))
     elif mode == "periodshape":
         out += ["| P | phi_1/phi_2 | mu | clusters | largest | monomer frac. | linear frac. | globular frac. |",
                 "|---|---|---|---|---|---|---|---|"]
