@@ -8,6 +8,10 @@
       final states are measured by the same code. Writes one row per run: the point, the
       seed, <k_1>, <k_2>, <k>, cluster count, largest cluster, monomer fraction, the <k_1>
       of the authors' own Box2D contact lists, grains outside the arena, CPU seconds.
+  authors-compare.py bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR
+      Per point of the authors' runs: how many clusters hold type-1 grains, and the most
+      type-1 grains in one cluster (mean over seeds), on both sides, from `MAGRAINS analyse
+      --json` of every final state (magrains run folders named MIX_muMU_phiPHI_seedS).
   authors-compare.py table AUTHORS.csv RESULTS.csv...
       Prints the markdown table: per point and figure, mean +- standard error on each side,
       the difference in combined standard errors (Welch's two-sample t) and its p value.
@@ -16,6 +20,7 @@ final.xvc has a header line, then per grain: id x y angle vx vy omega type n_con
 (positions in m = d, angle in rad, 3 decimals; the contact ids include the wall, id -100).
 """
 import csv
+import json
 import math
 import os
 import subprocess
@@ -115,6 +120,43 @@ def metrics(magrains, root, out_csv):
         w.writerows(rows)
     os.replace(tmp, out_csv)
     print(f"authors-compare: {len(rows)} runs -> {out_csv}", file=sys.stderr)
+
+
+def type1_clusters(magrains, path):
+    res = subprocess.run([magrains, "analyse", "--json", path], capture_output=True, text=True)
+    if res.returncode != 0:
+        fail(f"{path}: magrains analyse failed: {res.stderr.strip()}")
+    with1 = [c for c in json.loads(res.stdout)["clusters"] if c["n_type1"] > 0]
+    return len(with1), max((c["n_type1"] for c in with1), default=0)
+
+
+def bridges(magrains, root, ours_root):
+    print("| point | clusters with type-1 grains: authors' program | magrains | most type-1 grains in a cluster: authors' | magrains |")
+    print("|---|---|---|---|---|")
+    for point in sorted(os.listdir(root)):
+        try:
+            mixture, mu, n1 = point.split("-")
+        except ValueError:
+            continue
+        phi = {"15": "0.053", "75": "0.333", "150": "1"}[n1[2:]]
+        theirs, ours = [], []
+        for seed in sorted(os.listdir(os.path.join(root, point))):
+            xvc = os.path.join(root, point, seed, "final.xvc")
+            if seed.endswith(".tmp") or not os.path.exists(xvc):
+                continue
+            with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
+                f.write(xyz_text(read_xvc(xvc), mixture, float(mu[2:])))
+            theirs.append(type1_clusters(magrains, f.name))
+            os.unlink(f.name)
+        prefix = f"{mixture}_mu{mu[2:]}_phi{phi}_seed"
+        for d in sorted(os.listdir(ours_root)):
+            if d.startswith(prefix) and os.path.exists(os.path.join(ours_root, d, "summary.json")):
+                ours.append(type1_clusters(magrains, os.path.join(ours_root, d)))
+        if not theirs or not ours:
+            continue
+        m = lambda rows, i: sum(r[i] for r in rows) / len(rows)
+        print(f"| {mixture} mu {mu[2:]}, N_1/N_2 {n1[2:]}/{300 - int(n1[2:])} | {m(theirs, 0):.2f} ({len(theirs)}) | "
+              f"{m(ours, 0):.2f} ({len(ours)}) | {m(theirs, 1):.2f} | {m(ours, 1):.2f} |")
 
 
 def mean_se(xs):
@@ -218,10 +260,13 @@ def table(authors_csv, results_csvs):
 def main(argv):
     if len(argv) >= 4 and argv[0] == "metrics":
         metrics(argv[1], argv[2], argv[3])
+    elif len(argv) == 4 and argv[0] == "bridges":
+        bridges(argv[1], argv[2], argv[3])
     elif len(argv) >= 3 and argv[0] == "table":
         table(argv[1], argv[2:])
     else:
-        fail("usage: authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv | table AUTHORS.csv RESULTS.csv...")
+        fail("usage: authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv | "
+             "bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | table AUTHORS.csv RESULTS.csv...")
 
 
 if __name__ == "__main__":
