@@ -1,4 +1,4 @@
-// magrains run [CONFIG] [--seed N] [--out DIR] [--set key=value ...] [--series-every K]
+// magrains run [CONFIG] [--seed N] [--out DIR] [--set key=value ...]
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -17,15 +17,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "Simulate one scene and write config.toml, summary.json and final.xyz");
   auto args = std::make_shared<SceneArgs>();
   auto out = std::make_shared<std::string>("out/run");
-  auto series_every = std::make_shared<std::optional<int>>();
   add_scene_args(*cmd, *args);
   cmd->add_option("--out", *out, "Output folder")->capture_default_str();
-  cmd->add_option("--series-every", *series_every,
-                  "series.csv: a row every K steps (default: every 0.1 s of simulated time; 0: no series)")
-      ->check(CLI::Range(0, 100000000));
-  cmd->callback([args, out, series_every, &exit_code] {
+  cmd->callback([args, out, &exit_code] {
     const SceneConfig config = resolve_scene(*args);
-    const int every = series_every->value_or(run::default_series_every_steps(config.dt_s));
+    const int every = config.series_every_steps;
     run::SeriesRecorder series(every);
     check_directory_writable(*out);  // found before the simulation, not after it
     install_interrupt_handler();

@@ -20,10 +20,6 @@ SeriesRow series_row(const State& s, const analysis::Analysis& a, double kinetic
   return r;
 }
 
-int default_series_every_steps(double dt_s) {
-  return dt_s > 0 ? std::max(1, static_cast<int>(std::lround(0.1 / dt_s))) : 1;
-}
-
 void SeriesRecorder::sample(const physics::Simulation& sim) {
   const State& s = sim.state();
   if (every_ < 1 || s.step % every_ != 0 || s.step == last_step_) return;

@@ -26,9 +26,6 @@ struct SeriesRow {
 
 SeriesRow series_row(const State& s, const analysis::Analysis& a, double kinetic_energy_J);
 
-// The default sampling: every 0.1 s of simulated time, at least every step.
-int default_series_every_steps(double dt_s);
-
 // Collects a row every `every_steps` steps from a running simulation
 // (run::RunOptions::on_step); every_steps < 1 collects nothing.
 class SeriesRecorder {

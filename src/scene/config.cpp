@@ -224,6 +224,7 @@ const std::vector<Field>& fields() {
     f.push_back(real("stop.min_time_s", &C::min_time_s, 0, 1e7));
     f.push_back(integer("stop.check_every_steps", &C::check_every_steps, 1, 1000000));
     f.push_back(integer("output.trajectory_every_steps", &C::trajectory_every_steps, 0, 100000000));
+    f.push_back(integer("output.series_every_steps", &C::series_every_steps, 0, 100000000));
     return f;
   }();
   return table;

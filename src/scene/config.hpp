@@ -86,6 +86,8 @@ struct SceneConfig {
 
   // [output]
   int trajectory_every_steps = 0;   // output.trajectory_every_steps: 0 = no trajectory.xyz
+  int series_every_steps = 100;     // output.series_every_steps: a series.csv row every K steps
+                                    // (100 = 0.1 s at dt = 1 ms); 0 = no series.csv
 
   // Derived quantities.
   Shape shape_of_type(int type) const;

@@ -52,9 +52,10 @@ TEST(RunTimeSeries, RowsEveryKStepsFromStartToFinishMatchTheAnalysis) {
   EXPECT_EQ(lines, rows.size());
 }
 
+// The default sampling is a tenth of a simulated second: 100 steps at the default dt = 1 ms.
 TEST(RunTimeSeries, DefaultSamplingIsATenthOfASecond) {
-  EXPECT_EQ(default_series_every_steps(1e-3), 100);
-  EXPECT_EQ(default_series_every_steps(0.5), 1);
+  const SceneConfig c = default_config();
+  EXPECT_DOUBLE_EQ(c.series_every_steps * c.dt_s, 0.1);
 }
 
 }  // namespace
