@@ -42,7 +42,7 @@ double speed_after_one_kick(SceneConfig c) {
 
 // The authors' start: every centre in the square |x|, |y| <= 0.707107 R (R = 22.5 d), the
 // first N_1 grains type 1, angles in [-pi, pi), overlaps allowed (300 grains in a square of
-// 1000 d^2 overlap: we require at least one pair), and the same seed gives the same start.
+// 1012 d^2 overlap: we require at least one pair), and the same seed gives the same start.
 TEST(AuthorsPlacement, SquareStartWithTypesInOrderAndOverlaps) {
   const SceneConfig c = authors_start(3);
   const State s = initial_state(c);
