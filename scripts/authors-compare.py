@@ -7,7 +7,8 @@
       project's XYZ state and analyses it with `MAGRAINS analyse`, so that both programs'
       final states are measured by the same code. Writes one row per run: the point, the
       seed, <k_1>, <k_2>, <k>, cluster count, largest cluster, monomer fraction, the <k_1>
-      of the authors' own Box2D contact lists, grains outside the arena, CPU seconds.
+      of the authors' own Box2D contact lists, grains outside the arena, CPU seconds. Rows
+      already in OUT.csv for runs not found under AUTHORS_RUNS_DIR are kept.
   authors-compare.py bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR
       Per point of the authors' runs: how many clusters hold type-1 grains, and the most
       type-1 grains in one cluster (mean over seeds), on both sides, from `MAGRAINS analyse
@@ -113,6 +114,14 @@ def metrics(magrains, root, out_csv):
                          "k1_box2d_contacts": box2d_k1(grains), "outside_arena": outside, "cpu_seconds": cpu})
     if not rows:
         fail(f"{root}: no finished runs (MIXTURE-muMU-n1N1/seedS/final.xvc)")
+    # Runs of earlier sessions already in OUT.csv are kept (the run folders need not be), so
+    # a batch can be continued with new seeds on another machine.
+    key = lambda r: (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"]), int(r["seed"]))
+    have = {key(r) for r in rows}
+    if os.path.exists(out_csv):
+        with open(out_csv, newline="") as f:
+            old = [r for r in csv.DictReader(f) if key(r) not in have]
+        rows = sorted(old + rows, key=key)
     tmp = out_csv + ".tmp"
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
