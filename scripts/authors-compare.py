@@ -84,34 +84,48 @@ def box2d_k1(grains):
     return sum(len([c for c in g["contacts"] if c > 0]) for g in t1) / len(t1) if t1 else float("nan")
 
 
-def metrics(magrains, root, out_csv):
-    rows = []
+def authors_runs(root):
+    """(mixture, mu, N_1, seed, path of final.xvc) of every finished run under root."""
     for point in sorted(os.listdir(root)):
-        pdir = os.path.join(root, point)
         try:
             mixture, mu, n1 = point.split("-")
-            mu = float(mu[2:])
+            mu, n1 = float(mu[2:]), int(n1[2:])
         except ValueError:
             continue
-        for seed in sorted(os.listdir(pdir)):
-            xvc = os.path.join(pdir, seed, "final.xvc")
-            if not seed.startswith("seed") or seed.endswith(".tmp") or not os.path.exists(xvc):
-                continue
-            grains = read_xvc(xvc)
-            with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
-                f.write(xyz_text(grains, mixture, mu))
-            try:
-                res = subprocess.run([magrains, "analyse", f.name], capture_output=True, text=True)
-            finally:
-                os.unlink(f.name)
-            if res.returncode != 0:
-                fail(f"{xvc}: magrains analyse failed: {res.stderr.strip()}")
-            a = next(csv.DictReader(res.stdout.splitlines()))
-            outside = sum(1 for g in grains if math.hypot(g["x"], g["y"]) > ARENA_R)
-            cpu = open(os.path.join(pdir, seed, "cpu_seconds")).read().strip()
-            rows.append({"mixture": mixture, "dipole_ratio": mu, "n_type1": int(n1[2:]),
-                         "seed": int(seed[4:]), **{k: a[k] for k in FIGURES},
-                         "k1_box2d_contacts": box2d_k1(grains), "outside_arena": outside, "cpu_seconds": cpu})
+        for seed in sorted(os.listdir(os.path.join(root, point))):
+            xvc = os.path.join(root, point, seed, "final.xvc")
+            if seed.startswith("seed") and not seed.endswith(".tmp") and os.path.exists(xvc):
+                yield mixture, mu, n1, int(seed[4:]), xvc
+
+
+def analyse(magrains, args, source):
+    """stdout of `magrains analyse ARGS`; a failure is one line naming source."""
+    res = subprocess.run([magrains, "analyse", *args], capture_output=True, text=True)
+    if res.returncode != 0:
+        fail(f"{source}: magrains analyse failed: {res.stderr.strip()}")
+    return res.stdout
+
+
+def analyse_grains(magrains, grains, mixture, mu, source, json_out=False):
+    """`magrains analyse` of the authors' final state, through a temporary XYZ file."""
+    with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
+        f.write(xyz_text(grains, mixture, mu))
+    try:
+        return analyse(magrains, (["--json"] if json_out else []) + [f.name], source)
+    finally:
+        os.unlink(f.name)
+
+
+def metrics(magrains, root, out_csv):
+    rows = []
+    for mixture, mu, n1, seed, xvc in authors_runs(root):
+        grains = read_xvc(xvc)
+        a = next(csv.DictReader(analyse_grains(magrains, grains, mixture, mu, xvc).splitlines()))
+        outside = sum(1 for g in grains if math.hypot(g["x"], g["y"]) > ARENA_R)
+        cpu = open(os.path.join(os.path.dirname(xvc), "cpu_seconds")).read().strip()
+        rows.append({"mixture": mixture, "dipole_ratio": mu, "n_type1": n1, "seed": seed,
+                     **{k: a[k] for k in FIGURES},
+                     "k1_box2d_contacts": box2d_k1(grains), "outside_arena": outside, "cpu_seconds": cpu})
     if not rows:
         fail(f"{root}: no finished runs (MIXTURE-muMU-n1N1/seedS/final.xvc)")
     # Runs of earlier sessions already in OUT.csv are kept (the run folders need not be), so
@@ -131,41 +145,29 @@ def metrics(magrains, root, out_csv):
     print(f"authors-compare: {len(rows)} runs -> {out_csv}", file=sys.stderr)
 
 
-def type1_clusters(magrains, path):
-    res = subprocess.run([magrains, "analyse", "--json", path], capture_output=True, text=True)
-    if res.returncode != 0:
-        fail(f"{path}: magrains analyse failed: {res.stderr.strip()}")
-    with1 = [c for c in json.loads(res.stdout)["clusters"] if c["n_type1"] > 0]
+def type1_clusters(analysis_json):
+    with1 = [c for c in json.loads(analysis_json)["clusters"] if c["n_type1"] > 0]
     return len(with1), max((c["n_type1"] for c in with1), default=0)
 
 
 def bridges(magrains, root, ours_root):
     print("| point | clusters with type-1 grains: authors' program | magrains | most type-1 grains in a cluster: authors' | magrains |")
     print("|---|---|---|---|---|")
-    for point in sorted(os.listdir(root)):
-        try:
-            mixture, mu, n1 = point.split("-")
-        except ValueError:
-            continue
-        phi = {"15": "0.053", "75": "0.333", "150": "1"}[n1[2:]]
-        theirs, ours = [], []
-        for seed in sorted(os.listdir(os.path.join(root, point))):
-            xvc = os.path.join(root, point, seed, "final.xvc")
-            if seed.endswith(".tmp") or not os.path.exists(xvc):
-                continue
-            with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
-                f.write(xyz_text(read_xvc(xvc), mixture, float(mu[2:])))
-            theirs.append(type1_clusters(magrains, f.name))
-            os.unlink(f.name)
-        prefix = f"{mixture}_mu{mu[2:]}_phi{phi}_seed"
-        for d in sorted(os.listdir(ours_root)):
-            if d.startswith(prefix) and os.path.exists(os.path.join(ours_root, d, "summary.json")):
-                ours.append(type1_clusters(magrains, os.path.join(ours_root, d)))
-        if not theirs or not ours:
+    theirs = {}
+    for mixture, mu, n1, _, xvc in authors_runs(root):
+        out = analyse_grains(magrains, read_xvc(xvc), mixture, mu, xvc, json_out=True)
+        theirs.setdefault((mixture, mu, n1), []).append(type1_clusters(out))
+    for (mixture, mu, n1), their in sorted(theirs.items()):
+        phi = {15: "0.053", 75: "0.333", 150: "1"}.get(n1)
+        prefix = f"{mixture}_mu{mu:g}_phi{phi}_seed"
+        ours = [type1_clusters(analyse(magrains, ["--json", os.path.join(ours_root, d)], d))
+                for d in sorted(os.listdir(ours_root))
+                if d.startswith(prefix) and os.path.exists(os.path.join(ours_root, d, "summary.json"))]
+        if not ours:
             continue
         m = lambda rows, i: sum(r[i] for r in rows) / len(rows)
-        print(f"| {mixture} mu {mu[2:]}, N_1/N_2 {n1[2:]}/{300 - int(n1[2:])} | {m(theirs, 0):.2f} ({len(theirs)}) | "
-              f"{m(ours, 0):.2f} ({len(ours)}) | {m(theirs, 1):.2f} | {m(ours, 1):.2f} |")
+        print(f"| {mixture} mu {mu:g}, N_1/N_2 {n1}/{300 - n1} | {m(their, 0):.2f} ({len(their)}) | "
+              f"{m(ours, 0):.2f} ({len(ours)}) | {m(their, 1):.2f} | {m(ours, 1):.2f} |")
 
 
 def mean_se(xs):
