@@ -16,6 +16,12 @@
   authors-compare.py table AUTHORS.csv RESULTS.csv...
       Prints the markdown table: per point and figure, mean +- standard error on each side,
       the difference in combined standard errors (Welch's two-sample t) and its p value.
+  authors-compare.py ablation AUTHORS.csv PRESET.csv NAME=RESULTS.csv...
+      The ablation of the preset: per variant (NAME, its sweep's results.csv) and point, the
+      shift of <k_1>, the cluster count and the monomer fraction from the preset's runs
+      (PRESET.csv, one or more comma-separated results.csv), the Welch t of the variant
+      against the authors' program for each, and the variant's CPU time per run as a
+      fraction of the preset's. A variant is "equal" when every |t| <= 2 at every point.
 
 final.xvc has a header line, then per grain: id x y angle vx vy omega type n_contacts ids...
 (positions in m = d, angle in rad, 3 decimals; the contact ids include the wall, id -100).
@@ -229,12 +235,21 @@ def load(path, key_of):
     return groups
 
 
+def point_key(r):
+    return (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"]))
+
+
+def load_all(paths):
+    groups = {}
+    for p in paths:
+        for k, v in load(p, point_key).items():
+            groups.setdefault(k, []).extend(v)
+    return groups
+
+
 def table(authors_csv, results_csvs):
-    theirs = load(authors_csv, lambda r: (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"])))
-    ours = {}
-    for p in results_csvs:
-        for k, v in load(p, lambda r: (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"]))).items():
-            ours.setdefault(k, []).extend(v)
+    theirs = load(authors_csv, point_key)
+    ours = load_all(results_csvs)
     column = {"k1": "k1_mean", "k2": "k2_mean", "k": "k_mean"}
     print("| point | figure | authors' program | magrains | t | p |")
     print("|---|---|---|---|---|---|")
@@ -268,6 +283,41 @@ def table(authors_csv, results_csvs):
     print(f"\nLargest |t|: {worst:.2f}", file=sys.stderr)
 
 
+def ablation(authors_csv, preset_csvs, variants):
+    theirs = load(authors_csv, point_key)
+    preset = load_all(preset_csvs.split(","))
+    figs = [("k1", "k1_mean", "<k_1>", 3), ("cluster_count", "cluster_count", "clusters", 1),
+            ("monomer_fraction", "monomer_fraction", "monomer frac.", 3)]
+    print("| variant | point | " + " | ".join(f"{lab}: shift, t vs program" for _, _, lab, _ in figs)
+          + " | CPU / preset's |")
+    print("|---|---|" + "---|" * len(figs) + "---|")
+    for spec in variants:
+        name, _, path = spec.partition("=")
+        if not path:
+            fail(f"ablation: {spec}: expected NAME=RESULTS.csv")
+        ours = load(path, point_key)
+        equal, cpu = True, []
+        for key in sorted(ours):
+            if key not in theirs or key not in preset or len(ours[key]) < 2:
+                continue
+            cells = []
+            for fig, col, _, dec in figs:
+                a = [float(r[fig]) for r in theirs[key]]
+                b = [float(r[col]) for r in ours[key]]
+                base = mean_se([float(r[col]) for r in preset[key]])[0]
+                t, _ = welch(a, b)
+                equal = equal and abs(t) <= 2
+                cells.append(f"{mean_se(b)[0] - base:+.{dec}f}, {t:+.1f}{' **' if abs(t) > 2 else ''}")
+            ratio = mean_se([float(r["cpu_seconds"]) for r in ours[key]])[0] / \
+                mean_se([float(r["cpu_seconds"]) for r in preset[key]])[0]
+            cpu.append(ratio)
+            print(f"| {name} ({len(ours[key])}) | {key[0]} mu {key[1]:g}, N_1/N_2 {key[2]}/{300 - key[2]} | "
+                  + " | ".join(cells) + f" | {ratio:.2f} |")
+        if cpu:
+            print(f"{name}: {'equal' if equal else 'NOT equal'} to the program at every point; "
+                  f"CPU {sum(cpu) / len(cpu):.2f} of the preset's", file=sys.stderr)
+
+
 def main(argv):
     if len(argv) >= 4 and argv[0] == "metrics":
         metrics(argv[1], argv[2], argv[3])
@@ -275,9 +325,12 @@ def main(argv):
         bridges(argv[1], argv[2], argv[3])
     elif len(argv) >= 3 and argv[0] == "table":
         table(argv[1], argv[2:])
+    elif len(argv) >= 4 and argv[0] == "ablation":
+        ablation(argv[1], argv[2], argv[3:])
     else:
         fail("usage: authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv | "
-             "bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | table AUTHORS.csv RESULTS.csv...")
+             "bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | table AUTHORS.csv RESULTS.csv... | "
+             "ablation AUTHORS.csv PRESET.csv[,...] NAME=RESULTS.csv...")
 
 
 if __name__ == "__main__":

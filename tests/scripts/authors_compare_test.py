@@ -10,6 +10,8 @@
    (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3.
 3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
    samples are not.
+4. ablation: a variant whose <k_1> is 1.0 above the preset's shows the shift +1.000 and is
+   flagged against the program; one equal to the program is not; equal CPU gives 1.00.
 usage: authors_compare_test.py MAGRAINS_BINARY SCRIPTS_DIR
 """
 import csv
@@ -85,6 +87,15 @@ with tempfile.TemporaryDirectory() as d:
         check(len(k1_line) == 1, f"one <k_1> row in the table ({buf.getvalue()!r})")
         check(len(k1_line) == 1 and ("**" in k1_line[0]) == flagged,
               f"{'flagged' if flagged else 'not flagged'}: {k1_line}")
+
+    buf = io.StringIO()
+    with redirect_stdout(buf):
+        ac.ablation(theirs, same, [f"near={same}", f"far={far}"])
+    rows = {l.split(" |")[0].strip("| ").split(" (")[0]: l for l in buf.getvalue().splitlines() if " mu 5," in l}
+    check(set(rows) == {"near", "far"}, f"one row per variant ({buf.getvalue()!r})")
+    check("+0.000, " in rows.get("near", "") and "**" not in rows.get("near", ""), f"near: no shift, not flagged: {rows}")
+    check("+1.000, " in rows.get("far", "") and "**" in rows.get("far", ""), f"far: shift +1.000, flagged: {rows}")
+    check(rows.get("far", "").rstrip().endswith("| 1.00 |"), f"equal CPU: ratio 1.00: {rows}")
 
 print("authors_compare_test:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
 sys.exit(1 if failures else 0)
