@@ -16,6 +16,12 @@
   authors-compare.py table AUTHORS.csv RESULTS.csv...
       Prints the markdown table: per point and figure, mean +- standard error on each side,
       the difference in combined standard errors (Welch's two-sample t) and its p value.
+  authors-compare.py timeline MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR
+      Where in time the two samples part, if they do: per snapshot time, over seeds, the
+      kinetic energy, the number of clusters holding type-1 grains, the monomer fraction and
+      <k_1> on both sides, with Welch's t of the two structure figures. The authors' side are
+      runs with snapshots (XVC_EVERY_STEPS of authors-runs.sh: seedS/xvc_NNNNNN.xvc), the
+      magrains side run folders with trajectory.xyz (configs/sweeps/authors-timeline.toml).
   authors-compare.py ablation AUTHORS.csv PRESET.csv NAME=RESULTS.csv...
       The ablation of the preset: per variant (NAME, its sweep's results.csv) and point, the
       shift of <k_1>, the cluster count and the monomer fraction from the preset's runs
@@ -176,6 +182,103 @@ def bridges(magrains, root, ours_root):
               f"{m(ours, 0):.2f} ({len(ours)}) | {m(their, 1):.2f} | {m(ours, 1):.2f} |")
 
 
+# Grain mass pi/4 kg (area pi/4 d^2, density 1 kg/m^2) and moment of inertia per mass, d^2.
+GRAIN_MASS_KG = math.pi / 4
+INERTIA_PER_MASS = {"D": 0.125, "T": TRIANGLE_SIDE ** 2 / 12}
+
+
+def kinetic_energy_J(grains, mixture):
+    return sum(0.5 * GRAIN_MASS_KG * (g["vx"] ** 2 + g["vy"] ** 2 + INERTIA_PER_MASS[mixture[g["type"] - 1]] * g["w"] ** 2)
+               for g in grains)
+
+
+def trajectory_frames(path):
+    """(step, XYZ text of the frame, grains as read_xvc gives them) of a magrains trajectory.xyz."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = 0
+    while i < len(lines):
+        try:
+            n = int(lines[i])
+            header = lines[i + 1]
+            fields = dict(w.split("=", 1) for w in header.replace('"', "").split() if "=" in w)
+            props, col, cols = fields["Properties"].split(":"), 0, {}
+            for k in range(0, len(props), 3):
+                cols[props[k]] = col
+                col += int(props[k + 2])
+            grains = []
+            for line in lines[i + 2:i + 2 + n]:
+                w = line.split()
+                grains.append({"type": 1 if w[cols["species"]] == "type1" else 2, "vx": float(w[cols["velo"]]),
+                               "vy": float(w[cols["velo"] + 1]), "w": float(w[cols["omega"]])})
+        except (IndexError, KeyError, ValueError):
+            fail(f"{path}:{i + 1}: not a magrains XYZ frame")
+        yield int(fields["step"]), "\n".join(lines[i:i + n + 2]) + "\n", grains
+        i += n + 2
+
+
+def structure(analysis_json):
+    """(clusters holding type-1 grains, monomer fraction, <k_1>) of `magrains analyse --json`."""
+    j = json.loads(analysis_json)
+    return type1_clusters(analysis_json)[0], j["monomer_fraction"], j["mean_degree_type1"]
+
+
+def analyse_text(magrains, text, source):
+    with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
+        f.write(text)
+    try:
+        return analyse(magrains, ["--json", f.name], source)
+    finally:
+        os.unlink(f.name)
+
+
+def timeline(magrains, root, ours_root):
+    theirs, ours = {}, {}  # step -> [(KE, type-1 clusters, monomer fraction, <k_1>)]
+    points = set()
+    for point in sorted(os.listdir(root)):
+        try:
+            mixture, mu, n1 = point.split("-")
+            mu, n1 = float(mu[2:]), int(n1[2:])
+        except ValueError:
+            continue
+        points.add((mixture, mu, n1))
+        for seed in sorted(os.listdir(os.path.join(root, point))):
+            d = os.path.join(root, point, seed)
+            if not seed.startswith("seed") or seed.endswith(".tmp") or not os.path.exists(os.path.join(d, "final.xvc")):
+                continue
+            for name in sorted(os.listdir(d)):
+                if name.startswith("xvc_") and name.endswith(".xvc"):
+                    path = os.path.join(d, name)
+                    grains = read_xvc(path)
+                    fig = structure(analyse_grains(magrains, grains, mixture, mu, path, json_out=True))
+                    theirs.setdefault(int(name[4:-4]), []).append((kinetic_energy_J(grains, mixture), *fig))
+    if len(points) != 1:
+        fail(f"{root}: expected the runs of one point (MIXTURE-muMU-n1N1), found {len(points)}")
+    mixture, mu, n1 = points.pop()
+    prefix = f"{mixture}_mu{mu:g}_phi{ {15: '0.053', 75: '0.333', 150: '1'}.get(n1)}_seed"
+    for d in sorted(os.listdir(ours_root)):
+        path = os.path.join(ours_root, d, "trajectory.xyz")
+        if d.startswith(prefix) and os.path.exists(os.path.join(ours_root, d, "summary.json")) and os.path.exists(path):
+            for step, text, grains in trajectory_frames(path):
+                fig = structure(analyse_text(magrains, text, f"{path} step {step}"))
+                ours.setdefault(step, []).append((kinetic_energy_J(grains, mixture), *fig))
+    if not ours:
+        fail(f"{ours_root}: no finished magrains runs {prefix}NN with trajectory.xyz")
+    print(f"{mixture} mu_1/mu_2 = {mu:g}, N_1/N_2 = {n1}/{300 - n1}; mean over seeds (authors' program | magrains)\n")
+    print("| t, s | seeds | kinetic energy, J | clusters with type-1 grains | t | monomer fraction | t | <k_1> |")
+    print("|---|---|---|---|---|---|---|---|")
+    for step in sorted(set(theirs) & set(ours)):
+        a, b = theirs[step], ours[step]
+        if len(a) < 2 or len(b) < 2:
+            continue
+        col = lambda rows, i: [r[i] for r in rows]
+        m = lambda rows, i: mean_se(col(rows, i))[0]
+        t1, t2 = welch(col(a, 1), col(b, 1))[0], welch(col(a, 2), col(b, 2))[0]
+        print(f"| {step / 1000:g} | {len(a)} \\| {len(b)} | {m(a, 0):.1f} \\| {m(b, 0):.1f} | "
+              f"{m(a, 1):.2f} \\| {m(b, 1):.2f} | {t1:+.2f} | {m(a, 2):.4f} \\| {m(b, 2):.4f} | {t2:+.2f} | "
+              f"{m(a, 3):.2f} \\| {m(b, 3):.2f} |")
+
+
 def mean_se(xs):
     n = len(xs)
     m = sum(xs) / n
@@ -325,12 +428,14 @@ def main(argv):
         bridges(argv[1], argv[2], argv[3])
     elif len(argv) >= 3 and argv[0] == "table":
         table(argv[1], argv[2:])
+    elif len(argv) == 4 and argv[0] == "timeline":
+        timeline(argv[1], argv[2], argv[3])
     elif len(argv) >= 4 and argv[0] == "ablation":
         ablation(argv[1], argv[2], argv[3:])
     else:
         fail("usage: authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv | "
              "bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | table AUTHORS.csv RESULTS.csv... | "
-             "ablation AUTHORS.csv PRESET.csv[,...] NAME=RESULTS.csv...")
+             "timeline MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | ablation AUTHORS.csv PRESET.csv[,...] NAME=RESULTS.csv...")
 
 
 if __name__ == "__main__":

@@ -10,9 +10,17 @@
 # POINTS_FILE: one point per line, "MIXTURE MU_RATIO N1 N2" (e.g. "DD 5 15 285"); # comments.
 # Each run goes to OUT_DIR/MIXTURE-muMU-n1N1/seedS/ with params.ini, final.xvc, energias.dat
 # and cpu_seconds (user + system CPU of the process, from bash's times).
+#
+# For `authors-compare.py timeline` (where in time two samples part): XVC_EVERY_STEPS=K writes
+# the state every K steps (xvc_NNNNNN.xvc), and T_MAX_S=T ends every run at t = T (the energy
+# test is then switched off: finEkin 0). Use another OUT_DIR for such runs.
 set -euo pipefail
 selfmag=${1:?usage: authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST}
 out=${2:?}; jobs=${3:?}; points=${4:?}; first=${5:?}; last=${6:?}
+xvc_every=${XVC_EVERY_STEPS:-100000000}; t_max=${T_MAX_S:-1000.0}; fin_ekin=1.039
+[ -z "${T_MAX_S:-}" ] || fin_ekin=0.0
+[[ $xvc_every =~ ^[1-9][0-9]*$ ]] || { echo "authors-runs: XVC_EVERY_STEPS=$xvc_every: not a positive step count" >&2; exit 2; }
+[[ $t_max =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "authors-runs: T_MAX_S=$t_max: not a time in s" >&2; exit 2; }
 [ -x "$selfmag" ] || { echo "authors-runs: $selfmag: not an executable" >&2; exit 2; }
 [ -r "$points" ] || { echo "authors-runs: $points: cannot read" >&2; exit 2; }
 
@@ -36,8 +44,8 @@ noTipoGranos: 2
 $3 $shape1 1.0 0.5 0.1 $m1 0
 $4 $shape2 1.0 0.5 0.1 -6447 0
 timeStep: 0.001
-tMax: 1000.0
-finEkin: 1.039
+tMax: $t_max
+finEkin: $fin_ekin
 pIter: 50
 vIter: 50
 g: 9.8
@@ -49,7 +57,7 @@ Bullets: T
 RandomSeed: $5
 saveFrameFreq: 100000000
 preFrameFile: frm
-xvc_Freq: 100000000
+xvc_Freq: $xvc_every
 xvc_File: xvc
 enerFreq: 50
 enerFile: energias.dat
@@ -68,7 +76,7 @@ one_run() {  # MIXTURE MU N1 N2 SEED
   echo "authors-runs: $1 mu $2 n1 $3 seed $5: $(cat "$dir/cpu_seconds") s CPU" >&2
 }
 export -f one_run params
-export selfmag out
+export selfmag out xvc_every t_max fin_ekin
 
 # Seed-major order: a partial batch covers every point with its first seeds.
 for s in $(seq "$first" "$last"); do

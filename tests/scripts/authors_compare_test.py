@@ -10,13 +10,18 @@
    (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3.
 3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
    samples are not.
-4. ablation: a variant whose <k_1> is 1.0 above the preset's shows the shift +1.000 and is
+4. timeline: the same snapshot on both sides (an authors' xvc, and the magrains trajectory
+   frame the converter makes of it) gives equal means and t = 0 for each figure; the
+   kinetic energy of a disk at v = (0.1, 0.2) m/s, omega = 1 rad/s is
+   (pi/4)/2 (0.1^2 + 0.2^2 + 1/8) J, within 1e-12.
+5. ablation: a variant whose <k_1> is 1.0 above the preset's shows the shift +1.000 and is
    flagged against the program; one equal to the program is not; equal CPU gives 1.00.
 usage: authors_compare_test.py MAGRAINS_BINARY SCRIPTS_DIR
 """
 import csv
 import importlib.util
 import io
+import math
 import os
 import sys
 import tempfile
@@ -96,6 +101,32 @@ with tempfile.TemporaryDirectory() as d:
     check("+0.000, " in rows.get("near", "") and "**" not in rows.get("near", ""), f"near: no shift, not flagged: {rows}")
     check("+1.000, " in rows.get("far", "") and "**" in rows.get("far", ""), f"far: shift +1.000, flagged: {rows}")
     check(rows.get("far", "").rstrip().endswith("| 1.00 |"), f"equal CPU: ratio 1.00: {rows}")
+
+with tempfile.TemporaryDirectory() as d:
+    moving = XVC.replace("    5    0.000    0.000    0.100    0.000    0.000    0.000",
+                         "    5    0.000    0.000    0.100    0.100    0.200    1.000")
+    theirs, ours = os.path.join(d, "authors"), os.path.join(d, "magrains")
+    for seed in (1, 2):
+        run = os.path.join(theirs, "DD-mu5-n115", f"seed{seed}")
+        os.makedirs(run)
+        for name in ("final.xvc", "xvc_000000.xvc"):
+            open(os.path.join(run, name), "w").write(moving)
+        folder = os.path.join(ours, f"DD_mu5_phi0.053_seed{seed:02d}")
+        os.makedirs(folder)
+        open(os.path.join(folder, "summary.json"), "w").write("{}\n")
+        frame = ac.xyz_text(ac.read_xvc(os.path.join(run, "final.xvc")), "DD", 5.0)
+        open(os.path.join(folder, "trajectory.xyz"), "w").write(frame)
+    ke = ac.kinetic_energy_J(ac.read_xvc(os.path.join(theirs, "DD-mu5-n115", "seed1", "final.xvc")), "DD")
+    expect = math.pi / 8 * (0.1 ** 2 + 0.2 ** 2 + 0.125)
+    check(abs(ke - expect) < 1e-12, f"kinetic energy {ke} = {expect}")
+    buf = io.StringIO()
+    with redirect_stdout(buf):
+        ac.timeline(magrains, theirs, ours)
+    rows = [l for l in buf.getvalue().splitlines() if l.startswith("| 0 |")]
+    check(len(rows) == 1, f"one row, at t = 0 ({buf.getvalue()!r})")
+    cells = rows[0].split(" | ") if rows else []
+    check(len(cells) == 8 and cells[3] == "2.00 \\| 2.00" and cells[4] == "+0.00" and cells[6] == "+0.00",
+          f"2 clusters with type-1 grains on both sides, t = 0: {cells}")
 
 print("authors_compare_test:", "FAILED" if failures else "ok", f"({len(failures)} failures)")
 sys.exit(1 if failures else 0)
