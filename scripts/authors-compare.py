@@ -15,7 +15,9 @@
       --json` of every final state (magrains run folders named MIX_muMU_phiPHI_seedS).
   authors-compare.py table AUTHORS.csv RESULTS.csv...
       Prints the markdown table: per point and figure, mean +- standard error on each side,
-      the difference in combined standard errors (Welch's two-sample t) and its p value.
+      the difference in combined standard errors (Welch's two-sample t) and its p value;
+      then how many of the comparisons have p < 0.05 against the number chance alone gives,
+      and the smallest p corrected for the number of comparisons (Holm).
   authors-compare.py timeline MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR
       Where in time the two samples part, if they do: per snapshot time, over seeds, the
       kinetic energy, the number of clusters holding type-1 grains, the monomer fraction and
@@ -356,7 +358,7 @@ def table(authors_csv, results_csvs):
     column = {"k1": "k1_mean", "k2": "k2_mean", "k": "k_mean"}
     print("| point | figure | authors' program | magrains | t | p |")
     print("|---|---|---|---|---|---|")
-    worst = 0.0
+    worst, ps = 0.0, []
     for key in sorted(theirs):
         if key not in ours:
             continue
@@ -369,12 +371,20 @@ def table(authors_csv, results_csvs):
                 continue
             t, p = welch(a, b)
             worst = max(worst, abs(t))
+            ps.append(p)
             ma, sa, _, na = mean_se(a)
             mb, sb, _, nb = mean_se(b)
             flag = " **" if abs(t) > 2 else ""
             dec = 1 if fig in ("cluster_count", "largest_cluster") else 3
             print(f"| {mix} mu {mu:g}, N_1/N_2 {phi} | {LABELS[fig]} | {ma:.{dec}f} ± {sa:.{dec}f} ({na}) | "
                   f"{mb:.{dec}f} ± {sb:.{dec}f} ({nb}) | {t:+.2f}{flag} | {p:.3f} |")
+    if ps:
+        # Many figures are tested at once: chance alone puts about 5% of them beyond |t| = 2.
+        # Holm's step-down correction of the smallest p (N p_min) is the family-wise test.
+        n, flagged, p_min = len(ps), sum(1 for p in ps if p < 0.05), min(ps)
+        print(f"\n{n} comparisons; {flagged} with p < 0.05, where chance alone gives {0.05 * n:.1f} on average; "
+              f"smallest p {p_min:.3f}, Holm-corrected {min(1.0, n * p_min):.2f} "
+              f"({'a difference' if n * p_min < 0.05 else 'no difference'} at the 5% family-wise level).")
     print("\n| point | CPU s per run, authors' program | magrains | ratio |")
     print("|---|---|---|---|")
     for key in sorted(theirs):

@@ -9,7 +9,7 @@
 2. welch: the two-sided p of Welch's t test against known values of Student's t
    (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3.
 3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
-   samples are not.
+   samples are not, and the family-wise verdict (Holm) says so.
 4. timeline: the same snapshot on both sides (an authors' xvc, and the magrains trajectory
    frame the converter makes of it) gives equal means and t = 0 for each figure; the
    kinetic energy of a disk at v = (0.1, 0.2) m/s, omega = 1 rad/s is
@@ -92,6 +92,9 @@ with tempfile.TemporaryDirectory() as d:
         check(len(k1_line) == 1, f"one <k_1> row in the table ({buf.getvalue()!r})")
         check(len(k1_line) == 1 and ("**" in k1_line[0]) == flagged,
               f"{'flagged' if flagged else 'not flagged'}: {k1_line}")
+        family = [l for l in buf.getvalue().splitlines() if "Holm-corrected" in l]
+        check(len(family) == 1 and ("a difference" in family[0]) == flagged,
+              f"family-wise verdict {'a difference' if flagged else 'no difference'}: {family}")
 
     buf = io.StringIO()
     with redirect_stdout(buf):
