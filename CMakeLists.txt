@@ -27,6 +27,13 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MAGRAINS_SANITIZE)
+  # -O1 with line tables only: sanitizer reports keep file:line, and the build costs half of
+  # -O2 -g (the sanitizer pass is the second full build of `scripts/bootstrap test`).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-O1 -gline-tables-only)
+  else()
+    add_compile_options(-O1 -g1)
+  endif()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -19,7 +19,7 @@ set(FUZZ_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/core/atomic_file.cpp ${CMAKE_SOURCE_DIR}/src/core/embedded.cpp ${CMAKE_SOURCE_DIR}/src/core/error.cpp
   ${CMAKE_SOURCE_DIR}/src/scene/geometry.cpp ${CMAKE_SOURCE_DIR}/src/scene/state.cpp
   ${FUZZ_EMBED_CPP})
-set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(FUZZ_FLAGS -O1 -gline-tables-only -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 function(magrains_fuzzer name)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp ${ARGN} ${FUZZ_CORE_SOURCES})
