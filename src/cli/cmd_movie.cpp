@@ -1,5 +1,5 @@
 // magrains movie [CONFIG] [--fps 30] [--every K] [--size WxH] [--color type|cluster]
-//                [--crf N] [--out FILE.mp4]: a scene simulated and filmed (docs/video.md).
+//                [--crf N] [--msaa N] [--out FILE.mp4]: a scene simulated and filmed (docs/video.md).
 // magrains movie --from RUN_DIR/trajectory.xyz [...]: the saved frames filmed, no simulation.
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +46,8 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--crf", opt->crf, "x264 constant rate factor, 0 (lossless) .. 51; 18 is near transparent")->capture_default_str()->check(CLI::Range(0, 51));
   cmd->add_option("--preset", opt->preset, "x264 preset (ultrafast .. veryslow)")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Encoder threads, 0 = automatic")->capture_default_str()->check(CLI::Range(0, 64));
+  cmd->add_option("--msaa", opt->msaa, "Samples per pixel (1: the shaders' own anti-aliasing, as good on these shapes)")
+      ->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8, 16}));
   cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str();
   cmd->add_option("--poster", *poster, "Also write the last frame as this PNG");
   cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str();

@@ -3,9 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <optional>
+#include <thread>
 
 #include "analysis/analysis.hpp"
+#include "core/bounded_queue.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "render/cluster_coloring.hpp"
@@ -85,8 +89,6 @@ class Filming {
     pipe_->push(frame_.rgba.data());
     ++res_.rendered;
     ++res_.frames;
-    last_step_ = s.step;
-    emit_s_ += since_s(t0);
     char detail[96];
     std::snprintf(detail, sizeof detail, "t %.2f s, %s", s.time_s, movie_phase(s.time_s, config_.t_off_s));
     // The length is known while the grains are propelled; after that the energy decides.
@@ -106,9 +108,6 @@ class Filming {
     res_.pipeline = pipe_->stats();
   }
 
-  std::int64_t last_step() const { return last_step_; }
-  double emit_s() const { return emit_s_; }
-
  private:
   const SceneConfig& config_;
   const MovieOptions& o_;
@@ -121,8 +120,65 @@ class Filming {
   ClusterTracker tracker_;
   render::Image frame_;
   render::RenderOptions ro_;
-  std::int64_t last_step_ = -1;
-  double emit_s_ = 0;  // everything the producer does per frame besides stepping
+};
+
+// The simulation on a thread of its own, one state every K steps into a short queue, so
+// that stepping overlaps with the drawing of the frames before (docs/video.md "Pipeline").
+class SimulationThread {
+ public:
+  SimulationThread(const SceneConfig& config, int every_steps) : queue_(kQueuedStates) {
+    thread_ = std::thread([this, &config, every_steps] { simulate(config, every_steps); });
+  }
+  ~SimulationThread() { stop(); }
+  SimulationThread(const SimulationThread&) = delete;
+  SimulationThread& operator=(const SimulationThread&) = delete;
+
+  // The next state to film; empty when the run is over (or stopped).
+  std::optional<State> next() { return queue_.pop(); }
+  // Stops the run at its next step and waits for the thread; then rethrows its error.
+  void stop() {
+    stop_ = true;
+    queue_.close();
+    if (thread_.joinable()) thread_.join();
+  }
+  void rethrow_error() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+  const run::RunResult& run() const { return run_; }
+  double push_wait_s() const { return push_wait_s_; }
+
+ private:
+  static constexpr std::size_t kQueuedStates = 4;  // a few hundred grains: ~100 kB
+  void simulate(const SceneConfig& config, int K) {
+    try {
+      std::int64_t last_step = 0;  // the initial state is filmed by the caller
+      auto push = [&](const State& s) {
+        const auto t0 = Clock::now();
+        if (!queue_.push(s)) stop_ = true;
+        push_wait_s_ += since_s(t0);
+        last_step = s.step;
+      };
+      run::RunOptions run_opts;
+      run_opts.progress = false;
+      run_opts.label = "movie";
+      run_opts.interrupt = &stop_;
+      run_opts.on_step = [&](const physics::Simulation& sim) {
+        if (sim.state().step % K == 0) push(sim.state());
+      };
+      run_ = run::run_scene(config, run_opts);
+      if (!stop_ && run_.final_state.step != last_step) push(run_.final_state);
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+    queue_.close();
+  }
+
+  BoundedQueue<State> queue_;
+  std::atomic<bool> stop_{false};
+  run::RunResult run_;
+  double push_wait_s_ = 0;
+  std::exception_ptr error_;
+  std::thread thread_;
 };
 
 }  // namespace
@@ -132,26 +188,26 @@ MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
   check_options(o);
   MovieResult res;
   res.every_steps = o.every_steps > 0 ? o.every_steps : real_time_every_steps(o.fps, config.dt_s);
-  const int K = res.every_steps;
   const double t_expect_s = std::max(config.t_off_s, config.min_time_s);
   const int hold_frames = static_cast<int>(std::lround(o.hold_s * o.fps));
-  const int expected_frames = static_cast<int>(std::floor(t_expect_s / config.dt_s / K)) + 1 + hold_frames;
+  const int expected_frames =
+      static_cast<int>(std::floor(t_expect_s / config.dt_s / res.every_steps)) + 1 + hold_frames;
   Filming film(config, o, res, expected_frames, t_expect_s);
 
+  SimulationThread sim(config, res.every_steps);
   film.emit(initial_state(config));
-  run::RunOptions run_opts;
-  run_opts.progress = false;
-  run_opts.label = "movie";
-  run_opts.interrupt = o.interrupt;
-  run_opts.on_step = [&](const physics::Simulation& sim) {
-    if (sim.state().step % K == 0) film.emit(sim.state());
-  };
-  const double emit_before_s = film.emit_s();
-  const run::RunResult run = run::run_scene(config, run_opts);
-  res.simulate_s = run.outcome.wall_s - (film.emit_s() - emit_before_s);
-  res.stop_reason = physics::stop_reason_name(run.outcome.reason);
-  res.interrupted = run.outcome.reason == physics::StopReason::Interrupted;
-  if (run.final_state.step != film.last_step()) film.emit(run.final_state);
+  while (std::optional<State> s = sim.next()) {
+    if (o.interrupt && o.interrupt->load()) {
+      res.interrupted = true;  // the frames so far make the movie; no hold
+      break;
+    }
+    film.emit(*s);
+  }
+  sim.stop();
+  sim.rethrow_error();
+  const run::RunResult& run = sim.run();
+  res.simulate_s = run.outcome.wall_s - sim.push_wait_s();
+  res.stop_reason = res.interrupted ? "interrupted" : physics::stop_reason_name(run.outcome.reason);
   film.finish(!res.interrupted);
   res.wall_s = since_s(t_start);
   return res;

@@ -1,7 +1,8 @@
 #pragma once
-// A movie of one scene, rendered while it is simulated (docs/video.md): every K steps the
-// state is analysed (geometric contacts), drawn by the OSMesa renderer with the overlay
-// and fed to the two-thread encoder pipeline; no intermediate image files.
+// A movie of one scene, rendered while it is simulated (docs/video.md): a simulation thread
+// queues the state every K steps; the calling thread analyses it (geometric contacts), draws
+// it with the OSMesa renderer and the overlay, converts it and feeds the encoder thread. The
+// three stages overlap; no intermediate image files.
 // Needs GL (render::Renderer); everything it is built from is tested without GL.
 
 #include <atomic>
@@ -31,7 +32,7 @@ struct MovieOptions {
   int threads = 1;                  // x264 threads (docs/video.md "Speed" for the choice)
   double hold_s = 1.0;              // the final state is shown this long at the end
   std::filesystem::path poster;     // non-empty: the last frame also as a PNG
-  int msaa = 4;
+  int msaa = 1;                     // samples per pixel; the shaders anti-alias every edge
   bool progress = true;             // progress line on stderr
   const std::atomic<bool>* interrupt = nullptr;  // set (Ctrl-C): stop and finish the file
   // Called with every distinct rendered frame (not the held copies): index, state, image.
@@ -47,7 +48,7 @@ struct MovieResult {
   std::string codec;                // "libx264", or the fallback
   int width = 0, height = 0;        // encoded (even) size
   double wall_s = 0;                // whole command
-  double simulate_s = 0;            // stepping (producer thread)
+  double simulate_s = 0;            // stepping (simulation thread, waits for the queue excluded)
   double analyse_s = 0;             // contact graph + clusters + tracking
   double render_s = 0;              // drawing and reading back the frames
   PipelineStats pipeline;           // conversion, encoding, waits
