@@ -10,11 +10,17 @@
 # POINTS_FILE: one point per line, "MIXTURE MU_RATIO N1 N2" (e.g. "DD 5 15 285"); # comments.
 # Each run goes to OUT_DIR/MIXTURE-muMU-n1N1/seedS/ with params.ini, final.xvc, energias.dat
 # and cpu_seconds (user + system CPU of the process, from bash's times).
+#
+#   scripts/authors-runs.sh --params MIXTURE MU N1 N2 SEED
+#
+# prints the params.ini of one run and exits (scripts/bench-speed.py runs the program on it).
 set -euo pipefail
+if [ "${1:-}" != --params ]; then
 selfmag=${1:?usage: authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST}
 out=${2:?}; jobs=${3:?}; points=${4:?}; first=${5:?}; last=${6:?}
 [ -x "$selfmag" ] || { echo "authors-runs: $selfmag: not an executable" >&2; exit 2; }
 [ -r "$points" ] || { echo "authors-runs: $points: cannot read" >&2; exit 2; }
+fi
 
 # The input file of the program, word by word (it reads "key: value" pairs and, after
 # noTipoGranos, one line per type: count, radius (a triangle's circumradius), sides, density,
@@ -56,6 +62,12 @@ enerFile: energias.dat
 finXVCFile: final.xvc
 P
 }
+
+if [ "${1:-}" = --params ]; then
+  shift
+  params "${1:?MIXTURE}" "${2:?MU}" "${3:?N1}" "${4:?N2}" "${5:?SEED}"
+  exit 0
+fi
 
 one_run() {  # MIXTURE MU N1 N2 SEED
   local dir="$out/$1-mu$2-n1$3/seed$5"
