@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/box2d_timers.hpp"
 #include "physics/guard.hpp"
 #include "physics/magnetic.hpp"
 
@@ -24,6 +25,9 @@ std::string stop_reason_name(StopReason r) {
 }
 
 namespace {
+// A reference that makes the linker take box2d_timers.cpp (Box2D's profile clock reads off).
+[[gnu::used]] const bool* const kLinkBox2dTimers = &kBox2dTimersOff;
+
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -246,7 +250,8 @@ void Simulation::apply_propulsion() {
 }
 
 void Simulation::read_back(bool advance_clock) {
-  State next = state_;
+  State& next = next_state_;
+  next = state_;  // reuses next_state_'s storage: no allocation per step
   for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
     const b2Body* b = world_->bodies[i];
     Grain& g = next.grains[i];
@@ -260,7 +265,7 @@ void Simulation::read_back(bool advance_clock) {
     next.time_s = (state_.step + 1) * config_.dt_s;
     next.step = state_.step + 1;
   }
-  state_ = std::move(next);
+  std::swap(state_, next);
   kinetic_energy_J_ = mg::kinetic_energy_J(state_);
 }
 

@@ -74,6 +74,7 @@ class Simulation {
   SceneConfig config_;
   std::unique_ptr<World> world_;
   State state_;
+  State next_state_;  // read_back's scratch
   double kinetic_energy_J_ = 0;
   std::string instability_;
   StepTimings timings_;
