@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
+#include "bench/gnuplot_figure.hpp"
 #include "core/atomic_file.hpp"
 
 namespace mg::bench {
@@ -53,15 +53,7 @@ bool draw_pareto_plot(const std::filesystem::path& dir, const std::vector<Pareto
      << data << " using 1:($7 > 0 ? $3 : 1/0):8 with labels offset 0.8,0.6 left font ',9'\n"
      << "unset multiplot\n";
   write_file_atomically(dir / "pareto.gp", gp.str());
-  const std::string cmd = "gnuplot '" + (dir / "pareto.gp").string() + "' 2>/dev/null";
-  std::error_code ec;
-  if (std::system(cmd.c_str()) != 0) {
-    std::filesystem::remove(dir / ".pareto.png.tmp", ec);
-    std::fprintf(stderr, "magrains: gnuplot failed or is missing: pareto.png not drawn (install gnuplot-nox)\n");
-    return false;
-  }
-  std::filesystem::rename(dir / ".pareto.png.tmp", dir / "pareto.png", ec);
-  return !ec;
+  return run_gnuplot_figure(dir, "pareto");
 }
 
 }  // namespace mg::bench

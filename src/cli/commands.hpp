@@ -12,6 +12,7 @@ void add_sweep_command(CLI::App& app, int& exit_code);    // cmd_sweep.cpp
 void add_collect_command(CLI::App& app, int& exit_code);  // cmd_collect.cpp
 void add_plot_command(CLI::App& app, int& exit_code);     // cmd_plot.cpp
 void add_bench_video_command(CLI::App& app, int& exit_code);  // cmd_bench_video.cpp
+void add_bench_scaling_command(CLI::App& app, int& exit_code);  // cmd_bench_scaling.cpp
 void add_movie_command(CLI::App& app, int& exit_code);        // cmd_movie.cpp
 void add_render_command(CLI::App& app, int& exit_code);       // cmd_render.cpp
 void add_panel_command(CLI::App& app, int& exit_code);        // cmd_panel.cpp

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mg::cli::add_collect_command(app, exit_code);
   mg::cli::add_plot_command(app, exit_code);
   mg::cli::add_bench_video_command(app, exit_code);
+  mg::cli::add_bench_scaling_command(app, exit_code);
   mg::cli::add_movie_command(app, exit_code);
   mg::cli::add_render_command(app, exit_code);
   mg::cli::add_panel_command(app, exit_code);
