@@ -31,6 +31,25 @@ State clustered_bench_state(int grains, std::uint64_t seed = 1);
 
 RenderBenchResult bench_render(const RenderBenchCase& c, int frames);
 
+// How far frames with fewer samples per pixel are from a many-sample reference of the same
+// clustered state with contacts (the renderer's own comparison, render/image_compare.hpp,
+// at the golden tests' settings: YIQ threshold 0.1, anti-aliasing excepted). The reference
+// is drawn k times larger with the GL's most samples and box-filtered down, k^2 x samples
+// >= reference_msaa per pixel.
+struct MsaaErrorRow {
+  int msaa = 1;                  // samples per pixel (after the GL's clamp)
+  long differing_pixels = 0;     // against the reference, anti-aliasing excepted
+  long antialiased_pixels = 0;   // differing but recognised as anti-aliasing
+  double differing_fraction = 0;
+  double max_delta = 0;          // largest normalised YIQ distance
+};
+struct MsaaErrorResult {
+  int width = 0, height = 0, reference_msaa = 0;  // samples per pixel of the reference
+  std::vector<MsaaErrorRow> rows;
+};
+MsaaErrorResult msaa_error(int width, int height, const std::vector<int>& msaa, int reference_msaa = 16);
+std::string msaa_error_table(const MsaaErrorResult& result);
+
 // A Markdown table: size, megapixels, MSAA, grains, contacts, wall mean/min and CPU ms/frame.
 std::string render_bench_table(const std::vector<RenderBenchResult>& results);
 

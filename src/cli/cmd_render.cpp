@@ -56,6 +56,7 @@ void run_bench(int frames) {
       std::fprintf(stderr, "render bench: %dx%d msaa %d: %.2f ms\n", w, h, msaa, results.back().mean_ms);
     }
   std::fputs(bench::render_bench_table(results).c_str(), stdout);
+  std::fputs(bench::msaa_error_table(bench::msaa_error(1920, 1080, {1, 2, 4})).c_str(), stdout);
 }
 
 void run_render(const RenderArgs& a) {
