@@ -110,7 +110,7 @@ std::vector<Variant> standard_variants() {
       {"cutoff 6 d + cell list", "cutoff", {"physics.magnetic_cutoff_d=6.0", "physics.cell_list=true"}},
       {"cutoff 4 d + cell list", "cutoff", {"physics.magnetic_cutoff_d=4.0", "physics.cell_list=true"}},
       {"cutoff 3 d + cell list", "cutoff", {"physics.magnetic_cutoff_d=3.0", "physics.cell_list=true"}},
-      {"double force sum", "precision", {"physics.force_precision=double"}},
+      {"float force sum", "precision", {"physics.force_precision=float"}},
       {"seed base friction", "friction", {"physics.base_friction=seed"}},
       {"sleeping off", "sleep", {"physics.sleep=false"}},
       {"min_time 100 s, sleeping on", "min_time", {"stop.min_time_s=100.0"}},

@@ -10,11 +10,12 @@ namespace {
 
 // Every pair once, Newton's third law applied. With a cutoff, pairs beyond it contribute 0.
 // Compiled with reassociation allowed (CMakeLists.txt) so the sums vectorise; the order of
-// operations is fixed by the build and the clone the CPU selects (AVX-512: 16 floats or 8
-// doubles a lane, AVX2 half that), so a build stays bit-for-bit deterministic on a machine;
-// machines with different vector extensions differ in the last bits.
+// operations is fixed by the build, so a build stays bit-for-bit deterministic. No AVX-512
+// clone on purpose: it sums in another order (16 lanes), so the golden scenes would then
+// hold only on AVX-512 machines; it was 1.5 to 2 times faster here (300 dipoles: float 24
+// against 36 us, double 42 against 87 us).
 template <class T>
-__attribute__((target_clones("avx512f", "avx2", "default"))) void all_pairs_kernel(
+__attribute__((target_clones("avx2", "default"))) void all_pairs_kernel(
     std::size_t n, const T* __restrict x, const T* __restrict y, const T* __restrict m, T k, T rc2,
     T* __restrict fx, T* __restrict fy) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -52,7 +53,7 @@ void all_pairs(const MagneticOptions& opt, const std::vector<double>& xd, const 
 // The force on grain i from the grains [lo, hi) of a contiguous block, those within the
 // cutoff; contiguous, so the loop vectorises like the all-pairs one.
 template <class T>
-__attribute__((target_clones("avx512f", "avx2", "default"))) void range_kernel(
+__attribute__((target_clones("avx2", "default"))) void range_kernel(
     std::size_t lo, std::size_t hi, const T* __restrict x, const T* __restrict y, const T* __restrict m, T xi,
     T yi, T kmi, T rc2, T& fxi, T& fyi) {
   T gx = 0, gy = 0;

@@ -63,7 +63,7 @@ struct SceneConfig {
   double magnetic_prefactor = 1.62; // physics.magnetic_prefactor: F = k F_w mu_a mu_b r/|r|^5 (r in d)
   double magnetic_cutoff_d = 0;     // physics.magnetic_cutoff_d: 0 = exact all pairs
   bool cell_list = false;           // physics.cell_list: cell list for the cut-off force
-  ForcePrecision force_precision = ForcePrecision::Float;  // physics.force_precision
+  ForcePrecision force_precision = ForcePrecision::Double;  // physics.force_precision
   bool sleep = true;                // physics.sleep: grains held at rest are not stepped
   bool bullets = false;             // physics.bullets: continuous collision for every grain
   PolygonSkin polygon_skin = PolygonSkin::Box2D;  // physics.polygon_skin: "box2d" (Box2D's 0.01 m skin
