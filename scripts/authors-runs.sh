@@ -14,15 +14,21 @@
 # For `authors-compare.py timeline` (where in time two samples part): XVC_EVERY_STEPS=K writes
 # the state every K steps (xvc_NNNNNN.xvc), and T_MAX_S=T ends every run at t = T (the energy
 # test is then switched off: finEkin 0). Use another OUT_DIR for such runs.
+#
+#   scripts/authors-runs.sh --params MIXTURE MU N1 N2 SEED
+#
+# prints the params.ini of one run and exits (scripts/bench-speed.py runs the program on it).
 set -euo pipefail
-selfmag=${1:?usage: authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST}
-out=${2:?}; jobs=${3:?}; points=${4:?}; first=${5:?}; last=${6:?}
 xvc_every=${XVC_EVERY_STEPS:-100000000}; t_max=${T_MAX_S:-1000.0}; fin_ekin=1.039
 [ -z "${T_MAX_S:-}" ] || fin_ekin=0.0
 [[ $xvc_every =~ ^[1-9][0-9]*$ ]] || { echo "authors-runs: XVC_EVERY_STEPS=$xvc_every: not a positive step count" >&2; exit 2; }
 [[ $t_max =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "authors-runs: T_MAX_S=$t_max: not a time in s" >&2; exit 2; }
+if [ "${1:-}" != --params ]; then
+selfmag=${1:?usage: authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST}
+out=${2:?}; jobs=${3:?}; points=${4:?}; first=${5:?}; last=${6:?}
 [ -x "$selfmag" ] || { echo "authors-runs: $selfmag: not an executable" >&2; exit 2; }
 [ -r "$points" ] || { echo "authors-runs: $points: cannot read" >&2; exit 2; }
+fi
 
 # The input file of the program, word by word (it reads "key: value" pairs and, after
 # noTipoGranos, one line per type: count, radius (a triangle's circumradius), sides, density,
@@ -64,6 +70,12 @@ enerFile: energias.dat
 finXVCFile: final.xvc
 P
 }
+
+if [ "${1:-}" = --params ]; then
+  shift
+  params "${1:?MIXTURE}" "${2:?MU}" "${3:?N1}" "${4:?N2}" "${5:?SEED}"
+  exit 0
+fi
 
 one_run() {  # MIXTURE MU N1 N2 SEED
   local dir="$out/$1-mu$2-n1$3/seed$5"
