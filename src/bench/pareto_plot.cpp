@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "sweep/plot_style.hpp"
 
 namespace mg::bench {
 
@@ -34,11 +35,11 @@ bool draw_pareto_plot(const std::filesystem::path& dir, const std::vector<Pareto
   }
   write_file_atomically(dir / "pareto.dat", dat.str());
 
-  const std::string data = "'" + (dir / "pareto.dat").string() + "'";
+  const std::string data = sweep::gnuplot_string((dir / "pareto.dat").string());
   std::ostringstream gp;
   gp << "# magrains bench: draws .pareto.png.tmp, which the bench renames to pareto.png; paths are relative to where it ran\n"
      << "set terminal pngcairo size 1400,620 font 'DejaVu Sans,11'\n"
-     << "set output '" << (dir / ".pareto.png.tmp").string() << "'\n"
+     << "set output " << sweep::gnuplot_string((dir / ".pareto.png.tmp").string()) << "\n"
      << "set multiplot layout 1,2 title 'magrains bench: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, "
      << "{/Symbol f}_1/{/Symbol f}_2 = 1, " << seeds << " seeds per variant'\n"
      << "set key off\nset grid\nset logscale x\nset xlabel 'CPU seconds per simulated second (median, one core)'\n"

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <sstream>
 
 #include "analysis/overlap.hpp"
@@ -19,8 +18,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "core/parallel.hpp"
-#include "core/progress.hpp"
+#include "run/batch.hpp"
 #include "run/run_scene.hpp"
 #include "scene/placement.hpp"
 
@@ -135,23 +133,27 @@ std::string run_speed_vs_error(const BenchOptions& o) {
 
   const int n_runs = static_cast<int>(variants.size()) * o.seeds;
   std::vector<RunRecord> records(n_runs);
-  Progress progress("bench", "runs");
-  std::mutex mutex;
-  int done = 0;
-  install_interrupt_handler();
-  parallel_for(n_runs, o.jobs, [&](int task) {
-    if (interrupt_requested()) return;
+  std::vector<run::BatchJob> jobs(n_runs);
+  for (int task = 0; task < n_runs; ++task) {
     const int v = task / o.seeds, seed = task % o.seeds + 1;
-    SceneConfig c = configs[v];
-    c.seed = static_cast<std::uint64_t>(seed);
-    run::RunOptions ro;
-    ro.progress = false;
+    run::BatchJob& job = jobs[task];
+    job.config = configs[v];
+    job.config.seed = static_cast<std::uint64_t>(seed);
+    job.label = variants[v].name + ", seed " + std::to_string(seed);
     RunRecord& rec = records[task];
     if (seed == 1)
-      ro.on_step = [&rec](const physics::Simulation& s) {
+      job.on_step = [&rec](const physics::Simulation& s) {
         if (s.state().step % 100 == 0) rec.ke_history_fwd.push_back(s.kinetic_energy_J() / units::kWeight_N);
       };
-    const run::RunResult r = run::run_scene(c, ro);
+  }
+  install_interrupt_handler();
+  run::BatchOptions bo;
+  bo.jobs = o.jobs;
+  bo.interrupt = interrupt_flag();
+  bo.progress_label = "bench";
+  bo.on_done = [&](std::size_t task, const run::RunResult* res, const std::string&) {
+    const run::RunResult& r = *res;  // no folders: every job ran
+    RunRecord& rec = records[task];
     rec.wall_s = r.outcome.wall_s;
     rec.cpu_s = r.outcome.cpu_s;
     rec.sim_s = r.final_state.time_s;
@@ -162,11 +164,8 @@ std::string run_speed_vs_error(const BenchOptions& o) {
     rec.steps = r.final_state.step;
     rec.stop = physics::stop_reason_name(r.outcome.reason);
     rec.final_state = r.final_state;
-    std::lock_guard<std::mutex> lock(mutex);
-    progress.update(++done, n_runs, variants[v].name);
-  });
-  if (interrupt_requested()) throw RuntimeFailure("bench interrupted: nothing written");
-  progress.finish();
+  };
+  if (run::run_batch(jobs, bo).interrupted) throw RuntimeFailure("bench interrupted: nothing written");
 
   // Analysis and output costs, measured once on a final state of the defaults.
   const State& probe_state = records[o.seeds].final_state;

@@ -1,12 +1,7 @@
 #include "check/check_run.hpp"
 
 #include <algorithm>
-#include <condition_variable>
 #include <cstdio>
-#include <memory>
-#include <mutex>
-#include <optional>
-#include <thread>
 
 #include "check/check_case.hpp"
 #include "check/check_cases.hpp"
@@ -16,84 +11,13 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "render/renderer.hpp"
-#include "run/run_scene.hpp"
+#include "run/batch.hpp"
 #include "scene/config.hpp"
 
 namespace mg::check {
 namespace {
 
-// A finished simulation handed from a worker to the rendering thread.
-struct Slot {
-  std::optional<run::RunResult> result;
-  std::string error;  // the exception of a run that threw
-  bool done = false;
-  bool taken = false;
-};
-
-// Simulates configs[i] for i taken in order by `jobs` threads; joins them on destruction.
-class SimulationPool {
- public:
-  SimulationPool(const std::vector<SceneConfig>& configs, int jobs, const std::atomic<bool>* interrupt)
-      : configs_(configs), slots_(configs.size()), interrupt_(interrupt) {
-    for (int j = 0; j < jobs; ++j) threads_.emplace_back([this] { work(); });
-  }
-  ~SimulationPool() {
-    stop_ = true;
-    for (std::thread& t : threads_) t.join();
-  }
-  // Blocks until some run not yet taken has finished; returns its index and result.
-  std::size_t take(Slot& out) {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-      for (std::size_t i = 0; i < slots_.size(); ++i)
-        if (slots_[i].done && !slots_[i].taken) {
-          slots_[i].taken = true;
-          out = std::move(slots_[i]);
-          slots_[i].result.reset();
-          return i;
-        }
-      ready_.wait(lock);
-    }
-  }
-
- private:
-  void work() {
-    for (;;) {
-      const std::size_t i = next_++;
-      if (i >= configs_.size()) return;
-      Slot s;
-      if (stop_) {
-        s.error = "not run: the check stopped early";
-      } else {
-        try {
-          run::RunOptions ro;
-          ro.progress = false;
-          ro.interrupt = interrupt_;
-          s.result = run::run_scene(configs_[i], ro);
-        } catch (const std::exception& e) {
-          s.error = e.what();
-        }
-      }
-      {
-        std::lock_guard lock(mutex_);
-        s.done = true;
-        slots_[i] = std::move(s);
-      }
-      ready_.notify_one();
-    }
-  }
-
-  const std::vector<SceneConfig>& configs_;
-  std::vector<Slot> slots_;
-  const std::atomic<bool>* interrupt_;
-  std::atomic<std::size_t> next_{0};
-  std::atomic<bool> stop_{false};
-  std::mutex mutex_;
-  std::condition_variable ready_;
-  std::vector<std::thread> threads_;
-};
-
-CaseReport judge_run(const CheckCase& c, run::RunResult& r, render::Renderer& renderer, const Tolerances& tol,
+CaseReport judge_run(const CheckCase& c, const run::RunResult& r, render::Renderer& renderer, const Tolerances& tol,
                      const JudgeOptions& jo, bool& interrupted) {
   CaseReport rep;
   if (r.outcome.reason == physics::StopReason::Interrupted) {
@@ -131,27 +55,35 @@ CheckSummary run_check(const CheckOptions& o) {
   jo.update = o.update;
   jo.update_hint = "magrains check " + o.dir.string() + " --update";
 
-  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = std::clamp(o.jobs > 0 ? o.jobs : hw, 1, static_cast<int>(cases.size()));
+  const int jobs = std::clamp(o.jobs > 0 ? o.jobs : run::default_jobs(), 1, static_cast<int>(cases.size()));
   summary.cases.resize(cases.size());
+  std::vector<bool> judged(cases.size(), false);
   {
-    SimulationPool pool(configs, jobs, o.interrupt);
-    // The GL context is made here, in this thread, while the first scenes simulate.
+    // The GL context is made here, in this thread, where every picture is drawn.
     render::Renderer renderer(tol.image_size_px, tol.image_size_px, kCheckMsaaSamples);
     summary.renderer = renderer.gl_description();
     Progress progress(o.update ? "check --update" : "check", "scenes", o.progress);
-    int bad = 0;
-    for (std::size_t n = 0; n < cases.size(); ++n) {
-      Slot slot;
-      const std::size_t i = pool.take(slot);
-      CaseReport rep = slot.result ? judge_run(cases[i], *slot.result, renderer, tol, jo, summary.interrupted)
-                                   : failed_run_case(cases[i], "run failed: " + slot.error, nullptr, jo);
+    std::vector<run::BatchJob> batch(cases.size());
+    for (std::size_t i = 0; i < cases.size(); ++i) batch[i].config = configs[i], batch[i].label = cases[i].name;
+    run::BatchOptions bo;
+    bo.jobs = jobs;
+    bo.interrupt = o.interrupt;
+    bo.reuse = false;          // no run folders: every scene is simulated
+    bo.stop_on_error = false;  // a scene that fails to run fails its case; the others go on
+    int n = 0, bad = 0;
+    bo.on_done = [&](std::size_t i, const run::RunResult* r, const std::string& error) {
+      CaseReport rep = r ? judge_run(cases[i], *r, renderer, tol, jo, summary.interrupted)
+                         : failed_run_case(cases[i], "run failed: " + error, nullptr, jo);
       if (rep.verdict == Verdict::Fail || rep.verdict == Verdict::Missing || rep.verdict == Verdict::Error) ++bad;
-      progress.update(static_cast<double>(n + 1), static_cast<double>(cases.size()),
+      progress.update(static_cast<double>(++n), static_cast<double>(cases.size()),
                       cases[i].name + " " + std::string(verdict_name(rep.verdict)) +
                           (bad ? ", " + std::to_string(bad) + " not passing" : ""));
       summary.cases[i] = std::move(rep);
-    }
+      judged[i] = true;
+    };
+    if (run::run_batch(batch, bo).interrupted) summary.interrupted = true;
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      if (!judged[i]) summary.cases[i] = failed_run_case(cases[i], "not run: the check stopped early", nullptr, jo);
     progress.finish(std::to_string(cases.size()) + " scenes, " + std::to_string(jobs) + " at once");
   }
 

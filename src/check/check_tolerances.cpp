@@ -1,21 +1,18 @@
 #include "check/check_tolerances.hpp"
 
-#include <toml++/toml.h>
-
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <sstream>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
+#include "core/toml_file.hpp"
 
 namespace mg::check {
 namespace {
 
-std::string at(const std::string& source, const toml::node& n) {
-  return source + ":" + std::to_string(n.source().begin.line);
-}
+std::string at(const std::string& source, const toml::node& n) { return toml_at(source, n); }
 
 [[noreturn]] void fail(const std::string& source, const toml::node& n, std::string_view key,
                        const std::string& what) {
@@ -90,13 +87,7 @@ std::string known_keys() {
 }  // namespace
 
 Tolerances parse_tolerances(std::string_view text, const std::string& source) {
-  toml::table table;
-  try {
-    table = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ": " +
-                     std::string(e.description()));
-  }
+  const toml::table table = parse_toml(text, source);
   Tolerances t;
   for (const auto& [name, node] : table) {
     const Key* key = nullptr;
@@ -112,11 +103,7 @@ Tolerances load_tolerances(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / kToleranceFileName;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return {};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open tolerance file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_tolerances(text.str(), path.string());
+  return parse_tolerances(read_text_file(path, "tolerance file", kMaxTomlBytes), path.string());
 }
 
 }  // namespace mg::check

@@ -4,7 +4,6 @@
 #include "bench/speed_vs_error.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
-#include "core/parallel.hpp"
 
 namespace mg::cli {
 

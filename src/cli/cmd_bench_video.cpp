@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "video/video_benchmark.hpp"
@@ -18,7 +19,7 @@ void add_bench_video_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--crf", opts->crf, "x264 constant rate factor")->check(CLI::Range(0, 51));
   cmd->add_option("--render-ms", opts->render_ms_1080p,
                   "Stand-in render cost per 1920x1080 frame, in ms (scaled by pixels)")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->check(finite_range(0.0, 1000.0));
   cmd->add_option("--presets", opts->presets, "x264 presets to measure");
   cmd->add_option("--csv", *csv, "Also write the rows as CSV to this file");
   cmd->add_flag("--quick", *quick, "One small size (640x360), 30 frames: a smoke test");

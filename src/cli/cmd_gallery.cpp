@@ -7,6 +7,7 @@
 
 #include "analysis/analysis.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
 #include "core/error.hpp"
 #include "render/gallery.hpp"
@@ -38,7 +39,7 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(100, 2000));
   cmd->add_option("--font-scale", *font_scale, "Multiplies every text size")
       ->capture_default_str()
-      ->check(CLI::Range(0.5, 4.0));
+      ->check(finite_range(0.5, 4.0));
   cmd->add_option("--title", *title, "Title")->capture_default_str();
   cmd->callback([=, &exit_code] {
     render::GallerySpec spec;

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
@@ -46,7 +47,7 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--crf", opt->crf, "x264 constant rate factor, 0 (lossless) .. 51; 18 is near transparent")->capture_default_str()->check(CLI::Range(0, 51));
   cmd->add_option("--preset", opt->preset, "x264 preset (ultrafast .. veryslow)")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Encoder threads, 0 = automatic")->capture_default_str()->check(CLI::Range(0, 64));
-  cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str();
+  cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str()->check(finite_range(0, 60));
   cmd->add_option("--poster", *poster, "Also write the last frame as this PNG");
   cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str();
   cmd->callback([args, opt, size, color, out, poster, from, &exit_code] {
@@ -62,8 +63,9 @@ void add_movie_command(CLI::App& app, int& exit_code) {
       frames = io::read_xyz_frames(*from);
       config = std::filesystem::exists(beside) ? load_config_file(beside.string()) : default_config({});
     }
-    check_output_extension(*out, ".mp4");
-    if (!poster->empty()) check_output_extension(*poster, ".png", "--poster");
+    // Before any simulation: a movie that cannot be written is found now, not after the run.
+    check_output_path(*out, ".mp4");
+    if (!poster->empty()) check_output_path(*poster, ".png", "--poster");
     parse_size(*size, opt->width, opt->height);
     opt->color = render::parse_color_mode(*color);
     if (opt->color == render::ColorMode::Degree)

@@ -1,29 +1,32 @@
 // magrains panel GRID.toml [--out FILE.png|.svg|.pdf] [-j N]: a labelled grid of final states like the
 // paper's Figs. 1 and 2 (docs/rendering.md, "Panels"). Run folders that already hold the
 // state of a cell's exact config are reused; the others are simulated, in parallel.
-#include <toml++/toml.h>
-
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
-#include <mutex>
 #include <optional>
-#include <thread>
 
 #include "analysis/analysis.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_args.hpp"
 #include "core/atomic_file.hpp"
+#include "core/embedded.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/number_text.hpp"
+#include "core/toml_file.hpp"
 #include "io/xyz.hpp"
 #include "render/image.hpp"
 #include "render/picture_file.hpp"
 #include "render/panel.hpp"
+#include "run/batch.hpp"
+#include "run/config_hash.hpp"
+#include "run/run_folder.hpp"
 #include "run/run_scene.hpp"
 
 namespace mg::cli {
@@ -33,11 +36,13 @@ namespace fs = std::filesystem;
 struct GridSpec {
   std::string title;                  // default: "μ₁/μ₂ = <dipole_ratio>"
   std::vector<std::string> mixtures;  // rows
+  std::vector<std::string> mixture_at;  // "grid.toml:line" of each, for messages
   std::vector<double> mix_ratios;     // columns: phi_1/phi_2
   double dipole_ratio = 1.0;
   std::string base_config;            // relative to the grid file; empty: the default scene
-  std::vector<std::string> sets;      // extra key=value overrides for every cell
+  std::vector<Override> sets;         // extra key=value overrides for every cell, with their lines
   std::uint64_t seed = 1;
+  std::string dipole_at, mix_ratios_at, seed_at;  // "grid.toml:line" of those keys, or the file
   fs::path runs_dir;                  // new run folders: <runs>/<mixture>_mu<mu>_phi<ratio>_seed<seed>
   std::vector<fs::path> reuse;        // more folders whose run folders are reused when they match
   std::string color = "type";
@@ -50,21 +55,12 @@ struct GridSpec {
 };
 
 [[noreturn]] void bad(const std::string& file, const toml::node* n, const std::string& key, const std::string& what) {
-  std::string where = file;
-  if (n) where += ":" + std::to_string(n->source().begin.line);
-  throw InputError(where + ": " + key + ": " + what);
+  throw InputError((n ? toml_at(file, *n) : file) + ": " + key + ": " + what);
 }
 
 GridSpec parse_grid(const fs::path& path) {
   const std::string file = path.string();
-  toml::table t;
-  try {
-    t = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  } catch (const std::exception& e) {
-    throw InputError(file + ": cannot read (" + e.what() + ")");
-  }
+  const toml::table t = load_toml_file(path, "panel grid file");
   GridSpec g;
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
@@ -82,7 +78,8 @@ GridSpec parse_grid(const fs::path& path) {
   };
   auto num = [&](const char* key, double& into) {
     if (const toml::node* n = t.get(key)) {
-      if (!n->is_number()) bad(file, n, key, "expected a number");
+      if (!n->is_number() || !std::isfinite(n->value<double>().value()))
+        bad(file, n, key, "expected a finite number (got " + toml_value_text(*n) + ")");
       into = n->value<double>().value();
     }
   };
@@ -93,14 +90,17 @@ GridSpec parse_grid(const fs::path& path) {
   if (const toml::node* n = t.get("mixtures")) {
     if (!n->is_array()) bad(file, n, "mixtures", "expected an array of strings like [\"DD\", \"TT\"]");
     for (auto&& e : *n->as_array()) {
-      if (!e.is_string()) bad(file, &e, "mixtures", "expected strings like \"DT\"");
+      if (!e.is_string() || !is_mixture(e.as_string()->get()))
+        bad(file, &e, "mixtures", "expected one of " + mixture_list() + " (got " + toml_value_text(e) + ")");
       g.mixtures.push_back(e.as_string()->get());
+      g.mixture_at.push_back(toml_at(file, e));
     }
   }
   if (const toml::node* n = t.get("mix_ratios")) {
     if (!n->is_array()) bad(file, n, "mix_ratios", "expected an array of numbers");
     for (auto&& e : *n->as_array()) {
-      if (!e.is_number() || e.value<double>().value() <= 0) bad(file, &e, "mix_ratios", "expected positive numbers");
+      if (!e.is_number() || !(e.value<double>().value() > 0) || !std::isfinite(e.value<double>().value()))
+        bad(file, &e, "mix_ratios", "expected positive finite numbers (got " + toml_value_text(e) + ")");
       g.mix_ratios.push_back(e.value<double>().value());
     }
   }
@@ -108,7 +108,7 @@ GridSpec parse_grid(const fs::path& path) {
     if (!n->is_array()) bad(file, n, "set", "expected an array of \"key=value\" strings");
     for (auto&& e : *n->as_array()) {
       if (!e.is_string()) bad(file, &e, "set", "expected \"key=value\" strings");
-      g.sets.push_back(e.as_string()->get());
+      g.sets.push_back({e.as_string()->get(), toml_at(file, e) + ": set"});
     }
   }
   if (const toml::node* n = t.get("reuse")) {
@@ -138,6 +138,9 @@ GridSpec parse_grid(const fs::path& path) {
       bad(file, n, "cell_px", "expected an integer 100..2000");
     g.cell_px = static_cast<int>(*n->value<std::int64_t>());
   }
+  if (const toml::node* n = t.get("dipole_ratio")) g.dipole_at = toml_at(file, *n);
+  if (const toml::node* n = t.get("mix_ratios")) g.mix_ratios_at = toml_at(file, *n);
+  if (const toml::node* n = t.get("seed")) g.seed_at = toml_at(file, *n);
   std::string runs = "out/panels/" + path.stem().string(), out;
   str("runs", runs);
   str("out", out);
@@ -161,32 +164,25 @@ struct Cell {
   bool ready = false;
 };
 
-// A run folder holds a cell when its final.xyz and summary.json exist beside a config.toml
-// that resolves to the very same scene (to_toml is the canonical form).
-std::optional<std::string> finished_run_scene(const fs::path& dir) {
-  if (!fs::exists(dir / "final.xyz") || !fs::exists(dir / "summary.json") || !fs::exists(dir / "config.toml"))
-    return std::nullopt;
-  try {
-    return to_toml(load_config_file((dir / "config.toml").string()));
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-}
-
-// Points each cell at a matching finished run folder: its own, else one under `reuse`.
+// Points each cell at a finished run folder of its exact scene (run::run_folder_finished):
+// its own, else one under `reuse`.
 void find_reusable(std::vector<Cell>& cells, const std::vector<fs::path>& reuse) {
-  std::map<std::string, fs::path> by_scene;
+  std::map<std::string, fs::path> by_hash;  // fnv1a_hex of config.toml -> its folder
   for (const fs::path& root : reuse) {
     if (!fs::is_directory(root)) continue;
-    for (const auto& e : fs::directory_iterator(root))
-      if (e.is_directory())
-        if (auto scene = finished_run_scene(e.path())) by_scene.emplace(*scene, e.path());
+    for (const auto& e : fs::directory_iterator(root)) {
+      std::ifstream in(e.path() / "config.toml", std::ios::binary);
+      if (!e.is_directory() || !in) continue;
+      std::ostringstream text;
+      text << in.rdbuf();
+      by_hash.emplace(fnv1a_hex(text.str()), e.path());
+    }
   }
   for (Cell& c : cells) {
-    const std::string mine = to_toml(c.config);
-    if (finished_run_scene(c.dir) == mine) {
+    const std::string mine = run::config_hash(c.config);
+    if (run::run_folder_finished(c.dir, mine)) {
       c.ready = true;
-    } else if (auto it = by_scene.find(mine); it != by_scene.end()) {
+    } else if (auto it = by_hash.find(mine); it != by_hash.end() && run::run_folder_finished(it->second, mine)) {
       c.dir = it->second;
       c.ready = true;
     }
@@ -201,41 +197,25 @@ void simulate_missing(std::vector<Cell>& cells, int jobs) {
   std::fprintf(stderr, "panel: %zu of %zu cells reuse run folders, %zu to simulate with %d jobs\n",
                cells.size() - todo.size(), cells.size(), todo.size(), jobs);
   if (todo.empty()) return;
+  std::vector<run::BatchJob> batch;
+  for (std::size_t i : todo) batch.push_back({cells[i].config, cells[i].label, cells[i].dir, {}, {}});
   install_interrupt_handler();
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex mutex;
-  std::string first_error;
+  run::BatchOptions bo;
+  bo.jobs = jobs;
+  bo.interrupt = interrupt_flag();
+  int done = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (std::size_t k; (k = next++) < todo.size();) {
-      if (interrupt_requested()) return;
-      Cell& c = cells[todo[k]];
-      try {
-        run::RunOptions ro;
-        ro.progress = false;
-        ro.interrupt = interrupt_flag();
-        const run::RunResult r = run::run_scene(c.config, ro);
-        if (r.outcome.reason == physics::StopReason::Interrupted) return;
-        ensure_directory(c.dir);
-        run::write_run_folder(c.dir, r);
-        c.state = r.final_state;
-        c.ready = true;
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::lock_guard lock(mutex);
-        std::fprintf(stderr, "panel: [%d/%zu] %s done, t = %.0f s simulated (%.0f s elapsed)\n", ++done,
-                     todo.size(), c.label.c_str(), r.final_state.time_s, s);
-      } catch (const std::exception& e) {
-        std::lock_guard lock(mutex);
-        if (first_error.empty()) first_error = c.label + ": " + e.what();
-      }
-    }
+  bo.on_done = [&](std::size_t k, const run::RunResult* r, const std::string&) {
+    Cell& c = cells[todo[k]];
+    if (r && r->outcome.reason == physics::StopReason::Interrupted) return;
+    c.state = r ? r->final_state : io::read_xyz_file(c.dir / "final.xyz");
+    c.ready = true;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "panel: [%d/%zu] %s done, t = %.0f s simulated (%.0f s elapsed)\n", ++done, todo.size(),
+                 c.label.c_str(), c.state.time_s, s);
   };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, std::min<int>(jobs, static_cast<int>(todo.size()))); ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  if (!first_error.empty()) throw RuntimeFailure("panel: " + first_error);
-  if (interrupt_requested()) throw RuntimeFailure("panel: interrupted; finished cells are kept in their run folders");
+  if (run::run_batch(batch, bo).interrupted)
+    throw RuntimeFailure("panel: interrupted; finished cells are kept in their run folders");
 }
 
 }  // namespace
@@ -259,15 +239,18 @@ void add_panel_command(CLI::App& app, int& exit_code) {
     }
     check_picture_output(g.out);
     std::vector<Cell> cells;
-    for (const std::string& mix : g.mixtures)
+    auto or_file = [&](const std::string& at) { return (at.empty() ? *grid : at); };
+    for (std::size_t row = 0; row < g.mixtures.size(); ++row)
       for (double ratio : g.mix_ratios) {
-        std::vector<std::string> sets = g.sets;
-        sets.push_back("scene.mixture=\"" + mix + "\"");
-        sets.push_back("scene.mix_ratio=" + std::to_string(ratio));
-        sets.push_back("scene.dipole_ratio=" + std::to_string(g.dipole_ratio));
-        sets.push_back("scene.seed=" + std::to_string(g.seed));
+        const std::string& mix = g.mixtures[row];
+        std::vector<Override> sets = g.sets;
+        sets.push_back({"scene.mixture=\"" + mix + "\"", g.mixture_at[row] + ": mixtures"});
+        sets.push_back({"scene.mix_ratio=" + toml_float_text(ratio), or_file(g.mix_ratios_at) + ": mix_ratios"});
+        sets.push_back({"scene.dipole_ratio=" + toml_float_text(g.dipole_ratio), or_file(g.dipole_at) + ": dipole_ratio"});
+        sets.push_back({"scene.seed=" + std::to_string(g.seed), or_file(g.seed_at) + ": seed"});
         Cell c;
-        c.config = g.base_config.empty() ? default_config(sets) : load_config_file(g.base_config, sets);
+        c.config = g.base_config.empty() ? parse_config_located(embedded::file("default.toml"), "default", sets)
+                                         : load_config_located(g.base_config, sets);
         char name[96];
         std::snprintf(name, sizeof name, "%s_mu%.3g_phi%.3g_seed%02llu", mix.c_str(), g.dipole_ratio, ratio,
                       static_cast<unsigned long long>(g.seed));
@@ -275,6 +258,11 @@ void add_panel_command(CLI::App& app, int& exit_code) {
         c.label = mix + " φ₁/φ₂ = " + ratio_text(ratio);
         cells.push_back(std::move(c));
       }
+    // Two distinct cells whose labels alone would name one folder get their scene's hash added.
+    std::map<fs::path, int> uses;
+    for (const Cell& c : cells) ++uses[c.dir];
+    for (Cell& c : cells)
+      if (uses[c.dir] > 1) c.dir += "_h" + run::config_hash(c.config).substr(0, 8);
     find_reusable(cells, g.reuse);
     simulate_missing(cells, *jobs);
 

@@ -9,6 +9,7 @@
 #include "analysis/analysis.hpp"
 #include "bench/render_bench.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
@@ -141,10 +142,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)");
   cmd->add_option("--frame", a->frame, "Draw this trajectory frame (0 = the first)");
   cmd->add_option("--msaa", a->msaa, "Samples per pixel (1 = shader anti-aliasing only)")->capture_default_str();
-  cmd->add_option("--seed", a->scene.seed, "Scene seed when INPUT is a config");
+  cmd->add_option("--seed", a->scene.seed, "Scene seed when INPUT is a config")->check(seed_check());
   cmd->add_option("--set", a->scene.sets, "key=value overrides when INPUT is a config");
   cmd->add_flag("--bench", a->bench, "Time the renderer (docs/rendering.md) and print a table");
-  cmd->add_option("--bench-frames", a->bench_frames, "Frames per benchmark case")->capture_default_str();
+  cmd->add_option("--bench-frames", a->bench_frames, "Frames per benchmark case")->capture_default_str()->check(CLI::Range(1, 100000));
   cmd->callback([a, &exit_code] {
     if (a->bench)
       run_bench(a->bench_frames);

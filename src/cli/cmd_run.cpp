@@ -8,6 +8,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "run/run_folder.hpp"
 #include "run/run_scene.hpp"
 #include "run/time_series.hpp"
 
@@ -23,20 +24,22 @@ void add_run_command(CLI::App& app, int& exit_code) {
     const SceneConfig config = resolve_scene(*args);
     const int every = config.series_every_steps;
     run::SeriesRecorder series(every);
+    if (out->empty()) throw InputError("--out: empty path (give the run folder to write)");
     check_directory_writable(*out);  // found before the simulation, not after it
     install_interrupt_handler();
     run::RunOptions opt;
     opt.interrupt = interrupt_flag();
     opt.trajectory_path = std::filesystem::path(*out) / "trajectory.xyz";
+    // trajectory.xyz is streamed into the folder during the run: mark it unfinished first.
+    if (config.trajectory_every_steps > 0) run::begin_run_folder(*out);
     if (every > 0) opt.on_step = [&](const physics::Simulation& sim) { series.sample(sim); };
     const run::RunResult r = run::run_scene(config, opt);
+    std::vector<std::pair<std::string, std::string>> extra;
     if (every > 0) {
-      // Before summary.json, whose presence marks a finished run folder.
       series.finish(r.initial_state, r.final_state, r.final_kinetic_energy_J);
-      ensure_directory(*out);
-      write_file_atomically(std::filesystem::path(*out) / "series.csv", run::series_csv(series.rows()));
+      extra.emplace_back("series.csv", run::series_csv(series.rows()));
     }
-    run::write_run_folder(*out, r);
+    run::write_run_folder(*out, r, extra);
     std::fprintf(stderr, "magrains: wrote %s/{config.toml,summary.json,final.xyz%s}\n", out->c_str(),
                  every > 0 ? ",series.csv" : "");
     exit_code = 0;

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
@@ -39,6 +40,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     const bool sharded = !a->shard.empty();
     if (sharded) points = sweep::select_shard(points, sweep::parse_shard(a->shard));
     const int jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
+    // Every point that cannot run is found now, in a dry run too, not halfway through.
+    sweep::check_placement(points, a->file);
+    check_directory_writable(a->out);
     if (a->dry_run) {
       for (const auto& p : points) std::printf("%s\n", p.name.c_str());
       exit_code = 0;

@@ -23,6 +23,20 @@ int main(int argc, char** argv) {
   mg::cli::add_panel_command(app, exit_code);
   mg::cli::add_gallery_command(app, exit_code);
   mg::cli::add_analyse_command(app, exit_code);
+  // CLI11 says only "A subcommand is required" for a misspelt one: name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->check_name(argv[1]);
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "magrains: unknown command '%s' (commands: %s)\n",
+                   mg::excerpt(mg::one_line(argv[1]), 60).c_str(), names.c_str());
+      return mg::kExitInputError;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

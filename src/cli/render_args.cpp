@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "io/xyz.hpp"
 #include "render/picture_file.hpp"
+#include "run/run_folder.hpp"
 
 namespace mg::cli {
 
@@ -21,8 +22,9 @@ LoadedState load_saved_state(const std::filesystem::path& input) {
   LoadedState out;
   if (std::filesystem::is_directory(input)) {
     const auto xyz = input / "final.xyz";
-    if (!std::filesystem::exists(xyz))
-      throw InputError(input.string() + ": not a finished run folder (no final.xyz)");
+    // A folder half rewritten (a rerun stopped by a full disk) is refused as a whole.
+    if (const auto why = run::unfinished_reason(input))
+      throw InputError(input.string() + ": not a finished run folder (" + *why + ")");
     out.state = io::read_xyz_file(xyz);
     out.source = xyz.string();
     const auto toml = input / "config.toml";
@@ -39,6 +41,9 @@ TrajectoryMoment load_trajectory_moment(const std::filesystem::path& input, std:
                                         std::optional<long long> frame) {
   const bool folder = std::filesystem::is_directory(input);
   const auto xyz = folder ? input / "trajectory.xyz" : input;
+  if (folder)
+    if (const auto why = run::unfinished_reason(input))
+      throw InputError(input.string() + ": not a finished run folder (" + *why + ")");
   if (!std::filesystem::exists(xyz))
     throw InputError(folder ? input.string() + ": no trajectory.xyz (run with --set output.trajectory_every_steps=N)"
                             : input.string() + ": no such file");

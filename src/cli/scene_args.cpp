@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "analysis/overlap.hpp"
+#include "cli/flag_checks.hpp"
+#include "core/embedded.hpp"
 #include "core/error.hpp"
 #include "scene/placement.hpp"
 
@@ -11,7 +13,7 @@ namespace mg::cli {
 void add_scene_args(CLI::App& cmd, SceneArgs& args, bool config_positional) {
   if (config_positional)
     cmd.add_option("config", args.config_path, "Scene config (TOML); default: the embedded default scene");
-  cmd.add_option("--seed", args.seed, "Random seed (overrides scene.seed)");
+  cmd.add_option("--seed", args.seed, "Random seed (overrides scene.seed)")->check(seed_check());
   cmd.add_option("--set", args.sets, "Override a config key, e.g. --set physics.dt_s=0.002 (repeatable)")
       ->allow_extra_args(false);
 }
@@ -31,10 +33,13 @@ void warn_if_grains_overlap(const SceneConfig& config, const std::string& source
 }  // namespace
 
 SceneConfig resolve_scene(const SceneArgs& args) {
-  std::vector<std::string> sets = args.sets;
+  std::vector<Override> sets;
+  for (const std::string& s : args.sets) sets.push_back({s, ""});
   if (args.seed && *args.seed < 0) throw InputError("--seed: must be >= 0 (got " + std::to_string(*args.seed) + ")");
-  if (args.seed) sets.push_back("scene.seed=" + std::to_string(*args.seed));
-  SceneConfig config = args.config_path.empty() ? default_config(sets) : load_config_file(args.config_path, sets);
+  if (args.seed) sets.push_back({"scene.seed=" + std::to_string(*args.seed), "--seed"});
+  SceneConfig config = args.config_path.empty()
+                           ? parse_config_located(embedded::file("default.toml"), "default", sets)
+                           : load_config_located(args.config_path, sets);
   warn_if_grains_overlap(config, args.config_path.empty() ? "--set" : args.config_path);
   return config;
 }

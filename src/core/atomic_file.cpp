@@ -70,19 +70,26 @@ void ensure_directory(const fs::path& dir) {
 }
 
 void check_directory_writable(const fs::path& dir) {
+  if (dir.empty()) throw RuntimeFailure("cannot create folder \"\": an empty path names no folder");
   std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir)) throw RuntimeFailure("cannot create folder " + dir.string() + ": a file of that name is in the way");
-    if (::access(dir.c_str(), W_OK) != 0) throw RuntimeFailure("cannot write " + dir.string() + ": " + std::strerror(errno));
-    return;
+  // The outermost missing ancestor: removing it undoes everything created here.
+  fs::path created;
+  for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created = p;
+    if (p == p.parent_path()) break;
   }
-  // The nearest existing ancestor must be a folder we may create in.
-  fs::path base = dir.parent_path();
-  while (!base.empty() && !fs::exists(base, ec)) base = base.parent_path();
-  if (base.empty()) base = ".";
-  if (!fs::is_directory(base)) throw RuntimeFailure("cannot create folder " + dir.string() + ": " + std::strerror(ENOTDIR));
-  if (::access(base.c_str(), W_OK) != 0)
-    throw RuntimeFailure("cannot create folder " + dir.string() + ": " + std::strerror(errno));
+  const fs::path probe = dir / (".probe.tmp." + std::to_string(::getpid()));
+  try {
+    ensure_directory(dir);
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw RuntimeFailure("cannot write " + dir.string() + ": " + std::strerror(errno));
+    ::close(fd);
+  } catch (...) {
+    if (!created.empty()) fs::remove_all(created, ec);
+    throw;
+  }
+  fs::remove(probe, ec);
+  if (!created.empty()) fs::remove_all(created, ec);
 }
 
 }  // namespace mg

@@ -26,10 +26,11 @@ void produce_file_atomically(const std::filesystem::path& target,
 // file of that name is in the way.
 void ensure_directory(const std::filesystem::path& dir);
 
-// Checks, without creating anything, that ensure_directory(dir) and writing into `dir` can
-// succeed: `dir` is a writable folder, or its nearest existing ancestor is. Throws
-// RuntimeFailure with the same messages otherwise. For finding a bad output folder before
-// a long computation rather than after it.
+// Checks that ensure_directory(dir) and writing into `dir` can succeed, by doing it: the
+// folder is created when missing and a probe file written into it and removed; a folder
+// created here is removed again, so nothing is left. Throws RuntimeFailure with the same
+// messages as the real writes (a file in the way, a read-only or pseudo file system). For
+// finding a bad output folder before a long computation rather than after it.
 void check_directory_writable(const std::filesystem::path& dir);
 
 }  // namespace mg

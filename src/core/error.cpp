@@ -17,7 +17,16 @@ std::string one_line(std::string_view s) {
       out += buf;
     } else out += ch;
   }
+  // Cut only well above the limit, so that a cut line is not cut again.
+  if (out.size() > kMaxMessageBytes + 100) out = excerpt(out, kMaxMessageBytes);
   return out;
+}
+
+std::string excerpt(std::string_view s, std::size_t max_bytes) {
+  if (s.size() <= max_bytes) return std::string(s);
+  std::size_t cut = max_bytes;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return std::string(s.substr(0, cut)) + "... (" + std::to_string(s.size()) + " bytes)";
 }
 
 }  // namespace mg

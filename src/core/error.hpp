@@ -22,8 +22,14 @@ class RuntimeFailure : public std::runtime_error {
 
 // A message is one line: control characters quoted from the input (a "\n" in a TOML string
 // or key, the raw character toml++ quotes in a syntax error) are shown escaped ("\n",
-// "\x1b"). Idempotent.
+// "\x1b"). A line above kMaxMessageBytes is cut there and says how much was left out.
+// Idempotent.
 std::string one_line(std::string_view s);
+inline constexpr std::size_t kMaxMessageBytes = 1000;
+
+// A value quoted in a message: up to `max_bytes` of it, then "... (N bytes)" when longer, so
+// a 1 MB string in a config gives a short line.
+std::string excerpt(std::string_view s, std::size_t max_bytes = 80);
 
 inline constexpr int kExitInputError = 2;
 inline constexpr int kExitRuntimeFailure = 1;

@@ -8,6 +8,9 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
+#include "core/text_file.hpp"
+#include "scene/limits.hpp"
 
 namespace mg::io {
 namespace {
@@ -105,11 +108,7 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
   return missing ? Layout{} : l;
 }
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string g17(double v) { return number_text(v); }
 
 // Value of key=... in the comment line, or "" when absent.
 std::string comment_value(const std::string& line, const std::string& key) {
@@ -174,8 +173,11 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       if (v < 0 || line.find_first_not_of(" \t\r", used) != std::string::npos) throw std::invalid_argument("");
       n = static_cast<std::size_t>(v);
     } catch (const std::exception&) {
-      throw bad("expected the number of grains, got \"" + line.substr(0, 40) + "\"");
+      throw bad("expected the number of grains, got \"" + excerpt(line, 40) + "\"");
     }
+    if (static_cast<double>(n) > limits::kGrainCount.hi)
+      throw bad(std::to_string(n) + " grains: at most " + std::to_string(static_cast<int>(limits::kGrainCount.hi)) +
+                " (as scene.n_grains)");
     if (!std::getline(in, line)) throw bad("missing the comment line after the grain count");
     ++line_no;
     std::string layout_error;
@@ -184,15 +186,27 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
     if (!layout_error.empty()) throw bad(layout_error);
     State s;
     GrainLabels lab;
-    try {
-      s.time_s = std::stod(comment_value(line, "Time"));
-      s.step = std::stoll(comment_value(line, "step"));
-      s.arena.sides = std::stoi(comment_value(line, "arena_sides"));
-      s.arena.circumradius_d = std::stod(comment_value(line, "arena_circumradius_d"));
-    } catch (const std::exception&) {
-      throw bad("comment line lacks Time=, step=, arena_sides= or arena_circumradius_d=");
-    }
-    if (s.arena.sides < 3 || !(s.arena.circumradius_d > 0)) throw bad("arena_sides or arena_circumradius_d out of range");
+    // The header fields, each within the bound of the config key it mirrors (limits.hpp).
+    auto field = [&](const char* key, const limits::Bound& b, bool integral) {
+      const std::string text = comment_value(line, key);
+      double v = 0;
+      try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        throw bad(text.empty() ? std::string("comment line lacks ") + key + "="
+                               : std::string(key) + "=" + excerpt(text, 40) + " is not a number");
+      }
+      if (!limits::within(v, b) || (integral && v != std::floor(v)))
+        throw bad(std::string(key) + "=" + excerpt(text, 40) + ": " + limits::must_be(b) +
+                  (integral ? " and whole" : ""));
+      return v;
+    };
+    s.time_s = field("Time", limits::kTime_s, false);
+    s.step = static_cast<long long>(field("step", limits::kStep, true));
+    s.arena.sides = static_cast<int>(field("arena_sides", limits::kArenaSides, true));
+    s.arena.circumradius_d = field("arena_circumradius_d", limits::kArenaCircumradius_d, false);
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::getline(in, line)) throw bad("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " grains");
       ++line_no;
@@ -205,11 +219,11 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       const std::string& species = col[lay.species];
       if (species == "type1") g.type = 1;
       else if (species == "type2") g.type = 2;
-      else throw bad("species must be type1 or type2, got \"" + species + "\"");
+      else throw bad("species must be type1 or type2, got \"" + excerpt(species, 40) + "\"");
       const std::string& shape = col[lay.shape];
       if (shape == "disk") g.shape = Shape::Disk;
       else if (shape == "triangle") g.shape = Shape::Triangle;
-      else throw bad("shape must be disk or triangle, got \"" + shape + "\"");
+      else throw bad("shape must be disk or triangle, got \"" + excerpt(shape, 40) + "\"");
       auto num = [&](int c) {
         try {
           std::size_t used = 0;
@@ -217,19 +231,32 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
           if (used != col[c].size() || !std::isfinite(v)) throw std::invalid_argument("");
           return v;
         } catch (const std::exception&) {
-          throw bad("column " + std::to_string(c + 1) + " is not a finite number: \"" + col[c] + "\"");
+          throw bad("column " + std::to_string(c + 1) + " is not a finite number: \"" + excerpt(col[c], 40) + "\"");
         }
       };
-      g.x_d = num(lay.pos), g.y_d = num(lay.pos + 1), g.mu = num(lay.mu);
-      if (lay.velo >= 0) g.vx_dps = num(lay.velo), g.vy_dps = num(lay.velo + 1);
-      if (lay.omega >= 0) g.omega_radps = num(lay.omega);
+      // A column within the bound of the [[grains]] key it mirrors (limits.hpp).
+      auto bounded = [&](int c, const limits::Bound& b, const char* what) {
+        const double v = num(c);
+        if (!limits::within(b.lo >= 0 ? std::abs(v) : v, b))
+          throw bad("column " + std::to_string(c + 1) + " (" + what + ") " + limits::must_be(b) +
+                    (b.lo >= 0 ? " in magnitude" : "") + ", got " + excerpt(col[c], 40));
+        return v;
+      };
+      g.x_d = bounded(lay.pos, limits::kPosition_d, "x, d");
+      g.y_d = bounded(lay.pos + 1, limits::kPosition_d, "y, d");
+      g.mu = bounded(lay.mu, limits::kDipole, "mu");
+      if (lay.velo >= 0)
+        g.vx_dps = bounded(lay.velo, limits::kVelocity_dps, "vx, d/s"),
+        g.vy_dps = bounded(lay.velo + 1, limits::kVelocity_dps, "vy, d/s");
+      if (lay.omega >= 0) g.omega_radps = bounded(lay.omega, limits::kAngularVelocity_radps, "omega, rad/s");
       // angle repeats the orientation exactly; a file with only the quaternion (0 0 sin cos
       // of half the angle about z) gives the angle to rounding.
-      g.angle_rad = lay.angle >= 0 ? num(lay.angle) : 2 * std::atan2(num(lay.orientation + 2), num(lay.orientation + 3));
+      g.angle_rad = lay.angle >= 0 ? bounded(lay.angle, limits::kAngle_rad, "angle, rad")
+                                   : 2 * std::atan2(num(lay.orientation + 2), num(lay.orientation + 3));
       auto integer = [&](int c) {  // a value outside int would make the cast undefined
         const double v = num(c);
         if (v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0)
-          throw bad("column " + std::to_string(c + 1) + " is not an integer: \"" + col[c] + "\"");
+          throw bad("column " + std::to_string(c + 1) + " is not an integer: \"" + excerpt(col[c], 40) + "\"");
         return static_cast<int>(v);
       };
       lab.cluster.push_back(lay.cluster < 0 ? -1 : integer(lay.cluster));
@@ -242,14 +269,12 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
   if (!any) throw InputError(source + ": holds no state (empty file)");
 }
 
+// A trajectory of 5000 grains saved every step of a long run can be large; the cap only
+// stops a device or a runaway file from being read without end.
+constexpr std::size_t kMaxStateBytes = std::size_t{2} << 30;
+
 std::string slurp_state_file(const std::filesystem::path& path) {
-  // A folder opens as an empty stream on Linux ("holds no state" would mislead).
-  if (std::filesystem::is_directory(path)) throw InputError(path.string() + ": is a folder, not a state file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open state file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_text_file(path, "state file", kMaxStateBytes);
 }
 }  // namespace
 

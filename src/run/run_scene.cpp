@@ -19,8 +19,6 @@
 namespace mg::run {
 namespace {
 
-io::GrainLabels labels_of(const analysis::Analysis& a) { return {a.cluster, a.degree}; }
-
 // Streams trajectory frames to a temporary file, renamed into place when the run ends. A
 // failed write (a full disk) stops the run at once with the system's reason, and the
 // temporary file is removed.
@@ -151,13 +149,6 @@ std::string summary_json(const RunResult& r) {
                    {"geometric_not_box2d", r.geometric_edges_not_box2d}};
   j["analysis"] = analysis::to_json(r.analysis);
   return j.dump(2) + "\n";
-}
-
-void write_run_folder(const std::filesystem::path& dir, const RunResult& r) {
-  ensure_directory(dir);
-  write_file_atomically(dir / "config.toml", to_toml(r.config));
-  io::write_xyz_file(dir / "final.xyz", r.final_state, labels_of(r.analysis));
-  write_file_atomically(dir / "summary.json", summary_json(r));
 }
 
 }  // namespace mg::run

@@ -35,12 +35,8 @@ struct RunResult {
 
 RunResult run_scene(const SceneConfig& config, const RunOptions& options = {});
 
-// Writes config.toml, final.xyz and, last, summary.json (its presence marks a finished run).
-// Each file is written atomically; throws RuntimeFailure on an unwritable folder.
-void write_run_folder(const std::filesystem::path& dir, const RunResult& r);
-
 // The summary as JSON (every figure of the analysis, steps, time, stop reason, energies,
-// timings, wall seconds).
+// timings, wall seconds); run_folder.hpp adds the manifest of the folder's files.
 std::string summary_json(const RunResult& r);
 
 }  // namespace mg::run

@@ -3,9 +3,6 @@
 #include <toml++/toml.h>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -13,8 +10,23 @@
 
 #include "core/embedded.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
+#include "core/text_file.hpp"
+#include "core/toml_file.hpp"
+#include "scene/limits.hpp"
 
 namespace mg {
+
+bool is_mixture(std::string_view s) {
+  for (std::string_view m : kMixtures)
+    if (s == m) return true;
+  return false;
+}
+std::string mixture_list(std::string_view quote) {
+  std::string out;
+  for (std::string_view m : kMixtures) out += (out.empty() ? "" : ", ") + std::string(quote) + std::string(m) + std::string(quote);
+  return out;
+}
 
 std::string_view base_friction_name(BaseFriction m) {
   switch (m) {
@@ -64,24 +76,17 @@ bool SceneConfig::has_dipoles() const {
 
 namespace {
 
-std::string fmt_double(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  std::string s = buf;
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a TOML float
-  return s;
-}
+std::string fmt_double(double v) { return toml_float_text(v); }
 std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
-// Where a value came from, for messages: "file:line" or "--set key".
+// Where a value came from, for messages: "file:line", "--set key" or an override's origin.
 struct Origin {
   std::string source;
   const std::map<std::string, std::string>* overridden;
   std::string at(const std::string& key, const toml::node& n) const {
     auto it = overridden->find(key);
     if (it != overridden->end()) return it->second;
-    const auto line = n.source().begin.line;
-    return line > 0 ? source + ":" + std::to_string(line) : source;
+    return toml_at(source, n);
   }
 };
 
@@ -89,12 +94,7 @@ struct Origin {
   throw InputError(one_line(o.at(key, n) + ": " + key + ": " + what));
 }
 
-std::string node_text(const toml::node& n) {
-  if (auto s = n.value_exact<std::string>()) return "\"" + *s + "\"";
-  std::ostringstream os;
-  n.visit([&](auto&& v) { os << v; });
-  return os.str();
-}
+std::string node_text(const toml::node& n) { return toml_value_text(n); }
 
 double read_number(const Origin& o, const std::string& key, const toml::node& n) {
   if (auto v = n.value_exact<double>()) return *v;
@@ -109,19 +109,23 @@ struct Field {
   std::function<std::string(const SceneConfig&)> write;
 };
 
-Field real(std::string key, double SceneConfig::*m, double lo, double hi, bool lo_open = false) {
-  return {key,
-          [=](SceneConfig& c, const toml::node& n, const Origin& o) {
-            const double v = read_number(o, key, n);
-            const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-            if (!ok) {
-              std::ostringstream os;
-              os << "must be " << (lo_open ? "> " : ">= ") << lo << " and <= " << hi << " (got " << v << ")";
-              fail(o, key, n, os.str());
-            }
-            c.*m = v;
-          },
+// A number within `b`: every number of a scene reaches Box2D as a float (limits.hpp).
+double read_bounded(const Origin& o, const std::string& key, const toml::node& n, const limits::Bound& b) {
+  const double v = read_number(o, key, n);
+  if (!limits::within(v, b)) {
+    std::ostringstream os;
+    os << limits::must_be(b) << " (got " << v << ")";
+    fail(o, key, n, os.str());
+  }
+  return v;
+}
+
+Field real(std::string key, double SceneConfig::*m, limits::Bound b) {
+  return {key, [=](SceneConfig& c, const toml::node& n, const Origin& o) { c.*m = read_bounded(o, key, n, b); },
           [=](const SceneConfig& c) { return fmt_double(c.*m); }};
+}
+Field real(std::string key, double SceneConfig::*m, double lo, double hi, bool lo_open = false) {
+  return real(std::move(key), m, limits::Bound{lo, hi, lo_open});
 }
 
 template <class Int>
@@ -174,22 +178,26 @@ const std::vector<Field>& fields() {
     f.push_back({"scene.mixture",
                  [](C& c, const toml::node& n, const Origin& o) {
                    auto v = n.value_exact<std::string>();
-                   if (!v || !(*v == "DD" || *v == "TT" || *v == "DT" || *v == "TD"))
-                     fail(o, "scene.mixture", n, "must be one of \"DD\", \"TT\", \"DT\", \"TD\" (got " + node_text(n) + ")");
+                   if (!v || !is_mixture(*v))
+                     fail(o, "scene.mixture", n, "must be one of " + mixture_list() + " (got " + node_text(n) + ")");
                    c.mixture = *v;
                  },
                  [](const C& c) { return quote(c.mixture); }});
-    f.push_back(integer("scene.n_grains", &C::n_grains, 1, 5000));
+    Field n_grains = integer("scene.n_grains", &C::n_grains, static_cast<std::int64_t>(limits::kGrainCount.lo),
+                             static_cast<std::int64_t>(limits::kGrainCount.hi));
+    n_grains.write = [](const C& c) { return std::to_string(c.total_grains()); };  // [[grains]]: their count
+    f.push_back(n_grains);
     f.push_back(real("scene.mix_ratio", &C::mix_ratio, 0, 1e6, true));
-    f.push_back(real("scene.dipole_ratio", &C::dipole_ratio, 0, 100));
-    f.push_back(real("scene.dipole_type2", &C::dipole_type2, 0, 100));
+    f.push_back(real("scene.dipole_ratio", &C::dipole_ratio, limits::kDipole));
+    f.push_back(real("scene.dipole_type2", &C::dipole_type2, limits::kDipole));
     f.push_back(integer("scene.seed", &C::seed, 0, std::int64_t{1} << 62));
-    f.push_back(integer("scene.arena_sides", &C::arena_sides, 3, 1000));
-    f.push_back(real("scene.arena_diameter_d", &C::arena_diameter_d, 2, 1000));
+    f.push_back(integer("scene.arena_sides", &C::arena_sides, static_cast<std::int64_t>(limits::kArenaSides.lo),
+                        static_cast<std::int64_t>(limits::kArenaSides.hi)));
+    f.push_back(real("scene.arena_diameter_d", &C::arena_diameter_d, limits::kArenaDiameter_d));
     f.push_back(choice("scene.placement", &C::placement,
                        {{"clean", Placement::Clean}, {"authors", Placement::Authors}}));
     f.push_back(integer("scene.settle_steps", &C::settle_steps, 0, 100000));
-    f.push_back(real("physics.dt_s", &C::dt_s, 0, 0.01, true));
+    f.push_back(real("physics.dt_s", &C::dt_s, limits::kTimeStep_s));
     f.push_back(real("physics.gravity_mps2", &C::gravity_mps2, 0.01, 1000));
     f.push_back(integer("physics.velocity_iterations", &C::velocity_iterations, 1, 500));
     f.push_back(integer("physics.position_iterations", &C::position_iterations, 0, 500));
@@ -220,8 +228,8 @@ const std::vector<Field>& fields() {
                        {{"body", PropulsionFrame::Body}, {"lab", PropulsionFrame::Lab}}));
     f.push_back(real("propulsion.lab_direction_rad", &C::lab_direction_rad, -10, 10));
     f.push_back(real("stop.ke_threshold_fwd", &C::ke_threshold_fwd, 0, 1e6));
-    f.push_back(real("stop.t_max_s", &C::t_max_s, 0, 1e7, true));
-    f.push_back(real("stop.min_time_s", &C::min_time_s, 0, 1e7));
+    f.push_back(real("stop.t_max_s", &C::t_max_s, limits::kTime_s.lo, limits::kTime_s.hi, true));
+    f.push_back(real("stop.min_time_s", &C::min_time_s, limits::kTime_s));
     f.push_back(integer("stop.check_every_steps", &C::check_every_steps, 1, 1000000));
     f.push_back(integer("output.trajectory_every_steps", &C::trajectory_every_steps, 0, 100000000));
     f.push_back(integer("output.series_every_steps", &C::series_every_steps, 0, 100000000));
@@ -230,11 +238,28 @@ const std::vector<Field>& fields() {
   return table;
 }
 
-const char* kGrainKeys[] = {"type", "x_d", "y_d", "angle_rad", "vx_dps", "vy_dps", "omega_radps"};
+// The numeric keys of a [[grains]] entry and their bounds (shared with the XYZ columns).
+struct GrainKey {
+  const char* name;
+  double GrainSpec::*member;
+  limits::Bound bound;
+  bool required;
+};
+const GrainKey kGrainKeys[] = {
+    {"x_d", &GrainSpec::x_d, limits::kPosition_d, true},
+    {"y_d", &GrainSpec::y_d, limits::kPosition_d, true},
+    {"angle_rad", &GrainSpec::angle_rad, limits::kAngle_rad, false},
+    {"vx_dps", &GrainSpec::vx_dps, limits::kVelocity_dps, false},
+    {"vy_dps", &GrainSpec::vy_dps, limits::kVelocity_dps, false},
+    {"omega_radps", &GrainSpec::omega_radps, limits::kAngularVelocity_radps, false},
+};
 
 void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
   const auto* arr = n.as_array();
   if (!arr || !arr->is_array_of_tables()) fail(o, "grains", n, "must be an array of tables ([[grains]])");
+  if (static_cast<double>(arr->size()) > limits::kGrainCount.hi)
+    fail(o, "grains", n, "lists " + std::to_string(arr->size()) + " grains; at most " +
+                             std::to_string(static_cast<int>(limits::kGrainCount.hi)) + " (as scene.n_grains)");
   int index = 0;
   for (const toml::node& item : *arr) {
     const auto& t = *item.as_table();
@@ -247,34 +272,42 @@ void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
         auto ty = v.value_exact<std::int64_t>();
         if (!ty || (*ty != 1 && *ty != 2)) fail(o, key, v, "must be 1 or 2 (got " + node_text(v) + ")");
         g.type = static_cast<int>(*ty);
-      } else if (name == "x_d") g.x_d = read_number(o, key, v);
-      else if (name == "y_d") g.y_d = read_number(o, key, v);
-      else if (name == "angle_rad") g.angle_rad = read_number(o, key, v);
-      else if (name == "vx_dps") g.vx_dps = read_number(o, key, v);
-      else if (name == "vy_dps") g.vy_dps = read_number(o, key, v);
-      else if (name == "omega_radps") g.omega_radps = read_number(o, key, v);
-      else {
-        std::string allowed;
-        for (const char* a : kGrainKeys) allowed += (allowed.empty() ? "" : ", ") + std::string(a);
+        continue;
+      }
+      const GrainKey* gk = nullptr;
+      for (const GrainKey& cand : kGrainKeys)
+        if (name == cand.name) gk = &cand;
+      if (!gk) {
+        std::string allowed = "type";
+        for (const GrainKey& a : kGrainKeys) allowed += ", " + std::string(a.name);
         fail(o, key, v, "unknown key (allowed: " + allowed + ")");
       }
-      if (name != "type" && !std::isfinite(read_number(o, key, v))) fail(o, key, v, "must be finite");
+      g.*(gk->member) = read_bounded(o, key, v, gk->bound);
     }
     if (!t.contains("type")) fail(o, prefix + ".type", item, "missing (1 or 2)");
+    for (const GrainKey& gk : kGrainKeys)
+      if (gk.required && !t.contains(gk.name))
+        fail(o, prefix + "." + gk.name, item, "missing (the grain's centre, in grain diameters d)");
     c.grains.push_back(g);
   }
   if (c.grains.empty()) fail(o, "grains", n, "lists no grains");
 }
 
-void apply_override(toml::table& root, const std::string& assignment,
-                    std::map<std::string, std::string>& overridden) {
+void apply_override(toml::table& root, const Override& ov, std::map<std::string, std::string>& overridden) {
+  const std::string& assignment = ov.assignment;
+  // A located override (a sweep or panel line) names its line; a --set names itself.
+  const std::string who = ov.origin.empty() ? "--set " + excerpt(assignment) : ov.origin + ": " + excerpt(assignment);
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError(one_line("--set " + assignment + ": expected key=value, e.g. --set physics.dt_s=0.002"));
+    throw InputError(one_line(who + ": expected key=value, e.g. --set physics.dt_s=0.002"));
   const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
   const auto dot = key.find('.');
   if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos)
-    throw InputError(one_line("--set " + assignment + ": key must be section.name, e.g. physics.dt_s"));
+    throw InputError(one_line(who + ": key must be section.name, e.g. physics.dt_s"));
+  const std::string origin = ov.origin.empty() ? "--set " + excerpt(key) : ov.origin;
+  // "v = 1\nx = 2" would parse as two keys and drop the second silently.
+  if (value.find_first_of("\n\r") != std::string::npos)
+    throw InputError(one_line(origin + ": " + excerpt(key) + ": the value holds a line break (one value per --set)"));
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
@@ -284,24 +317,30 @@ void apply_override(toml::table& root, const std::string& assignment,
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
   if (!root.contains(section)) {
     root.insert(section, toml::table{});
-    overridden.emplace(section, "--set " + key);  // a section only --set names
+    overridden.emplace(section, origin);  // a section only an override names
   }
   auto* sec = root[section].as_table();
-  if (!sec) throw InputError(one_line("--set " + assignment + ": " + section + " is not a table"));
+  if (!sec) throw InputError(one_line(who + ": " + section + " is not a table"));
   sec->insert_or_assign(name, *parsed["v"].node());
-  overridden[key] = "--set " + key;
+  overridden[key] = origin;
 }
 
 }  // namespace
 
+std::vector<Override> from_set_flags(const std::vector<std::string>& sets) {
+  std::vector<Override> out;
+  for (const auto& s : sets) out.push_back({s, ""});
+  return out;
+}
+
 SceneConfig parse_config(std::string_view text, const std::string& source,
                          const std::vector<std::string>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError(one_line(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description())));
-  }
+  return parse_config_located(text, source, from_set_flags(overrides));
+}
+
+SceneConfig parse_config_located(std::string_view text, const std::string& source,
+                                 const std::vector<Override>& overrides) {
+  toml::table root = parse_toml(text, source);
   std::map<std::string, std::string> overridden;
   for (const auto& o : overrides) apply_override(root, o, overridden);
   const Origin origin{source, &overridden};
@@ -313,6 +352,7 @@ SceneConfig parse_config(std::string_view text, const std::string& source,
     sections.insert(f.key.substr(0, f.key.find('.')));
   }
   SceneConfig c;
+  const toml::node* n_grains_node = nullptr;
   for (auto&& [sk, sv] : root) {
     const std::string section(sk.str());
     if (section == "grains") {
@@ -334,7 +374,16 @@ SceneConfig parse_config(std::string_view text, const std::string& source,
         fail(origin, key, v, "unknown key (allowed in [" + section + "]: " + allowed + ")");
       }
       it->second->read(c, v, origin);
+      if (key == "scene.n_grains") n_grains_node = &v;
     }
+  }
+  if (!c.grains.empty()) {
+    const int listed = static_cast<int>(c.grains.size());
+    if (n_grains_node && c.n_grains != listed)
+      fail(origin, "scene.n_grains", *n_grains_node,
+           std::to_string(c.n_grains) + " contradicts the " + std::to_string(listed) +
+               " [[grains]] listed (leave scene.n_grains out, or make it " + std::to_string(listed) + ")");
+    c.n_grains = listed;
   }
   // Checks that involve several keys.
   if (c.min_time_s > c.t_max_s)
@@ -349,13 +398,11 @@ SceneConfig parse_config(std::string_view text, const std::string& source,
 }
 
 SceneConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
-  // A folder opens as an empty stream on Linux, which would run the default scene.
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a config file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open config file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_config(ss.str(), path, overrides);
+  return load_config_located(path, from_set_flags(overrides));
+}
+
+SceneConfig load_config_located(const std::string& path, const std::vector<Override>& overrides) {
+  return parse_config_located(read_text_file(path, "config file", kMaxTomlBytes), path, overrides);
 }
 
 SceneConfig default_config(const std::vector<std::string>& overrides) {

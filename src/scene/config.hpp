@@ -2,6 +2,7 @@
 // A scene: everything that determines a run, read from TOML and validated strictly.
 // Every field's comment gives its unit and its TOML key; configs/default.toml documents them.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +12,11 @@
 #include "scene/state.hpp"
 
 namespace mg {
+
+// The four mixtures (type-1 shape, type-2 shape; D disk, T triangle), in the paper's order.
+inline constexpr std::array<std::string_view, 4> kMixtures = {"DD", "TT", "DT", "TD"};
+bool is_mixture(std::string_view s);
+std::string mixture_list(std::string_view quote = "\"");  // "\"DD\", \"TT\", \"DT\", \"TD\""
 
 enum class BaseFriction { Coulomb, Seed, None };
 enum class ForcePrecision { Double, Float };
@@ -33,7 +39,7 @@ struct GrainSpec {
 struct SceneConfig {
   // [scene]
   std::string mixture = "DD";   // scene.mixture: type-1 shape then type-2 shape, D or T
-  int n_grains = 300;           // scene.n_grains (ignored when [[grains]] lists them)
+  int n_grains = 300;           // scene.n_grains (with [[grains]]: their count; a different value is refused)
   double mix_ratio = 1.0;       // scene.mix_ratio: phi_1/phi_2 = N_1/N_2
   double dipole_ratio = 1.0;    // scene.dipole_ratio: mu_1/mu_2 (mu_2 = 1); 0 turns dipoles off
   double dipole_type2 = 1.0;    // scene.dipole_type2: |mu_2| in units of mu_2 (0 turns it off)
@@ -106,6 +112,16 @@ struct SceneConfig {
 SceneConfig parse_config(std::string_view text, const std::string& source,
                          const std::vector<std::string>& overrides = {});
 SceneConfig load_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// An override and where it came from, for messages: "" means "--set KEY"; a sweep or panel
+// file names its own line ("sweep.toml:4") so the user is not blamed for a --set never typed.
+struct Override {
+  std::string assignment;  // "section.key=value" (TOML value, or a bare word for a string)
+  std::string origin;
+};
+SceneConfig parse_config_located(std::string_view text, const std::string& source,
+                                 const std::vector<Override>& overrides);
+SceneConfig load_config_located(const std::string& path, const std::vector<Override>& overrides);
 // The default scene, embedded from configs/default.toml.
 SceneConfig default_config(const std::vector<std::string>& overrides = {});
 

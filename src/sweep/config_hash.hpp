@@ -1,17 +1,9 @@
 #pragma once
-// The identity of a run: a hash of its fully resolved config (to_toml text), so a run
-// folder is reused only when every parameter is the same.
+// The sweep's names for the run identity (run/config_hash.hpp).
 
-#include <string>
-#include <string_view>
-
-#include "scene/config.hpp"
+#include "run/config_hash.hpp"
 
 namespace mg::sweep {
-
-// 64-bit FNV-1a of `text`, as 16 lower-case hex digits.
-std::string fnv1a_hex(std::string_view text);
-// fnv1a_hex(to_toml(c)).
-std::string config_hash(const SceneConfig& c);
-
+using mg::fnv1a_hex;
+using mg::run::config_hash;
 }  // namespace mg::sweep

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace mg::sweep {
 
@@ -45,9 +46,16 @@ CsvTable parse_csv(std::string_view text, const std::string& source) {
   std::vector<std::string> row;
   std::string cell;
   bool quoted = false, any = false;
-  int line = 1;
+  int line = 1, row_line = 1;  // the line a row starts on
   auto end_row = [&] {
     row.push_back(cell);
+    // The tables this reads hold labels and numbers; a control character (a line break in a
+    // quoted cell) would reach a gnuplot script or a folder name.
+    for (const std::string& c : row)
+      for (char ch : c)
+        if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+          throw InputError(source + ":" + std::to_string(row_line) + ": a cell holds a control character: \"" +
+                           excerpt(one_line(c), 40) + "\"");
     cell.clear();
     if (t.header.empty()) t.header = row;
     else if (row.size() != t.header.size())
@@ -70,6 +78,7 @@ CsvTable parse_csv(std::string_view text, const std::string& source) {
     else if (c == '\n') {
       if (any || !cell.empty()) end_row();
       ++line;
+      row_line = line;
     } else if (c != '\r') cell += c, any = true;
   }
   if (any || !cell.empty()) end_row();
@@ -78,11 +87,7 @@ CsvTable parse_csv(std::string_view text, const std::string& source) {
 }
 
 CsvTable load_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open table");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path);
+  return parse_csv(read_text_file(path, "table", std::size_t{1} << 30), path);
 }
 
 }  // namespace mg::sweep

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "scene/config.hpp"
 #include "sweep/plot_style.hpp"
 
 namespace mg::sweep {
@@ -63,11 +64,7 @@ std::vector<double> distinct(const CsvTable& t, int col) {
   return v;
 }
 
-std::string gp_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+std::string gp_quote(const std::string& s) { return gnuplot_string(s); }
 
 // Enhanced-text titles: a literal underscore must be escaped (else it is a subscript);
 // "_{" is a subscript meant as one.
@@ -257,10 +254,10 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
   if (t.rows.empty()) throw InputError(t.source + ": no cluster sizes to plot");
   const auto phis = distinct(t, c_phi);
   std::vector<std::string> mixtures;
-  for (const char* m : {"DD", "TT", "DT", "TD"})
+  for (std::string_view m : kMixtures)
     for (std::size_t r = 0; r < t.rows.size(); ++r)
       if (t.rows[r][c_mix] == m) {
-        mixtures.push_back(m);
+        mixtures.push_back(std::string(m));
         break;
       }
   // Series: one per mu_1/mu_2 (and extra-axis value), styled by their order in the table.

@@ -2,6 +2,9 @@
 
 #include <array>
 
+#include "core/error.hpp"
+#include "scene/config.hpp"
+
 namespace mg::sweep {
 
 std::string palette_color(int k) {
@@ -32,10 +35,19 @@ std::string mixture_label(const std::string& m) {
 }
 
 int mixture_rank(const std::string& m) {
-  static const std::array<const char*, 4> order = {"DD", "TT", "DT", "TD"};
-  for (std::size_t i = 0; i < order.size(); ++i)
-    if (m == order[i]) return static_cast<int>(i);
+  for (std::size_t i = 0; i < kMixtures.size(); ++i)
+    if (m == kMixtures[i]) return static_cast<int>(i);
   return 4;
+}
+
+std::string gnuplot_string(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw InputError("a string for the gnuplot script holds a control character: \"" + excerpt(one_line(s)) + "\"");
+    out += c == '\'' ? std::string("''") : std::string(1, c);
+  }
+  return out + "'";
 }
 
 }  // namespace mg::sweep

@@ -24,6 +24,11 @@ SeriesStyle series_style(int color_index, int variant);
 // The gnuplot words of a style: "lc rgb '#004488' pt 7 dt 1".
 std::string gnuplot_style(const SeriesStyle& s);
 
+// A string in a gnuplot script, single-quoted (a quote doubled). A control character is
+// refused (InputError): a line break would end the command and start another one, and
+// gnuplot's `system` runs shell commands. Every string of a generated script goes through here.
+std::string gnuplot_string(const std::string& s);
+
 // A mixture code explained for a key: "DT (disk + triangle)"; other codes unchanged.
 std::string mixture_label(const std::string& mixture);
 // Paper order of the mixtures (DD, TT, DT, TD = 0..3; anything else 4).

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "run/run_folder.hpp"
 #include "sweep/config_hash.hpp"
 
 namespace mg::sweep {
@@ -28,14 +29,7 @@ std::string trim(std::string s) {
 }  // namespace
 
 bool run_finished(const fs::path& dir, const std::string& hash) {
-  const auto stored = read_text(dir / kHashFile);
-  return stored && trim(*stored) == hash && fs::exists(dir / "summary.json") && fs::exists(dir / kPointFile);
-}
-
-void clear_run_markers(const fs::path& dir) {
-  std::error_code ec;
-  fs::remove(dir / kHashFile, ec);
-  fs::remove(dir / "summary.json", ec);
+  return run::run_folder_finished(dir, hash) && fs::exists(dir / kPointFile);
 }
 
 std::string point_json(const SweepPoint& p) {
@@ -57,7 +51,7 @@ std::optional<RunRecord> read_run_record(const fs::path& dir) {
   const auto config = read_text(dir / "config.toml");
   const auto point = read_text(dir / kPointFile);
   const auto summary = read_text(dir / "summary.json");
-  if (!hash || !config || !point || !summary) return std::nullopt;
+  if (!hash || !config || !point || !summary || !run::run_folder_finished(dir)) return std::nullopt;
   if (trim(*hash) != fnv1a_hex(*config)) return std::nullopt;  // config.toml changed since the run
   RunRecord r;
   r.dir = dir;

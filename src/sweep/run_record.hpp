@@ -1,7 +1,8 @@
 #pragma once
-// A sweep's run folder: the `run` outputs plus point.json (which point it is) and, written
-// last, config.hash (the hash of config.toml). A folder counts as finished only when its
-// config.hash matches the point's resolved config and summary.json is present.
+// A sweep's run folder: the `run` outputs plus point.json (which point it is) and config.hash
+// (the hash of config.toml), both in the manifest of summary.json (run/run_folder.hpp). A
+// folder counts as finished only when it is a finished run folder of the point's resolved
+// config (run::run_folder_finished) with its point.json.
 
 #include <cstdint>
 #include <filesystem>
@@ -20,8 +21,6 @@ inline constexpr const char* kPointFile = "point.json";
 
 // True when `dir` holds a finished run of exactly the config with hash `hash`.
 bool run_finished(const std::filesystem::path& dir, const std::string& hash);
-// Removes the completion markers (config.hash, summary.json) before a run is redone.
-void clear_run_markers(const std::filesystem::path& dir);
 // point.json text for p.
 std::string point_json(const SweepPoint& p);
 

@@ -10,11 +10,7 @@
 namespace mg::sweep {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+std::string quoted(const std::string& s) { return gnuplot_string(s); }
 
 }  // namespace
 

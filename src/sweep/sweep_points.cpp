@@ -1,9 +1,11 @@
 #include "sweep/sweep_points.hpp"
 
 #include <cstdio>
+#include <map>
 #include <string_view>
 
 #include "core/error.hpp"
+#include "scene/placement.hpp"
 #include "sweep/config_hash.hpp"
 
 namespace mg::sweep {
@@ -19,12 +21,40 @@ std::string sanitize(const std::string& s) {
   return out;
 }
 
-// parse_config reports an override as "--set KEY: KEY: what"; name the sweep file line instead.
-[[noreturn]] void rethrow_at(const InputError& e, const std::string& key, const std::string& origin) {
-  const std::string prefix = "--set " + key + ": ";
-  std::string msg = e.what();
-  if (msg.rfind(prefix, 0) == 0) msg = origin + ": " + msg.substr(prefix.size());
-  throw InputError(msg);
+// A folder name longer than this is refused by Linux file systems (NAME_MAX).
+constexpr std::size_t kMaxNameBytes = 255;
+
+// The value index of each axis at combination c, the last axis fastest (mixed radix).
+std::vector<std::size_t> digits_of(const SweepSpec& spec, std::size_t c) {
+  std::vector<std::size_t> digit(spec.axes.size());
+  for (std::size_t a = spec.axes.size(); a-- > 0;) {
+    digit[a] = c % spec.axes[a].values.size();
+    c /= spec.axes[a].values.size();
+  }
+  return digit;
+}
+
+// Two values of an axis that resolve to the same scene ([1, 1.0]) would run one scene twice
+// and count it twice: refused. Two distinct scenes with the same folder name ([0.5,
+// 0.5000001], labelled alike) would share a folder: each gets its scene's hash added.
+// `names` are the group names of the combinations, renamed in place.
+void name_groups(const SweepSpec& spec, const std::vector<SceneConfig>& configs, const std::vector<std::string>& hashes,
+                 std::vector<std::string>& names) {
+  std::map<std::string, std::size_t> by_scene;
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    auto [it, fresh] = by_scene.emplace(to_toml(configs[c]), c);
+    if (fresh) continue;
+    const auto first = digits_of(spec, it->second), again = digits_of(spec, c);
+    for (std::size_t a = 0; a < spec.axes.size(); ++a)
+      if (first[a] != again[a])
+        throw InputError(spec.axes[a].origin + ": sweep." + spec.axes[a].key.substr(spec.axes[a].key.find('.') + 1) +
+                         ": values " + excerpt(spec.axes[a].values[first[a]].toml) + " and " +
+                         excerpt(spec.axes[a].values[again[a]].toml) + " give the same scene; list it once");
+  }
+  std::map<std::string, int> uses;
+  for (const auto& n : names) ++uses[n];
+  for (std::size_t c = 0; c < names.size(); ++c)
+    if (uses[names[c]] > 1) names[c] += "_h" + hashes[c].substr(0, 8);
 }
 
 }  // namespace
@@ -37,46 +67,51 @@ std::string name_piece(const std::string& key, const std::string& label) {
 }
 
 std::vector<SweepPoint> expand_points(const SweepSpec& spec) {
-  // Where each override came from, to name the sweep file line in messages.
-  std::vector<std::string> base_sets;
-  for (const auto& s : spec.inline_sets) base_sets.push_back(s.key + "=" + s.toml);
+  // Each override with the sweep file line it came from, named in messages.
+  std::vector<Override> base_sets;
+  for (const auto& s : spec.inline_sets) base_sets.push_back({s.key + "=" + s.toml, s.origin});
   std::uint64_t max_seed = 0;
   for (auto s : spec.seeds) max_seed = std::max(max_seed, s);
   const int seed_width = std::max(2, static_cast<int>(std::to_string(max_seed).size()));
 
+  // Refused before anything is allocated: a sweep's size is the product of its axes.
+  double total = static_cast<double>(spec.seeds.size());
   std::size_t combos = 1;
-  for (const Axis& a : spec.axes) combos *= a.values.size();
+  for (const Axis& a : spec.axes) {
+    combos *= a.values.size();
+    total *= static_cast<double>(a.values.size());
+  }
+  if (total > static_cast<double>(kMaxPoints)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, ": sweep: %.0f runs (%zu combinations of the axes x %zu seeds); at most %zu", total,
+                  combos, spec.seeds.size(), kMaxPoints);
+    throw InputError(spec.source + buf);
+  }
 
   std::vector<SweepPoint> points;
   points.reserve(combos * spec.seeds.size());
   std::vector<SceneConfig> group_configs;  // validated once per combination (seed 0)
   std::vector<std::string> group_hashes;
+  std::vector<std::string> group_names;    // unique per distinct resolved scene
   for (std::size_t si = 0; si < spec.seeds.size(); ++si) {
     for (std::size_t c = 0; c < combos; ++c) {
-      // Mixed-radix digits of c, the last axis fastest.
-      std::vector<std::size_t> digit(spec.axes.size());
-      std::size_t rest = c;
-      for (std::size_t a = spec.axes.size(); a-- > 0;) {
-        digit[a] = rest % spec.axes[a].values.size();
-        rest /= spec.axes[a].values.size();
-      }
+      const std::vector<std::size_t> digit = digits_of(spec, c);
       SweepPoint p;
       p.index = static_cast<int>(points.size());
       p.seed = spec.seeds[si];
       if (si == 0) {
-        std::vector<std::string> sets = base_sets;
+        std::vector<Override> sets = base_sets;
         for (std::size_t a = 0; a < spec.axes.size(); ++a)
-          sets.push_back(spec.axes[a].key + "=" + spec.axes[a].values[digit[a]].toml);
-        sets.push_back("scene.seed=0");
+          sets.push_back({spec.axes[a].key + "=" + spec.axes[a].values[digit[a]].toml, spec.axes[a].origin});
+        sets.push_back({"scene.seed=0", spec.source + ": sweep.seeds"});
         try {
-          group_configs.push_back(parse_config(spec.base_text, spec.base_source, sets));
+          group_configs.push_back(parse_config_located(spec.base_text, spec.base_source, sets));
         } catch (const InputError& e) {
-          // Name the axis or inline key whose value failed.
-          std::string msg = e.what();
-          for (std::size_t a = 0; a < spec.axes.size(); ++a)
-            if (msg.rfind("--set " + spec.axes[a].key + ": ", 0) == 0) rethrow_at(e, spec.axes[a].key, spec.axes[a].origin);
-          for (const auto& s : spec.inline_sets)
-            if (msg.rfind("--set " + s.key + ": ", 0) == 0) rethrow_at(e, s.key, s.origin);
+          // Messages of an override already name its sweep file line; the others get the file.
+          const std::string msg = e.what();
+          bool located = msg.rfind(spec.source, 0) == 0;
+          for (const Axis& a : spec.axes) located = located || msg.rfind(a.origin + ": ", 0) == 0;
+          if (located) throw;
           throw InputError(spec.source + ": " + msg);
         }
         group_hashes.push_back(config_hash(group_configs.back()));
@@ -91,14 +126,32 @@ std::vector<SweepPoint> expand_points(const SweepSpec& spec) {
         p.axes.emplace_back(spec.axes[a].key, label);
         group += (group.empty() ? "" : "_") + name_piece(spec.axes[a].key, label);
       }
-      p.group = group;
-      char seed_buf[32];
-      std::snprintf(seed_buf, sizeof seed_buf, "_seed%0*llu", seed_width, static_cast<unsigned long long>(p.seed));
-      p.name = group + seed_buf;
+      if (si == 0) group_names.push_back(group);
       points.push_back(std::move(p));
     }
+    if (si == 0) name_groups(spec, group_configs, group_hashes, group_names);
+  }
+  for (SweepPoint& p : points) {
+    p.group = group_names[static_cast<std::size_t>(p.index) % combos];
+    char seed_buf[32];
+    std::snprintf(seed_buf, sizeof seed_buf, "_seed%0*llu", seed_width, static_cast<unsigned long long>(p.seed));
+    p.name = p.group + seed_buf;
+    if (p.name.size() > kMaxNameBytes)
+      throw InputError(spec.source + ": sweep: the run folder name " + excerpt(p.name, 60) + " is " +
+                       std::to_string(p.name.size()) + " bytes; at most " + std::to_string(kMaxNameBytes) +
+                       " (shorten the axis values)");
   }
   return points;
+}
+
+void check_placement(const std::vector<SweepPoint>& points, const std::string& source) {
+  for (const SweepPoint& p : points) {
+    try {
+      initial_state(p.config);
+    } catch (const InputError& e) {
+      throw InputError(source + ": point " + p.name + ": " + e.what());
+    }
+  }
 }
 
 Shard parse_shard(const std::string& text) {

@@ -1,7 +1,7 @@
 #pragma once
-// Runs the points of a sweep on N worker threads, one single-threaded run each, skipping
-// finished run folders. An interrupt stops taking new runs and abandons the running ones
-// (their folders stay unfinished and are redone next time).
+// Runs the points of a sweep through the batch runner (run/batch.hpp): N worker threads, one
+// single-threaded run each, finished run folders reused. An interrupt stops taking new runs
+// and abandons the running ones (their folders stay unfinished and are redone next time).
 
 #include <atomic>
 #include <filesystem>
@@ -17,7 +17,7 @@ struct SweepOptions {
   int jobs = 1;                                  // worker threads
   bool progress = true;                          // progress line on stderr
   const std::atomic<bool>* interrupt = nullptr;  // stop cleanly when it becomes true
-  // Called (under a lock) after each run is written, with its point; for tests.
+  // Called in the calling thread after each run is written, with its point; for tests.
   std::function<void(const SweepPoint&)> on_run_done;
 };
 

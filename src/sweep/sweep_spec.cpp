@@ -3,45 +3,39 @@
 #include <toml++/toml.h>
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "core/embedded.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
+#include "core/text_file.hpp"
+#include "core/toml_file.hpp"
+#include "scene/config.hpp"
 
 namespace mg::sweep {
 namespace {
 
 const std::set<std::string> kSceneSections = {"scene", "physics", "propulsion", "stop", "output"};
-const std::vector<std::string> kMixtures = {"DD", "TT", "DT", "TD"};
-
-std::string at(const std::string& source, const toml::node& n) {
-  const auto line = n.source().begin.line;
-  return line > 0 ? source + ":" + std::to_string(line) : source;
-}
+std::string at(const std::string& source, const toml::node& n) { return toml_at(source, n); }
 
 [[noreturn]] void fail(const std::string& source, const toml::node& n, const std::string& key,
                        const std::string& what) {
   throw InputError(one_line(at(source, n) + ": " + key + ": " + what));
 }
 
-std::string format_real(double v, bool round_trip) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, round_trip ? "%.17g" : "%g", v);
-  std::string s = buf;
-  if (round_trip && s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-
 // A scalar TOML value as TOML text and as a label; arrays and tables are refused.
 AxisValue scalar(const std::string& source, const std::string& key, const toml::node& n) {
-  if (auto s = n.value_exact<std::string>()) return {"\"" + *s + "\"", *s};
+  if (auto s = n.value_exact<std::string>()) {
+    // A label becomes a folder name and a CSV cell; a control character has no place there.
+    for (char c : *s)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail(source, n, key, "string " + toml_value_text(n) + " holds a control character");
+    return {toml_quoted(*s), *s};
+  }
   if (auto i = n.value_exact<std::int64_t>()) return {std::to_string(*i), std::to_string(*i)};
   if (auto d = n.value_exact<double>()) {
     if (!std::isfinite(*d)) fail(source, n, key, "must be finite");
-    return {format_real(*d, true), format_real(*d, false)};
+    return {toml_float_text(*d), short_number_text(*d)};
   }
   if (auto b = n.value_exact<bool>()) return {*b ? "true" : "false", *b ? "true" : "false"};
   fail(source, n, key, "must be a string, number or boolean");
@@ -113,12 +107,7 @@ void collect_extra(const std::string& source, const std::string& prefix, const t
 }  // namespace
 
 SweepSpec parse_sweep(std::string_view text, const std::string& source, const std::filesystem::path& dir) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError(one_line(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description())));
-  }
+  const toml::table root = parse_toml(text, source);
   SweepSpec spec;
   spec.source = source;
   spec.base_source = "default";
@@ -129,7 +118,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   const auto* sweep = sweep_node->as_table();
   if (!sweep) fail(source, *sweep_node, "sweep", "must be a table");
 
-  Axis mixture = default_axis("scene.mixture", kMixtures, true);
+  Axis mixture = default_axis("scene.mixture", std::vector<std::string>(kMixtures.begin(), kMixtures.end()), true);
   Axis dipole = default_axis("scene.dipole_ratio", {"1", "2", "3", "4", "5"}, false);
   Axis mix = default_axis("scene.mix_ratio", {"0.053", "0.333", "1.0"}, false);
   for (auto& v : mix.values) v.label = v.label == "1.0" ? "1" : v.label;
@@ -147,20 +136,19 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
       if (!p || p->empty()) fail(source, n, key, "must be a config path (relative to the sweep file)");
       std::filesystem::path path = *p;
       if (path.is_relative()) path = dir / path;
-      std::ifstream in(path, std::ios::binary);
-      if (!in) fail(source, n, key, "cannot open base config " + path.string());
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      spec.base_text = ss.str();
+      try {
+        spec.base_text = read_text_file(path, "config file", kMaxTomlBytes);
+      } catch (const InputError& e) {
+        fail(source, n, key, std::string("base config ") + e.what());
+      }
       spec.base_source = path.string();
     } else if (name == "mixture") {
       mixture = read_axis(source, key, n);
       for (std::size_t i = 0; i < mixture.values.size(); ++i) {
         const auto& v = mixture.values[i];
-        bool known = false;
-        for (const auto& m : kMixtures) known = known || v.toml == "\"" + m + "\"";
-        const toml::node& at_node = n.as_array() ? *n.as_array()->get(i) : n;
-        if (!known) fail(source, at_node, key, "unknown mixture " + v.label + " (allowed: DD, TT, DT, TD)");
+        const toml::node& value_node = n.as_array() ? *n.as_array()->get(i) : n;
+        const bool known = value_node.is_string() && is_mixture(v.label);
+        if (!known) fail(source, value_node, key, "unknown mixture " + excerpt(v.label) + " (allowed: " + mixture_list("") + ")");
       }
       mixture.key = "scene.mixture";
     } else if (name == "dipole_ratio") {
@@ -208,11 +196,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
 }
 
 SweepSpec load_sweep_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open sweep file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep(ss.str(), path, std::filesystem::path(path).parent_path());
+  return parse_sweep(read_text_file(path, "sweep file", kMaxTomlBytes), path, std::filesystem::path(path).parent_path());
 }
 
 }  // namespace mg::sweep

@@ -40,7 +40,7 @@ void check_options(const MovieOptions& o) {
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320)
     throw InputError("movie: --size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                      " must be between 16x16 and 7680x4320");
-  if (o.hold_s < 0 || o.hold_s > 60) throw InputError("movie: --hold must be in 0..60 s");
+  if (!(o.hold_s >= 0 && o.hold_s <= 60)) throw InputError("movie: --hold must be in 0..60 s");
 }
 
 // What every movie does with a state: analyse it, colour it (stable cluster colours),

@@ -17,7 +17,9 @@ add_custom_command(
 
 set(FUZZ_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/core/atomic_file.cpp ${CMAKE_SOURCE_DIR}/src/core/embedded.cpp ${CMAKE_SOURCE_DIR}/src/core/error.cpp
-  ${CMAKE_SOURCE_DIR}/src/scene/geometry.cpp ${CMAKE_SOURCE_DIR}/src/scene/state.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/fnv_hash.cpp ${CMAKE_SOURCE_DIR}/src/core/number_text.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/text_file.cpp ${CMAKE_SOURCE_DIR}/src/core/toml_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/scene/geometry.cpp ${CMAKE_SOURCE_DIR}/src/scene/limits.cpp ${CMAKE_SOURCE_DIR}/src/scene/state.cpp
   ${FUZZ_EMBED_CPP})
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
@@ -32,5 +34,5 @@ endfunction()
 magrains_fuzzer(fuzz_config ${CMAKE_SOURCE_DIR}/src/scene/config.cpp)
 magrains_fuzzer(fuzz_xyz ${CMAKE_SOURCE_DIR}/src/io/xyz.cpp)
 magrains_fuzzer(fuzz_sweep ${CMAKE_SOURCE_DIR}/src/sweep/sweep_spec.cpp ${CMAKE_SOURCE_DIR}/src/sweep/sweep_points.cpp
-                ${CMAKE_SOURCE_DIR}/src/sweep/config_hash.cpp ${CMAKE_SOURCE_DIR}/src/scene/config.cpp)
+                ${CMAKE_SOURCE_DIR}/src/run/config_hash.cpp ${CMAKE_SOURCE_DIR}/src/scene/config.cpp)
 add_custom_target(fuzzers DEPENDS fuzz_config fuzz_xyz fuzz_sweep)

@@ -148,10 +148,13 @@ TEST(RenderCli, TimeAndFrameDrawTheNearestTrajectoryFrame) {
     io::write_xyz_frame(traj, s);
   }
   traj.close();
-  const std::string run_dir = (dir / "run").string();
+  // A folder with a trajectory but no summary.json is no finished run folder: refused.
+  expect_refused(run("render " + (dir / "run").string() + " --time 1.2 --out " + (dir / "x.png").string()),
+                 "not a finished run folder (no summary.json)");
+  const std::string run_dir = (dir / "run" / "trajectory.xyz").string();
   const Result ok = run("render " + run_dir + " --time 1.2 --size 120x90");
   ASSERT_EQ(ok.status, 0) << ok.err;
-  EXPECT_TRUE(fs::exists(dir / "run" / "frame.png"));
+  EXPECT_TRUE(fs::exists(dir / "run" / "trajectory.png"));
   const Result svg = run("render " + run_dir + " --time 1.2 --size 120x90 --out " + (dir / "m.svg").string());
   ASSERT_EQ(svg.status, 0) << svg.err;
   std::ifstream in(dir / "m.svg");

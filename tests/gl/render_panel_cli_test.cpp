@@ -1,6 +1,7 @@
-// magrains panel reuses a finished run folder when its config.toml resolves to exactly the
-// cell's scene, and simulates (here: would simulate) when any key differs; as SVG its cells
-// carry their figures; a font_scale out of 0.5..4 is refused naming the key's line.
+// magrains panel reuses a finished run folder (run/run_folder.hpp) of exactly the cell's
+// scene (the hash of its resolved config), and simulates (here: would simulate) when any key
+// differs; as SVG its cells carry their figures; a font_scale out of 0.5..4 is refused naming
+// the key's line.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -10,7 +11,9 @@
 #include <fstream>
 
 #include "core/atomic_file.hpp"
+#include "analysis/analysis.hpp"
 #include "io/xyz.hpp"
+#include "run/run_folder.hpp"
 #include "render/image.hpp"
 #include "render_fixture.hpp"
 #include "scene/config.hpp"
@@ -30,12 +33,12 @@ fs::path reusable_grid(const fs::path& dir, const std::string& extra_keys = "") 
   fs::create_directories(dir / "runs" / "some_run");
   const SceneConfig c = default_config({"scene.mixture=\"DT\"", "scene.mix_ratio=0.333",
                                         "scene.dipole_ratio=5", "scene.seed=3", "stop.t_max_s=2"});
-  write_file_atomically(dir / "runs" / "some_run" / "config.toml", to_toml(c));
-  State s;
-  s.grains = {testing::disk(0, 0, 1), testing::triangle(1.2, 0, 0.0, 2)};
-  s.time_s = 42;
-  io::write_xyz_file(dir / "runs" / "some_run" / "final.xyz", s);
-  write_file_atomically(dir / "runs" / "some_run" / "summary.json", "{}\n");
+  run::RunResult r;
+  r.config = c;
+  r.final_state.grains = {testing::disk(0, 0, 1), testing::triangle(1.2, 0, 0.0, 2)};
+  r.final_state.time_s = 42;
+  r.analysis = analysis::analyse(r.final_state);
+  run::write_run_folder(dir / "runs" / "some_run", r);
   const fs::path grid = dir / "grid.toml";
   write_file_atomically(grid, "mixtures = [\"DT\"]\nmix_ratios = [0.333]\ndipole_ratio = 5\nseed = 3\n"
                               "set = [\"stop.t_max_s=2\"]\nruns = \"" + (dir / "new").string() + "\"\n"

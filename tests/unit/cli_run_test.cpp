@@ -77,7 +77,7 @@ TEST(CliRun, BadInputGivesOneLineExitTwoAndNoOutput) {
       {"[scene]\nunknown = 1\n", "scene.unknown: unknown key"},
       {"[physics]\ndt_s = \"fast\"\n", "physics.dt_s: must be a number"},
       {"[scene]\nn_grains = 2000\n", "cannot place 2000 grains"},
-      {"[[grains]]\ntype = 1\nx_d = 100.0\n", "grains[0]: centre (100.000000, 0.000000) lies outside the arena"},
+      {"[[grains]]\ntype = 1\nx_d = 100.0\ny_d = 0.0\n", "grains[0]: centre (100.000000, 0.000000) lies outside the arena"},
       {"not toml at all [", "mg_cli_bad.toml:1:"},
   };
   for (const auto& [text, expected] : cases) {
@@ -120,7 +120,8 @@ TEST(CliRun, UnusableOutFolderIsRefusedBeforeSimulating) {
 // disks 0.2 d apart overlap by 0.8 d.
 TEST(CliRun, OverlappingExplicitGrainsRunWithAWarning) {
   const fs::path cfg = fs::temp_directory_path() / ("mg_cli_overlap_" + std::to_string(::getpid()) + ".toml");
-  std::ofstream(cfg) << "[stop]\nt_max_s = 0.05\n[[grains]]\ntype = 1\n[[grains]]\ntype = 2\nx_d = 0.2\n";
+  std::ofstream(cfg) << "[stop]\nt_max_s = 0.05\n[[grains]]\ntype = 1\nx_d = 0.0\ny_d = 0.0\n"
+                         "[[grains]]\ntype = 2\nx_d = 0.2\ny_d = 0.0\n";
   const fs::path out = fresh_dir("overlap");
   const Result r = run("run " + cfg.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 0) << r.err;

@@ -23,7 +23,7 @@ TEST(Config, EveryClassOfBadInputNamesFileLineKeyAndWhatIsAllowed) {
             "scene.toml:2: scene.mixtur: unknown key (allowed in [scene]: mixture, n_grains, mix_ratio, "
             "dipole_ratio, dipole_type2, seed, arena_sides, arena_diameter_d, placement, settle_steps)");
   EXPECT_EQ(error_of("[scene]\nn_grains = \"many\"\n"), "scene.toml:2: scene.n_grains: must be an integer (got \"many\")");
-  EXPECT_EQ(error_of("[physics]\n\ndt_s = -1.0\n"), "scene.toml:3: physics.dt_s: must be > 0 and <= 0.01 (got -1)");
+  EXPECT_EQ(error_of("[physics]\n\ndt_s = -1.0\n"), "scene.toml:3: physics.dt_s: must be >= 1e-06 and <= 0.01 (got -1)");
   EXPECT_EQ(error_of("[scene]\nmixture = \"DX\"\n"),
             "scene.toml:2: scene.mixture: must be one of \"DD\", \"TT\", \"DT\", \"TD\" (got \"DX\")");
   EXPECT_EQ(error_of("[physics]\nbase_friction = \"viscous\"\n"),
@@ -34,7 +34,7 @@ TEST(Config, EveryClassOfBadInputNamesFileLineKeyAndWhatIsAllowed) {
   EXPECT_EQ(error_of("[[grains]]\nx_d = 1.0\n"), "scene.toml:1: grains[0].type: missing (1 or 2)");
   EXPECT_EQ(error_of("[stop]\nt_max_s = 10.0\nmin_time_s = 20.0\n"),
             "scene.toml: stop.min_time_s: must not exceed stop.t_max_s (20.0 > 10.0)");
-  EXPECT_EQ(error_of("", {"physics.dt_s=0"}), "--set physics.dt_s: physics.dt_s: must be > 0 and <= 0.01 (got 0)");
+  EXPECT_EQ(error_of("", {"physics.dt_s=0"}), "--set physics.dt_s: physics.dt_s: must be >= 1e-06 and <= 0.01 (got 0)");
   EXPECT_EQ(error_of("", {"dt_s=0.1"}), "--set dt_s=0.1: key must be section.name, e.g. physics.dt_s");
   EXPECT_EQ(error_of("", {"physics.dt"}), "--set physics.dt: expected key=value, e.g. --set physics.dt_s=0.002");
 }

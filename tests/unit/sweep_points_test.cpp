@@ -100,7 +100,7 @@ TEST(SweepSpecErrors, OneLineNamingFileLineAndKey) {
   EXPECT_EQ(error_of("[sweep]\nsteps = 3\n").substr(0, 31), "test.toml:2: sweep.steps: unkno");
   EXPECT_EQ(error_of("[sweep]\ndipole_ratio = [1, -2]\n"), "test.toml:2: scene.dipole_ratio: must be >= 0 and <= 100 (got -2)");
   EXPECT_EQ(error_of("[sweep]\n\"physics.bogus\" = [1]\n").substr(0, 41), "test.toml:2: physics.bogus: unknown key (");
-  EXPECT_EQ(error_of("[sweep]\n[physics]\ndt_s = 1.0\n"), "test.toml:3: physics.dt_s: must be > 0 and <= 0.01 (got 1)");
+  EXPECT_EQ(error_of("[sweep]\n[physics]\ndt_s = 1.0\n"), "test.toml:3: physics.dt_s: must be >= 1e-06 and <= 0.01 (got 1)");
   EXPECT_EQ(error_of("[sweep]\n[scene]\nmixture = \"DD\"\n"),
             "test.toml:3: scene.mixture: is an axis of the sweep; give its values in [sweep]");
   EXPECT_EQ(error_of("mixture = 1\n"), "test.toml: sweep: missing [sweep] table (it lists the axes)");

@@ -28,12 +28,13 @@ Outcome run_movie(const std::string& args, const std::filesystem::path& dir) {
 }
 }  // namespace
 
-TEST(VideoCliMovie, UnwritableOutputExits1NamingThePathAndLeavesNothing) {
+// An --out in a folder that does not exist is refused before the simulation, like render's.
+TEST(VideoCliMovie, UnwritableOutputIsRefusedFirstNamingThePathAndLeavesNothing) {
   mg::video::testing::TempDir dir("video_cli_unwritable");
   const auto out = dir.path / "missing" / "m.mp4";
   const Outcome r = run_movie("--out " + out.string(), dir.path);
-  EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("cannot write " + out.string()), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "magrains: --out " + out.string() + ": folder " + out.parent_path().string() + " does not exist\n");
   EXPECT_TRUE(dir.empty());
 }
 

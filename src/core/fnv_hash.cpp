@@ -1,9 +1,9 @@
-#include "sweep/config_hash.hpp"
+#include "core/fnv_hash.hpp"
 
 #include <cstdint>
 #include <cstdio>
 
-namespace mg::sweep {
+namespace mg {
 
 std::string fnv1a_hex(std::string_view text) {
   std::uint64_t h = 14695981039346656037ull;
@@ -16,6 +16,4 @@ std::string fnv1a_hex(std::string_view text) {
   return buf;
 }
 
-std::string config_hash(const SceneConfig& c) { return fnv1a_hex(to_toml(c)); }
-
-}  // namespace mg::sweep
+}  // namespace mg

@@ -1,0 +1,40 @@
+#include "cli/flag_checks.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "core/number_text.hpp"
+
+namespace mg::cli {
+
+CLI::Validator finite_range(double lo, double hi) {
+  const std::string range = short_number_text(lo) + " to " + short_number_text(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "Value " + text + " is not a number";
+        } catch (const std::exception&) {
+          return "Value " + text + " is not a number";
+        }
+        if (!std::isfinite(v) || v < lo || v > hi) return "Value " + text + " not a finite number in range " + range;
+        return std::string();
+      },
+      "FLOAT in [" + range + "]");
+}
+
+CLI::Validator seed_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || std::stoull(text) > (std::uint64_t{1} << 62))
+          return "Value " + text + " is not a seed (a whole number 0 to 4611686018427387904)";
+        return std::string();
+      },
+      "SEED in [0 - 2^62]");
+}
+
+}  // namespace mg::cli

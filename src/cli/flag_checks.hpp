@@ -1,0 +1,16 @@
+#pragma once
+// Checks of numeric flags that CLI11's own lack: CLI::Range lets NaN through (every
+// comparison with NaN is false), so a floating-point flag is checked here instead.
+
+#include <CLI/CLI.hpp>
+
+namespace mg::cli {
+
+// A finite number in [lo, hi]: "--hold nan" and "--hold inf" are refused like "--hold -1".
+CLI::Validator finite_range(double lo, double hi);
+
+// A seed: a whole number 0..2^62 (scene.seed's range), written in decimal digits. CLI11
+// alone would turn 99999999999999999999 into the largest 64-bit integer without a word.
+CLI::Validator seed_check();
+
+}  // namespace mg::cli

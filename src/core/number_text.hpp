@@ -1,0 +1,16 @@
+#pragma once
+// The one number formatter: numbers as text that reads back to the same double, and short
+// labels.
+
+#include <string>
+
+namespace mg {
+
+// "%.17g": reads back to exactly v ("0.10000000000000001", "3", "inf").
+std::string number_text(double v);
+// number_text, with ".0" added when it would read as a TOML integer ("3.0").
+std::string toml_float_text(double v);
+// "%g": six significant digits, for folder names and labels ("0.333", "1e+06").
+std::string short_number_text(double v);
+
+}  // namespace mg

@@ -1,0 +1,27 @@
+#pragma once
+// The one way TOML inputs are read (scene configs, sweep files, check tolerances, panel
+// grids): size-capped, syntax errors as "<source>:<line>: <what>", values quoted short.
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace mg {
+
+// Parses `text`; `source` names it in messages. Throws InputError on a syntax error.
+toml::table parse_toml(std::string_view text, const std::string& source);
+// Reads (read_text_file, kMaxTomlBytes) and parses a TOML file; `what` names its kind.
+toml::table load_toml_file(const std::filesystem::path& path, std::string_view what);
+
+// "<source>:<line>" of a node, or `source` when the node has no position (a --set value).
+std::string toml_at(const std::string& source, const toml::node& n);
+
+// A value as the user wrote it, for messages: strings quoted, anything long shortened.
+std::string toml_value_text(const toml::node& n);
+
+// `s` as a TOML string literal, quotes and backslashes escaped.
+std::string toml_quoted(std::string_view s);
+
+}  // namespace mg

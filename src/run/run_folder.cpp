@@ -1,0 +1,93 @@
+#include "run/run_folder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/fnv_hash.hpp"
+#include "io/xyz.hpp"
+
+namespace mg::run {
+namespace fs = std::filesystem;
+namespace {
+
+std::optional<std::string> read_whole(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return ss.str();
+}
+
+// The fields every reader of a summary needs: without any of them it is truncated or foreign.
+const char* const kRequired[] = {"magrains_version", "mixture", "mix_ratio", "dipole_ratio", "seed", "n_grains",
+                                 "n_type1", "steps", "simulated_time_s", "stop_reason", "wall_seconds", "analysis"};
+const char* const kRequiredAnalysis[] = {"mean_degree", "mean_degree_type1", "mean_degree_type2", "edge_count",
+                                         "cluster_count", "largest_cluster", "size_histogram", "shape_counts"};
+
+}  // namespace
+
+void begin_run_folder(const fs::path& dir) {
+  ensure_directory(dir);
+  std::error_code ec;
+  fs::remove(dir / kSummaryFile, ec);
+  if (ec) throw RuntimeFailure("cannot write " + (dir / kSummaryFile).string() + ": " + ec.message());
+}
+
+void write_run_folder(const fs::path& dir, const RunResult& r,
+                      const std::vector<std::pair<std::string, std::string>>& extra_files) {
+  begin_run_folder(dir);
+  std::ostringstream xyz;
+  io::write_xyz_frame(xyz, r.final_state, io::GrainLabels{r.analysis.cluster, r.analysis.degree});
+  std::vector<std::pair<std::string, std::string>> files = {{"config.toml", to_toml(r.config)},
+                                                            {"final.xyz", xyz.str()}};
+  files.insert(files.end(), extra_files.begin(), extra_files.end());
+  nlohmann::ordered_json manifest = nlohmann::ordered_json::object();
+  for (const auto& [name, content] : files) {
+    write_file_atomically(dir / name, content);
+    manifest[name] = fnv1a_hex(content);
+  }
+  auto summary = nlohmann::ordered_json::parse(summary_json(r));
+  summary["files"] = manifest;
+  write_file_atomically(dir / kSummaryFile, summary.dump(2) + "\n");  // last: the folder is finished
+}
+
+std::optional<std::string> unfinished_reason(const fs::path& dir, const std::string& config_hash) {
+  const auto summary_text = read_whole(dir / kSummaryFile);
+  if (!summary_text) return "no " + std::string(kSummaryFile);
+  nlohmann::json s;
+  try {
+    s = nlohmann::json::parse(*summary_text);
+  } catch (const nlohmann::json::exception&) {
+    return std::string(kSummaryFile) + " is truncated or not JSON";
+  }
+  if (!s.is_object()) return std::string(kSummaryFile) + " is not a run summary";
+  for (const char* k : kRequired)
+    if (!s.contains(k)) return std::string(kSummaryFile) + " lacks " + k;
+  if (!s["analysis"].is_object()) return std::string(kSummaryFile) + " lacks analysis";
+  for (const char* k : kRequiredAnalysis)
+    if (!s["analysis"].contains(k)) return std::string(kSummaryFile) + " lacks analysis." + k;
+  const auto config = read_whole(dir / "config.toml");
+  if (!config) return std::string("no config.toml");
+  if (!config_hash.empty() && fnv1a_hex(*config) != config_hash) return std::string("config.toml is of another scene");
+  if (!s.contains("files")) {  // a summary of a version before the manifest
+    if (!fs::exists(dir / "final.xyz")) return std::string("no final.xyz");
+    return std::nullopt;
+  }
+  if (!s["files"].is_object()) return std::string(kSummaryFile) + ": files is not an object";
+  for (const auto& [name, hash] : s["files"].items()) {
+    if (!hash.is_string() || name.find('/') != std::string::npos) return std::string(kSummaryFile) + ": bad files entry";
+    const auto content = read_whole(dir / name);
+    if (!content) return "no " + name + " (summary.json names it)";
+    if (fnv1a_hex(*content) != hash.get<std::string>()) return name + " does not match summary.json (another run's?)";
+  }
+  if (!s["files"].contains("config.toml") || !s["files"].contains("final.xyz"))
+    return std::string(kSummaryFile) + ": files lacks config.toml or final.xyz";
+  return std::nullopt;
+}
+
+}  // namespace mg::run
