@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
-# Generates docs/bad-inputs.md: every bad input tried and exactly what magrains says to it.
-# Each case runs the real binary in a scratch folder (so paths in messages are relative);
-# the table is the tool's own output, never written by hand.
-#   scripts/bad-inputs.sh [MAGRAINS_BINARY] [OUTPUT.md]    (default build/magrains, docs/bad-inputs.md)
-# A row is marked "**check**" when the exit status is 0 or above 2 (a crash or signal), or
-# when the tool said more than one line (progress lines aside): each such row is a defect.
-# A row marked "(warned)" is an input accepted on purpose whose first line is a warning.
+# The bad-input suite: every bad input tried on the real binary, each case asserting what
+# magrains must do with it, and docs/bad-inputs.md generated from what it did.
+#   scripts/bad-inputs.sh [MAGRAINS_BINARY] [OUTPUT.md]   run every case, write the table
+#   scripts/bad-inputs.sh --check [MAGRAINS_BINARY]       run every case, write nothing (the CTest)
+# Each case runs in a scratch folder (so paths in messages are relative) and asserts:
+#   - the exit status (2 a bad input, 1 a failure of the environment; never 0, a signal or a hang);
+#   - one line said (progress lines aside), starting "magrains: ", at most 1100 bytes, and
+#     holding the case's culprit (the file, key, line or flag named);
+#   - the files left: the scratch folder exactly as before (nothing created, nothing changed),
+#     unless the case says otherwise.
+# The exit status is the number of failed cases (0: all held). A failed case is marked
+# **FAILED** in the table with what did not hold.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
+check_only=0
+if [ "${1:-}" = "--check" ]; then check_only=1; shift; fi
 bin=$(realpath "${1:-build/magrains}")
 doc=${2:-docs/bad-inputs.md}
 [ -x "$bin" ] || { echo "bad-inputs: no binary $bin (build first)" >&2; exit 1; }
@@ -23,258 +30,528 @@ cleanup() {
 trap cleanup EXIT
 cd "$tmp"
 
-rows=() defects=0 section=""
-md_cell() {  # escapes a table cell: | and newlines
+rows=() cases=0 failed=0 failures=()
+md_cell() {  # escapes a table cell: | and newlines; cuts what is too long to read
   local s=${1//|/\\|}
   s=${s//$'\n'/ ⏎ }
+  [ "${#s}" -gt 300 ] && s="${s:0:300}… (${#1} bytes)"
   printf '%s' "$s"
 }
 heading() { rows+=("" "### $1" "" "| Bad input | Command | Exit | What magrains says |" "|---|---|---|---|"); }
-# try DESCRIPTION ARGS...: runs magrains ARGS... and records a row.
+# The state of the scratch folder: every file with its content hash, every folder.
+snapshot() { { find . -mindepth 1 -type d | sort; find . -type f -print0 | sort -z | xargs -0 -r md5sum; } 2>/dev/null; }
+expect_files=same  # "same": the scratch folder must be unchanged; "any": the case checks itself
+# try RC CULPRIT DESCRIPTION ARGS...: runs magrains ARGS... and asserts the exit status RC,
+# one line naming CULPRIT (a fixed string), and the files left.
 try() {
-  local what=$1; shift
-  local rc=0 err
-  err=$(timeout 300 "$bin" "$@" 2>&1 >/dev/null) || rc=$?
+  local want=$1 culprit=$2 what=$3; shift 3
+  local before after rc=0 err problems=()
+  [ "$expect_files" = same ] && before=$(snapshot)
+  err=$(timeout 120 "$bin" "$@" 2>&1 >/dev/null) || rc=$?
   # Progress lines (redrawn with \r, or "<label> [###...]" / "<label> done in ...") are not messages.
-  local said
+  local said lines
   said=$(printf '%s\n' "$err" | tr '\r' '\n' | grep -Ev '^[A-Za-z0-9_ -]* \[[#.]*\]|^[A-Za-z0-9_ -]* done in |^$' || true)
-  local lines
   lines=$(printf '%s' "$said" | grep -c '' || true)
+  [ "$rc" -eq 124 ] && problems+=("hung (killed after 120 s)")
+  [ "$rc" -ne "$want" ] && problems+=("exit $rc, expected $want")
+  if [ "$want" -eq 0 ]; then
+    printf '%s' "$said" | head -n 1 | grep -q '^magrains: warning:' || problems+=("no warning first")
+  else
+    [ "$lines" -eq 1 ] || problems+=("$lines lines, expected 1")
+    [ "${#said}" -le 1100 ] || problems+=("a line of ${#said} bytes")
+  fi
+  case $said in "magrains: "*) ;; *) problems+=("not a magrains: line") ;; esac
+  case $said in *"$culprit"*) ;; *) problems+=("does not name $culprit") ;; esac
+  if [ "$expect_files" = same ] && [ "$want" -ne 0 ]; then
+    after=$(snapshot)
+    [ "$before" = "$after" ] || problems+=("files changed: $( (diff <(printf '%s\n' "$before") <(printf '%s\n' "$after") || true) | grep '^[<>]' | head -3 | tr '\n' ' ')")
+  fi
+  cases=$((cases + 1))
   local mark=""
-  if [ "$rc" -eq 0 ] && printf '%s' "$said" | head -n 1 | grep -q '^magrains: warning:'; then
-    mark=" (warned)"  # accepted on purpose, and said why it may not be what was meant
-  elif [ "$rc" -eq 0 ] || [ "$rc" -gt 2 ] || [ "$lines" -ne 1 ]; then mark=" **check**"; defects=$((defects + 1)); fi
+  [ "$want" -eq 0 ] && mark=" (warned)"
+  if [ "${#problems[@]}" -gt 0 ]; then
+    failed=$((failed + 1))
+    mark=" **FAILED: $(IFS=';'; echo "${problems[*]}")**"
+    failures+=("$what: ${problems[*]}")
+  fi
   local cmd="magrains"
   for a in "$@"; do
-    case $a in *[[:space:]]*|"") cmd+=" '$a'" ;; *) cmd+=" $a" ;; esac
+    case $a in *[[:space:]]*|"") cmd+=" '$(md_cell "$a")'" ;; *) cmd+=" $(md_cell "$a")" ;; esac
   done
-  rows+=("| $(md_cell "$what") | \`$(md_cell "$cmd")\` | $rc$mark | $(md_cell "${said:-(nothing)}") |")
+  rows+=("| $(md_cell "$what") | \`$cmd\` | $rc$mark | $(md_cell "${said:-(nothing)}") |")
 }
-# config NAME TEXT: writes a config file (printf format, so \n is a newline).
+# file NAME TEXT: writes an input file (printf format, so \n is a newline).
 file() { printf "$2" > "$1"; }
 
 fast=(--set scene.n_grains=20 --set stop.t_max_s=0.3 --set propulsion.t_off_s=0.2)
+mkdir -p a_folder
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n' > sw_ok.toml
+# A finished run folder to draw, and to try rerunning into.
+"$bin" run "${fast[@]}" --out run1 2>/dev/null
 
 heading "Scene configs (magrains run CONFIG)"
 file unknown_key.toml '[scene]\nn_grain = 300\n'
-try "unknown key (typo)" run unknown_key.toml
+try 2 "unknown_key.toml:2: scene.n_grain" "unknown key (typo)" run unknown_key.toml
 file unknown_section.toml '[sceen]\nn_grains = 300\n'
-try "unknown section" run unknown_section.toml
+try 2 "unknown_section.toml:1: sceen" "unknown section" run unknown_section.toml
 file wrong_type.toml '[physics]\ndt_s = "fast"\n'
-try "wrong type: string for a number" run wrong_type.toml
+try 2 "wrong_type.toml:2: physics.dt_s" "wrong type: string for a number" run wrong_type.toml
 file float_for_int.toml '[scene]\nn_grains = 300.5\n'
-try "wrong type: float for an integer" run float_for_int.toml
+try 2 "float_for_int.toml:2: scene.n_grains" "wrong type: float for an integer" run float_for_int.toml
 file bool_type.toml '[physics]\nsleep = "yes"\n'
-try "wrong type: string for a boolean" run bool_type.toml
+try 2 "bool_type.toml:2: physics.sleep" "wrong type: string for a boolean" run bool_type.toml
 file table_for_value.toml '[scene]\nmixture = { a = 1 }\n'
-try "wrong type: table for a string" run table_for_value.toml
+try 2 "table_for_value.toml:2: scene.mixture" "wrong type: table for a string" run table_for_value.toml
 file bad_choice.toml '[physics]\nbase_friction = "viscous"\n'
-try "not one of the choices" run bad_choice.toml
+try 2 "bad_choice.toml:2: physics.base_friction" "not one of the choices" run bad_choice.toml
 file bad_mixture.toml '[scene]\nmixture = "DX"\n'
-try "unknown mixture" run bad_mixture.toml
+try 2 "bad_mixture.toml:2: scene.mixture" "unknown mixture" run bad_mixture.toml
 file n_zero.toml '[scene]\nn_grains = 0\n'
-try "out of range: no grains" run n_zero.toml
+try 2 "n_zero.toml:2: scene.n_grains" "out of range: no grains" run n_zero.toml
+file n_big.toml '[scene]\nn_grains = 5001\n'
+try 2 "n_big.toml:2: scene.n_grains" "out of range: above the documented 5000 grains" run n_big.toml
 file dt_big.toml '[physics]\ndt_s = 0.5\n'
-try "out of range: time step" run dt_big.toml
+try 2 "dt_big.toml:2: physics.dt_s" "out of range: time step" run dt_big.toml
 file restitution.toml '[physics]\ngrain_restitution = 1.5\n'
-try "out of range: restitution above 1" run restitution.toml
+try 2 "restitution.toml:2: physics.grain_restitution" "out of range: restitution above 1" run restitution.toml
 file negative.toml '[scene]\ndipole_ratio = -1.0\n'
-try "out of range: negative dipole ratio" run negative.toml
+try 2 "negative.toml:2: scene.dipole_ratio" "out of range: negative dipole ratio" run negative.toml
+file sides.toml '[scene]\narena_sides = 20000000\n'
+try 2 "sides.toml:2: scene.arena_sides" "out of range: 20 million arena sides" run sides.toml
 file nan.toml '[physics]\ngrain_friction = nan\n'
-try "not finite: nan" run nan.toml
+try 2 "nan.toml:2: physics.grain_friction" "not finite: nan" run nan.toml
 file inf.toml '[stop]\nt_max_s = inf\n'
-try "not finite: inf" run inf.toml
+try 2 "inf.toml:2: stop.t_max_s" "not finite: inf" run inf.toml
 file huge_int.toml '[scene]\nseed = 99999999999999999999\n'
-try "integer beyond 64 bits" run huge_int.toml
+try 2 "huge_int.toml:2:" "integer beyond 64 bits" run huge_int.toml
+file seed_big.toml '[scene]\nseed = 9000000000000000000\n'
+try 2 "seed_big.toml:2: scene.seed" "seed beyond 2^62" run seed_big.toml
 file min_time.toml '[stop]\nt_max_s = 10.0\nmin_time_s = 20.0\n'
-try "keys that contradict each other" run min_time.toml
+try 2 "min_time.toml: stop.min_time_s" "keys that contradict each other" run min_time.toml
 file syntax.toml '[scene\nn_grains = 300\n'
-try "syntax error: unclosed table header" run syntax.toml
+try 2 "syntax.toml:1:" "syntax error: unclosed table header" run syntax.toml
 file syntax2.toml '[physics]\nsleep = fal\n'
-try "syntax error: misspelt boolean" run syntax2.toml
+try 2 "syntax2.toml:2:" "syntax error: misspelt boolean" run syntax2.toml
 file dup.toml '[scene]\nn_grains = 300\nn_grains = 200\n'
-try "duplicate key" run dup.toml
+try 2 "dup.toml:3:" "duplicate key" run dup.toml
 file newline_in_string.toml '[scene]\nmixture = "D\\nD"\n'
-try "string holding a newline" run newline_in_string.toml
+try 2 'newline_in_string.toml:2: scene.mixture' "string holding a newline" run newline_in_string.toml
 printf '\xff\xfe[scene]\n' > binary.toml
-try "not text (invalid UTF-8)" run binary.toml
-try "missing file" run no_such_config.toml
-mkdir -p a_folder
-try "a folder instead of a file" run a_folder "${fast[@]}"
+try 2 "binary.toml:1:" "not text (invalid UTF-8)" run binary.toml
+try 2 "no_such_config.toml" "missing file" run no_such_config.toml
+try 2 "a_folder: is a folder" "a folder instead of a file" run a_folder "${fast[@]}"
+try 2 "/dev/zero: not a regular file" "a device (/dev/zero) instead of a file: no endless read" run /dev/zero
+mkfifo fifo.toml
+try 2 "fifo.toml: not a regular file" "a FIFO instead of a file: no wait" run fifo.toml
+head -c 5000000 /dev/zero | tr '\0' '#' > huge.toml
+try 2 "huge.toml: larger than 4 MiB" "a 5 MB config (size cap)" run huge.toml
+{ printf '[scene]\nmixture = "'; head -c 1000000 /dev/zero | tr '\0' 'x'; printf '"\n'; } > long_value.toml
+try 2 "long_value.toml:2: scene.mixture" "a 1 MB string value: quoted short" run long_value.toml
+{ printf '[scene]\n"'; head -c 100000 /dev/zero | tr '\0' 'k'; printf '" = 1\n'; } > long_key.toml
+try 2 "long_key.toml:2:" "a 100 kB key: quoted short" run long_key.toml
 file dense.toml '[scene]\nn_grains = 2000\n'
-try "too dense to place" run dense.toml
-file grain_out.toml '[[grains]]\ntype = 1\nx_d = 100.0\n'
-try "explicit grain outside the arena" run grain_out.toml
-file grain_overlap.toml '[stop]\nt_max_s = 0.3\n[[grains]]\ntype = 1\n[[grains]]\ntype = 2\nx_d = 0.2\n'
-try "explicit grains overlapping" run grain_overlap.toml
-file grain_notype.toml '[[grains]]\nx_d = 1.0\n'
-try "explicit grain without a type" run grain_notype.toml
-file grain_type3.toml '[[grains]]\ntype = 3\n'
-try "explicit grain of type 3" run grain_type3.toml
-file grain_key.toml '[[grains]]\ntype = 1\nz_d = 1.0\n'
-try "explicit grain with an unknown key" run grain_key.toml
-file grains_table.toml '[grains]\ntype = 1\n'
-try "[grains] as a table, not [[grains]]" run grains_table.toml
+try 2 "scene.n_grains: cannot place 2000 grains" "too dense to place" run dense.toml
 
-heading "--set overrides and flags (magrains run)"
-try "--set without =" run --set scene.n_grains
-try "--set with a key that is not section.name" run --set n_grains=10
-try "--set with an unknown section" run --set sceen.n_grains=10
-try "--set with an unknown key" run --set scene.n_grain=10
-try "--set with a value of the wrong type" run --set scene.n_grains=many
-try "--set out of range" run --set physics.dt_s=-1
-try "--set of a section" run --set scene=1
-try "--seed not a number" run --seed abc
-try "--seed negative" run --seed -1
-try "unknown flag" run --frobnicate
-try "--out without a value" run --out
-try "two configs" run a.toml b.toml
-try "no subcommand"
-try "unknown subcommand" simulate
+heading "Explicit grains ([[grains]]): Box2D's floats, required keys, counts"
+grain='[[grains]]\ntype = 1\nx_d = 0.0\ny_d = 0.0\n'
+file g_vx.toml "${grain}vx_dps = 1e39\n"
+try 2 "g_vx.toml:5: grains[0].vx_dps" "velocity finite as a double, not as a float (was SIGABRT)" run g_vx.toml
+file g_vy.toml "${grain}vy_dps = -1e39\n"
+try 2 "g_vy.toml:5: grains[0].vy_dps" "negative velocity beyond float" run g_vy.toml
+file g_angle.toml "${grain}angle_rad = 1e300\n"
+try 2 "g_angle.toml:5: grains[0].angle_rad" "angle 1e300 (was SIGABRT)" run g_angle.toml
+file g_omega.toml "${grain}omega_radps = 1e300\n"
+try 2 "g_omega.toml:5: grains[0].omega_radps" "angular velocity 1e300 (was SIGABRT)" run g_omega.toml
+file g_x.toml '[[grains]]\ntype = 1\nx_d = 1e300\ny_d = 0.0\n'
+try 2 "g_x.toml:3: grains[0].x_d" "position 1e300" run g_x.toml
+file g_nan.toml '[[grains]]\ntype = 1\nx_d = 0.0\ny_d = nan\n'
+try 2 "g_nan.toml:4: grains[0].y_d" "position nan" run g_nan.toml
+file g_str.toml '[[grains]]\ntype = 1\nx_d = "left"\ny_d = 0.0\n'
+try 2 "g_str.toml:3: grains[0].x_d" "position a string" run g_str.toml
+file g_nox.toml '[[grains]]\ntype = 1\ny_d = 1.0\n'
+try 2 "g_nox.toml:1: grains[0].x_d: missing" "no x_d (was a silent 0, then unstable)" run g_nox.toml
+file g_noy.toml '[[grains]]\ntype = 1\nx_d = 1.0\n'
+try 2 "g_noy.toml:1: grains[0].y_d: missing" "no y_d" run g_noy.toml
+file g_nopos.toml '[[grains]]\ntype = 1\n[[grains]]\ntype = 2\n'
+try 2 "g_nopos.toml:1: grains[0].x_d: missing" "two grains without positions (were both at 0, 0)" run g_nopos.toml
+file g_n.toml "[scene]\nn_grains = 300\n${grain}"
+try 2 "g_n.toml:2: scene.n_grains" "scene.n_grains contradicts the [[grains]] listed (was ignored)" run g_n.toml
+file g_one.toml "${grain}"
+try 2 "--set scene.n_grains" "--set scene.n_grains against [[grains]]" run g_one.toml --set scene.n_grains=5
+python3 -c "print(''.join('[[grains]]\ntype = 1\nx_d = 0.0\ny_d = 0.0\n' for _ in range(5001)))" > g_many.toml
+try 2 "g_many.toml:1: grains: lists 5001 grains" "5001 explicit grains (the cap is 5000, as scene.n_grains)" run g_many.toml
+file g_out.toml '[[grains]]\ntype = 1\nx_d = 100.0\ny_d = 0.0\n'
+try 2 "grains[0]: centre (100.000000, 0.000000) lies outside the arena" "explicit grain outside the arena" run g_out.toml
+file g_notype.toml '[[grains]]\nx_d = 1.0\ny_d = 0.0\n'
+try 2 "g_notype.toml:1: grains[0].type: missing" "explicit grain without a type" run g_notype.toml
+file g_type3.toml '[[grains]]\ntype = 3\nx_d = 0.0\ny_d = 0.0\n'
+try 2 "g_type3.toml:2: grains[0].type" "explicit grain of type 3" run g_type3.toml
+file g_key.toml "${grain}z_d = 1.0\n"
+try 2 "g_key.toml:5: grains[0].z_d" "explicit grain with an unknown key" run g_key.toml
+file g_table.toml '[grains]\ntype = 1\n'
+try 2 "g_table.toml:1: grains" "[grains] as a table, not [[grains]]" run g_table.toml
+file g_empty.toml 'grains = []\n'
+try 2 "g_empty.toml:1: grains" "an empty grains array" run g_empty.toml
+expect_files=any
+file g_overlap.toml '[stop]\nt_max_s = 0.3\n[[grains]]\ntype = 1\nx_d = 0.0\ny_d = 0.0\n[[grains]]\ntype = 2\nx_d = 0.2\ny_d = 0.0\n'
+try 0 "g_overlap.toml: [[grains]] overlap" "explicit grains overlapping (accepted: the solver pushes them apart)" run g_overlap.toml --out overlap_run
+expect_files=same
+
+heading "Time step and other values that would hang a run"
+file dt_tiny.toml '[physics]\ndt_s = 1e-300\n'
+try 2 "dt_tiny.toml:2: physics.dt_s" "dt 1e-300 (Box2D got a step of 0 and never ended)" run dt_tiny.toml
+file dt_zero.toml '[physics]\ndt_s = 0.0\n'
+try 2 "dt_zero.toml:2: physics.dt_s" "dt 0" run dt_zero.toml
+file dt_small.toml '[physics]\ndt_s = 1e-7\n'
+try 2 "dt_small.toml:2: physics.dt_s" "dt below the 1 µs bound" run dt_small.toml
+try 2 "--set physics.dt_s" "--set dt 1e-300" run --set physics.dt_s=1e-300
+file tmax_big.toml '[stop]\nt_max_s = 1e300\n'
+try 2 "tmax_big.toml:2: stop.t_max_s" "t_max 1e300" run tmax_big.toml
+file period_big.toml '[propulsion]\nperiod_steps = 99999999999\n'
+try 2 "period_big.toml:2: propulsion.period_steps" "impulse period beyond its range" run period_big.toml
+
+heading "--set overrides and flags"
+try 2 "--set scene.n_grains: expected key=value" "--set without =" run --set scene.n_grains
+try 2 "--set n_grains=10: key must be section.name" "--set with a key that is not section.name" run --set n_grains=10
+try 2 "--set sceen.n_grains: sceen" "--set with an unknown section" run --set sceen.n_grains=10
+try 2 "--set scene.n_grain: scene.n_grain" "--set with an unknown key" run --set scene.n_grain=10
+try 2 "--set scene.n_grains: scene.n_grains" "--set with a value of the wrong type" run --set scene.n_grains=many
+try 2 "--set physics.dt_s: physics.dt_s" "--set out of range" run --set physics.dt_s=-1
+try 2 "--set scene=1: key must be section.name" "--set of a section" run --set scene=1
+try 2 "--set stop.t_max_s: stop.t_max_s: the value holds a line break" "--set value with a newline and more TOML (was silently dropped)" run --set $'stop.t_max_s=1\nscene.n_grains=5'
+try 2 "--set scene.mixture: scene.mixture: the value holds a line break" "--set value with a carriage return" run --set $'scene.mixture=DD\r'
+try 2 "--seed: Value abc is not a seed" "--seed not a number" run --seed abc
+try 2 "--seed: Value -1 is not a seed" "--seed negative" run --seed -1
+try 2 "--seed: Value 99999999999999999999 is not a seed" "--seed beyond 64 bits (was blamed on --set scene.seed)" run --seed 99999999999999999999
+try 2 "--seed: Value 4611686018427387905 is not a seed" "--seed just beyond 2^62" run --seed 4611686018427387905
+try 2 "--seed: Value 1e3 is not a seed" "--seed in float notation" run --seed 1e3
+try 2 "--frobnicate" "unknown flag" run --frobnicate
+try 2 "--out: 1 required" "--out without a value" run --out
+try 2 "--out: empty path" "--out '' (was found after the whole run)" run "${fast[@]}" --out ""
+try 2 "b.toml" "two configs" run a.toml b.toml
+try 2 "A subcommand is required" "no subcommand"
+try 2 "unknown command 'simulate'" "unknown subcommand (was 'A subcommand is required')" simulate
+try 2 "unknown command 'Run'" "subcommand in the wrong case" Run
+try 2 "unknown command 'runn'" "misspelt subcommand with arguments" runn --seed 3
 
 heading "XYZ state files (magrains render STATE.xyz)"
 props='Properties=id:I:1:species:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:degree:I:1:velo:R:3:omega:R:1:angle:R:1'
 comment="Lattice=\"10 0 0 0 10 0 0 0 1\" Origin=\"-5 -5 -0.5\" $props pbc=\"F F F\" Time=0.5 step=500 arena_sides=40 arena_circumradius_d=5"
 grain='0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 0 0 0 0 0 0'
-xyz() { printf '%s\n' "$@" > "$xyzname"; }
-state() { xyzname=$1; shift; xyz "$@"; try "$what" render "$xyzname" --out "${xyzname%.xyz}.png"; }
-what="empty file"; : > empty.xyz; try "$what" render empty.xyz --out empty.png
-what="count not a number"; state count_word.xyz "ten" "$comment" "$grain"
-what="negative count"; state count_neg.xyz "-1" "$comment"
-what="count larger than the grains given"; state count_big.xyz "3" "$comment" "$grain"
-what="count smaller than the grains given"; state count_small.xyz "1" "$comment" "$grain" "$grain"
-what="no comment line"; state no_comment.xyz "1"
-what="foreign Properties= (another program's XYZ)"; state foreign.xyz "1" "Properties=species:S:1:pos:R:3" "C 0 0 0"
-what="comment line without Time="; state no_time.xyz "1" "${comment/Time=0.5 /}" "$grain"
-what="arena with 2 sides"; state sides.xyz "1" "${comment/arena_sides=40/arena_sides=2}" "$grain"
-what="grain line with too few columns"; state few_cols.xyz "1" "$comment" "0 type1 0.25 -1 0"
-what="grain line with an extra column"; state extra_col.xyz "1" "$comment" "$grain 7"
-what="species not type1/type2"; state species.xyz "1" "$comment" "${grain/type1/type9}"
-what="unknown shape"; state shape.xyz "1" "$comment" "${grain/disk/square}"
-what="position not a number"; state nan_word.xyz "1" "$comment" "${grain/0.25/abc}"
-what="position nan"; state nan.xyz "1" "$comment" "${grain/0.25/nan}"
-what="position with trailing junk"; state junk.xyz "1" "$comment" "${grain/0.25/0.25x}"
-what="cluster beyond int (was undefined behaviour)"; state cluster_big.xyz "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 1e300 0 0 0 0 0 0"
-what="degree not an integer"; state degree_frac.xyz "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 2.5 0 0 0 0 0"
-try "missing state file" render no_such_state.xyz --out x.png
-mkdir -p not_a_run
-try "folder that is not a run folder" render not_a_run --out x.png
+# state FILE CULPRIT DESCRIPTION LINES...: writes a state file and tries to draw it.
+state() {
+  local f=$1 culprit=$2 what=$3; shift 3
+  printf '%s\n' "$@" > "$f"
+  try 2 "$culprit" "$what" render "$f" --out "${f%.xyz}.png"
+}
+: > empty.xyz
+try 2 "empty.xyz: holds no state" "empty file" render empty.xyz --out empty.png
+state count_word.xyz "count_word.xyz:1:" "count not a number" "ten" "$comment" "$grain"
+state count_neg.xyz "count_neg.xyz:1:" "negative count" "-1" "$comment"
+state count_big.xyz "count_big.xyz:3: file ends after 1 of 3 grains" "count larger than the grains given" "3" "$comment" "$grain"
+state count_small.xyz "count_small.xyz:4:" "count smaller than the grains given" "1" "$comment" "$grain" "$grain"
+state count_huge.xyz "count_huge.xyz:1: 6000 grains: at most 5000" "6000 grains (the bound of scene.n_grains)" "6000" "$comment" "$grain"
+state count_64.xyz "count_64.xyz:1:" "count beyond 64 bits" "99999999999999999999" "$comment" "$grain"
+state no_comment.xyz "no_comment.xyz:1: missing the comment line" "no comment line" "1"
+state foreign.xyz "foreign.xyz:2: Properties= lacks shape:S:1" "foreign Properties= (another program's XYZ)" "1" "Properties=species:S:1:pos:R:3" "C 0 0 0"
+state no_time.xyz "no_time.xyz:2: comment line lacks Time=" "comment line without Time=" "1" "${comment/Time=0.5 /}" "$grain"
+state time_nan.xyz "time_nan.xyz:2: Time=nan" "Time=nan (was accepted)" "1" "${comment/Time=0.5/Time=nan}" "$grain"
+state time_neg.xyz "time_neg.xyz:2: Time=-1" "negative Time (was accepted)" "1" "${comment/Time=0.5/Time=-1}" "$grain"
+state time_inf.xyz "time_inf.xyz:2: Time=inf" "Time=inf" "1" "${comment/Time=0.5/Time=inf}" "$grain"
+state time_word.xyz "time_word.xyz:2: Time=soon is not a number" "Time= a word" "1" "${comment/Time=0.5/Time=soon}" "$grain"
+state step_neg.xyz "step_neg.xyz:2: step=-5" "negative step (was accepted)" "1" "${comment/step=500/step=-5}" "$grain"
+state step_frac.xyz "step_frac.xyz:2: step=1.5" "fractional step" "1" "${comment/step=500/step=1.5}" "$grain"
+state sides2.xyz "sides2.xyz:2: arena_sides=2" "arena with 2 sides" "1" "${comment/arena_sides=40/arena_sides=2}" "$grain"
+state sides_huge.xyz "sides_huge.xyz:2: arena_sides=20000000" "arena_sides=20000000 (was bad_alloc)" "1" "${comment/arena_sides=40/arena_sides=20000000}" "$grain"
+state sides_frac.xyz "sides_frac.xyz:2: arena_sides=40.5" "fractional arena_sides" "1" "${comment/arena_sides=40/arena_sides=40.5}" "$grain"
+state radius_inf.xyz "radius_inf.xyz:2: arena_circumradius_d=inf" "arena_circumradius_d=inf (was accepted)" "1" "${comment/arena_circumradius_d=5/arena_circumradius_d=inf}" "$grain"
+state radius_zero.xyz "radius_zero.xyz:2: arena_circumradius_d=0" "arena radius 0" "1" "${comment/arena_circumradius_d=5/arena_circumradius_d=0}" "$grain"
+state radius_huge.xyz "radius_huge.xyz:2: arena_circumradius_d=1e9" "arena radius beyond scene.arena_diameter_d's bound" "1" "${comment/arena_circumradius_d=5/arena_circumradius_d=1e9}" "$grain"
+state few_cols.xyz "few_cols.xyz:3: expected 19 columns, got 5" "grain line with too few columns" "1" "$comment" "0 type1 0.25 -1 0"
+state extra_col.xyz "extra_col.xyz:3: expected 19 columns, got 20" "grain line with an extra column" "1" "$comment" "$grain 7"
+state species.xyz "species.xyz:3: species" "species not type1/type2" "1" "$comment" "${grain/type1/type9}"
+state shape.xyz "shape.xyz:3: shape" "unknown shape" "1" "$comment" "${grain/disk/square}"
+state nan_word.xyz "nan_word.xyz:3: column 3" "position not a number" "1" "$comment" "${grain/0.25/abc}"
+state pos_nan.xyz "pos_nan.xyz:3: column 3" "position nan" "1" "$comment" "${grain/0.25/nan}"
+state junk.xyz "junk.xyz:3: column 3" "position with trailing junk" "1" "$comment" "${grain/0.25/0.25x}"
+state x_huge.xyz "x_huge.xyz:3: column 3 (x, d)" "grain at x = 1e300 (was accepted)" "1" "$comment" "${grain/0.25/1e300}"
+state y_huge.xyz "y_huge.xyz:3: column 4 (y, d)" "grain at y = -1e39 (finite double, infinite float)" "1" "$comment" "${grain/0.25 -1/0.25 -1e39}"
+state mu_huge.xyz "mu_huge.xyz:3: column 12 (mu)" "dipole 1e39" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1e39 0 0 0 0 0 0 0"
+state velo_huge.xyz "velo_huge.xyz:3: column 15 (vx, d/s)" "velocity 1e39" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 0 1e39 0 0 0 0"
+state omega_huge.xyz "omega_huge.xyz:3: column 18 (omega, rad/s)" "angular velocity 1e300" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 0 0 0 0 1e300 0"
+state angle_huge.xyz "angle_huge.xyz:3: column 19 (angle, rad)" "angle 1e300" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 0 0 0 0 0 1e300"
+state cluster_big.xyz "cluster_big.xyz:3: column 13 is not an integer" "cluster beyond int (was undefined behaviour)" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 1e300 0 0 0 0 0 0"
+state degree_frac.xyz "degree_frac.xyz:3: column 14 is not an integer" "degree not an integer" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 2.5 0 0 0 0 0"
+state long_word.xyz "long_word.xyz:3: species" "a 100 kB word: quoted short" "1" "$comment" "${grain/type1/$(head -c 100000 /dev/zero | tr '\0' 't')}"
+try 2 "no_such_state.xyz: no such file" "missing state file" render no_such_state.xyz --out x.png
+try 2 "/dev/zero: not a regular file" "a device as the state (no endless read)" analyse /dev/zero
+try 2 "a_folder: not a finished run folder (no summary.json)" "folder that is not a run folder" render a_folder --out x.png
+try 2 "count_big.xyz:3:" "analyse: a bad state names its line" analyse count_big.xyz
+try 2 "time_nan.xyz:2: Time=nan" "analyse: Time=nan" analyse time_nan.xyz
 
-heading "Output paths (magrains run --out)"
+heading "Run folders: changed as a whole, incomplete ones refused"
+cp -r run1 half; rm half/summary.json
+try 2 "half: not a finished run folder (no summary.json)" "render a folder without summary.json (a rerun stopped halfway)" render half --out x.png
+cp -r run1 truncated; head -c 200 run1/summary.json > truncated/summary.json
+try 2 "truncated: not a finished run folder (summary.json is truncated or not JSON)" "render a folder with a truncated summary.json" render truncated --out x.png
+cp -r run1 mixed; sed 's/Time=[0-9.e+-]*/Time=0.25/' run1/final.xyz > mixed/final.xyz
+try 2 "mixed: not a finished run folder (final.xyz does not match summary.json" "render a folder whose final.xyz is another run's" render mixed --out x.png
+cp -r run1 mixed_cfg; printf '# edited\n' >> mixed_cfg/config.toml
+try 2 "mixed_cfg: not a finished run folder (config.toml does not match summary.json" "render a folder whose config.toml changed" render mixed_cfg --out x.png
+cp -r run1 nofinal; rm nofinal/final.xyz
+try 2 "nofinal: not a finished run folder (no final.xyz" "render a folder without final.xyz" render nofinal --out x.png
+cp -r run1 foreign_summary; printf '{"mixture": "DD"}\n' > foreign_summary/summary.json
+try 2 "foreign_summary: not a finished run folder (summary.json lacks" "render a folder with a foreign summary.json" render foreign_summary --out x.png
+try 2 "half: not a finished run folder" "render --time on an incomplete folder" render half --time 0 --out x.png
+try 2 "half: not a finished run folder" "gallery of an incomplete folder" gallery half --out x.png
+try 2 "truncated: not a finished run folder" "analyse an incomplete folder" analyse truncated
+
+heading "Output paths (found before simulating)"
 printf 'x\n' > plain_file
-try "--out below a regular file" run "${fast[@]}" --out plain_file/run
-try "--out naming a regular file" run "${fast[@]}" --out plain_file
+try 1 "cannot create folder plain_file/run" "--out below a regular file" run "${fast[@]}" --out plain_file/run
+try 1 "cannot create folder plain_file: a file of that name is in the way" "--out naming a regular file" run "${fast[@]}" --out plain_file
+try 1 "cannot create folder /proc/magrains-run" "--out on a pseudo file system (was found after the run)" run "${fast[@]}" --out /proc/magrains-run
+try 1 "cannot create folder /proc/magrains-sweep" "sweep --out on a pseudo file system" sweep sw_ok.toml --out /proc/magrains-sweep
 mkdir -p ro
 if [ "$(id -u)" -eq 0 ]; then
   if mount -t tmpfs -o ro,size=64k tmpfs ro 2>/dev/null; then mounts+=("$tmp/ro"); fi
 else
   chmod 0555 ro
 fi
-try "read-only folder (read-only mount as root, chmod 0555 otherwise)" run "${fast[@]}" --out ro
-try "folder inside a read-only folder" run "${fast[@]}" --out ro/run
+try 1 "ro" "read-only folder (read-only mount as root, chmod 0555 otherwise)" run "${fast[@]}" --out ro
+try 1 "ro/run" "folder inside a read-only folder" run "${fast[@]}" --out ro/run
+try 2 "--poster ro/p.png: folder ro is not writable" "movie --poster in a read-only folder (was found after the movie)" movie "${fast[@]}" --size 64x48 --out m.mp4 --poster ro/p.png
+try 2 "--poster missing/p.png: folder missing does not exist" "movie --poster in a missing folder" movie "${fast[@]}" --size 64x48 --out m.mp4 --poster missing/p.png
+try 2 "--out missing/m.mp4: folder missing does not exist" "movie --out in a missing folder" movie "${fast[@]}" --size 64x48 --out missing/m.mp4
+try 2 "--out: empty path" "render --out ''" render run1 --out ""
 mkdir -p full
 if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
   mounts+=("$tmp/full")
-  try "full disk (64 KiB tmpfs; summary.json does not fit)" run --set scene.n_grains=200 --set stop.t_max_s=0.3 \
-    --set propulsion.t_off_s=0.2 --out full/run
+  try 1 "cannot write full/run/summary.json: No space left on device" "full disk (64 KiB tmpfs; summary.json does not fit)" run --set scene.n_grains=200 --set stop.t_max_s=0.3 --set propulsion.t_off_s=0.2 --out full/run
   rm -rf full/run
-  try "full disk while streaming trajectory.xyz" run --set scene.n_grains=200 --set stop.t_max_s=0.3 \
-    --set propulsion.t_off_s=0.2 --set output.trajectory_every_steps=10 --out full/traj
-  left=$(ls -A full/traj 2>/dev/null | sed "s/\.tmp\.[0-9]*/.tmp.PID/" | tr "\n" " ")
-  rows+=("| (files left in full/traj after that) | \`ls -A full/traj\` | | $(md_cell "${left:-(none)}") |")
+  try 1 "cannot write full/traj/trajectory.xyz: No space left on device" "full disk while streaming trajectory.xyz" run --set scene.n_grains=200 --set stop.t_max_s=0.3 --set propulsion.t_off_s=0.2 --set output.trajectory_every_steps=10 --out full/traj
+  rm -rf full/traj
+  # A rerun into a finished folder that fills the disk: the folder is then refused as a whole.
+  "$bin" run "${fast[@]}" --out full/rerun 2>/dev/null
+  expect_files=any
+  try 1 "No space left on device" "rerun into a finished folder until the disk is full" run --set scene.n_grains=300 --set stop.t_max_s=0.3 --set propulsion.t_off_s=0.2 --out full/rerun
+  expect_files=same
+  try 2 "full/rerun: not a finished run folder" "render of that folder afterwards: refused, not a mix of two runs" render full/rerun --out x.png
 fi
 
-if "$bin" render --help >/dev/null 2>&1; then
-  heading "Other commands: render"
-  mkdir -p run1
-  "$bin" run "${fast[@]}" --out run1 2>/dev/null
-  try "unknown colour mode" render run1 --color rainbow --out x.png
-  try "bad --size" render run1 --size 100 --out x.png
-  try "zero --size" render run1 --size 0x0 --out x.png
-  try "huge --size" render run1 --size 100000x100000 --out x.png
-  try "--msaa 3" render run1 --msaa 3 --out x.png
-  try "--out not a .png, .svg or .pdf" render run1 --out x.jpg
-  try "--out below a regular file" render run1 --out plain_file/x.png
-  try "--out in a read-only folder" render run1 --out ro/x.png
-  try "config with an unknown key" render unknown_key.toml --out x.png
-  try "--time in a run folder without trajectory.xyz" render run1 --time 1 --out x.png
-  try "--time negative" render run1 --time -1 --out x.png
-  try "--time and --frame together" render run1 --time 1 --frame 0 --out x.png
-  try "--frame beyond the last" render run1/final.xyz --frame 5 --out x.png
-  try "gallery: --cell-px 5" gallery run1 --cell-px 5 --out x.png
-  try "gallery: --out not a picture" gallery run1 --out x.jpg
-fi
-if "$bin" movie --help >/dev/null 2>&1; then
-  heading "Other commands: movie"
-  fast=("${fast[@]}" --size 64x48)
-  try "--fps 0" movie "${fast[@]}" --fps 0
-  try "bad --size" movie "${fast[@]}" --size big
-  try "--crf 99" movie "${fast[@]}" --crf 99
-  try "unknown --preset" movie "${fast[@]}" --preset warp
-  try "unknown --color" movie "${fast[@]}" --color degree
-  try "--out not an .mp4" movie "${fast[@]}" --out x.avi
-  try "--out in a read-only folder" movie "${fast[@]}" --out ro/x.mp4
-  try "config with a syntax error" movie syntax.toml
-  try "--from a missing trajectory" movie --from no_such.xyz --out x.mp4
-  try "--from with a CONFIG" movie syntax.toml --from no_such.xyz --out x.mp4
-fi
-if "$bin" sweep --help >/dev/null 2>&1; then
-  heading "Other commands: sweep, collect, plot"
-  file sw_nosweep.toml '[scene]\nn_grains = 20\n'
-  try "sweep file without [sweep]" sweep sw_nosweep.toml --dry-run
-  file sw_key.toml '[sweep]\nmixtures = ["DD"]\n'
-  try "unknown sweep key" sweep sw_key.toml --dry-run
-  file sw_mix.toml '[sweep]\nmixture = ["DD", "XX"]\n'
-  try "unknown mixture on an axis" sweep sw_mix.toml --dry-run
-  file sw_empty.toml '[sweep]\ndipole_ratio = []\n'
-  try "empty axis" sweep sw_empty.toml --dry-run
-  file sw_dup.toml '[sweep]\ndipole_ratio = [1, 1]\n'
-  try "value listed twice" sweep sw_dup.toml --dry-run
-  file sw_seeds.toml '[sweep]\nseeds = 0\n'
-  try "no seeds" sweep sw_seeds.toml --dry-run
-  file sw_range.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1, 500]\nmix_ratio = [1.0]\nseeds = 1\n'
-  try "axis value out of range" sweep sw_range.toml --dry-run
-  file sw_extra.toml '[sweep]\n"physics.dt" = [0.001]\n'
-  try "extra axis with an unknown key" sweep sw_extra.toml --dry-run
-  file sw_base.toml '[sweep]\nbase = "missing.toml"\n'
-  try "missing base config" sweep sw_base.toml --dry-run
-  file sw_nl.toml '[sweep]\nmixture = ["DD", "\\n"]\n'
-  try "string holding a newline" sweep sw_nl.toml --dry-run
-  file sw_syntax.toml '[sweep]\nmixture = n\n'
-  try "syntax error quoting a newline" sweep sw_syntax.toml --dry-run
-  file sw_ok.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n'
-  try "--shard 3/2" sweep sw_ok.toml --shard 3/2 --dry-run
-  try "--shard x" sweep sw_ok.toml --shard x --dry-run
-  try "--jobs 0" sweep sw_ok.toml --jobs 0 --dry-run
-  try "missing sweep file" sweep no_such_sweep.toml
-  try "collect: missing folder" collect no_such_folder
-  try "collect: folder without runs" collect a_folder
-  try "plot: missing aggregate.csv" plot no_such.csv
-  printf 'a,b\n1,2\n' > bad_aggregate.csv
-  try "plot: a CSV that is not an aggregate" plot bad_aggregate.csv --out fig.png
-  try "plot: --out not a .png, .pdf or .svg" plot bad_aggregate.csv --out fig.jpg
-  try "plot: --spread wide" plot bad_aggregate.csv --spread wide
-fi
-if "$bin" check --help >/dev/null 2>&1; then
-  heading "Other commands: check"
-  try "check: missing folder" check no_such_folder
-  try "check: folder without scenes" check a_folder
-  try "check: --jobs 0" check a_folder --jobs 0
-fi
+heading "Numeric flags: finite and in range"
+try 2 "--hold: Value nan not a finite number" "movie --hold nan (passed a 0..60 check)" movie "${fast[@]}" --size 64x48 --hold nan
+try 2 "--hold: Value inf not a finite number" "movie --hold inf" movie "${fast[@]}" --size 64x48 --hold inf
+try 2 "--hold: Value -1 not a finite number" "movie --hold -1" movie "${fast[@]}" --size 64x48 --hold -1
+try 2 "--fps: Value 0 not in range 1 to 240" "movie --fps 0" movie "${fast[@]}" --size 64x48 --fps 0
+try 2 "--crf: Value 99 not in range 0 to 51" "movie --crf 99" movie "${fast[@]}" --size 64x48 --crf 99
+try 2 "--every: Value 0 not in range" "movie --every 0" movie "${fast[@]}" --size 64x48 --every 0
+try 2 "--bench-frames: Value 0 not in range" "render --bench-frames 0 (printed nonsense)" render --bench --bench-frames 0
+try 2 "--bench-frames: Value -3 not in range" "render --bench-frames -3" render --bench --bench-frames -3
+try 2 "--time nan: expected a finite time" "render --time nan" render run1 --time nan --out x.png
+try 2 "--time -1: expected a finite time" "render --time negative" render run1 --time -1 --out x.png
+try 2 "--frame -1: expected a frame index" "render --frame -1" render run1/final.xyz --frame -1 --out x.png
+try 2 "--msaa 3: expected 1, 2, 4, 8 or 16" "render --msaa 3" render run1 --msaa 3 --out x.png
+try 2 "--size '0x0'" "render --size 0x0" render run1 --size 0x0 --out x.png
+try 2 "--size '100000x100000'" "render --size huge" render run1 --size 100000x100000 --out x.png
+try 2 "--size 'nanxnan'" "render --size nanxnan" render run1 --size nanxnan --out x.png
+try 2 "--columns: Value 0 not in range 1 to 12" "gallery --columns 0 (was clamped)" gallery run1 --columns 0 --out x.png
+try 2 "--columns: Value 13 not in range 1 to 12" "gallery --columns 13" gallery run1 --columns 13 --out x.png
+try 2 "--font-scale: Value nan not a finite number" "gallery --font-scale nan" gallery run1 --font-scale nan --out x.png
+try 2 "--cell-px: Value 5 not in range 100 to 2000" "gallery --cell-px 5" gallery run1 --cell-px 5 --out x.png
+try 2 "--render-ms: Value nan not a finite number" "bench-video --render-ms nan" bench-video --quick --render-ms nan
+try 2 "--seeds: Value 1 not in range 2 to 1000" "bench --seeds 1" bench --seeds 1
+try 2 "--jobs: Value 0 not in range 1 to 256" "bench --jobs 0" bench --jobs 0
+try 2 "--jobs: Value 0 not in range 1 to 1024" "check --jobs 0" check a_folder --jobs 0
+try 2 "--jobs: Value 0 not in range 1 to 1024" "panel -j 0" panel no_grid.toml -j 0
+
+heading "Other commands: render, gallery, movie"
+try 2 "unknown colour mode 'rainbow'" "unknown colour mode" render run1 --color rainbow --out x.png
+try 2 "--out x.jpg: the file name must end in .png, .svg or .pdf" "--out not a .png, .svg or .pdf" render run1 --out x.jpg
+try 2 "--out plain_file/x.png: folder plain_file does not exist" "--out below a regular file" render run1 --out plain_file/x.png
+try 2 "--out ro/x.png: folder ro is not writable" "--out in a read-only folder" render run1 --out ro/x.png
+try 2 "unknown_key.toml:2: scene.n_grain" "config with an unknown key" render unknown_key.toml --out x.png
+try 2 "run1: no trajectory.xyz" "--time in a run folder without trajectory.xyz" render run1 --time 1 --out x.png
+try 2 "render: give --time or --frame, not both" "--time and --frame together" render run1 --time 1 --frame 0 --out x.png
+try 2 "--frame 5: run1/final.xyz has 1 frame" "--frame beyond the last" render run1/final.xyz --frame 5 --out x.png
+try 2 "--out x.jpg: the file name must end in .png, .svg or .pdf" "gallery: --out not a picture" gallery run1 --out x.jpg
+try 2 "--size: At Most 1 required but received 2" "movie: --size twice" movie "${fast[@]}" --size 64x48 --size big
+try 2 "unknown x264 preset 'warp'" "movie: unknown --preset" movie "${fast[@]}" --size 64x48 --preset warp
+try 2 "--color 'degree' must be type or cluster" "movie: unknown --color" movie "${fast[@]}" --size 64x48 --color degree
+try 2 "--out x.avi: the file name must end in .mp4" "movie: --out not an .mp4" movie "${fast[@]}" --size 64x48 --out x.avi
+try 2 "--out ro/x.mp4: folder ro is not writable" "movie: --out in a read-only folder" movie "${fast[@]}" --size 64x48 --out ro/x.mp4
+try 2 "syntax.toml:1:" "movie: config with a syntax error" movie syntax.toml
+try 2 "no_such.xyz: cannot open state file" "movie: --from a missing trajectory" movie --from no_such.xyz --out x.mp4
+try 2 "movie: --from films a saved trajectory" "movie: --from with a CONFIG" movie syntax.toml --from no_such.xyz --out x.mp4
+try 2 "time_nan.xyz:2: Time=nan" "movie: --from a trajectory with a bad header" movie --from time_nan.xyz --out x.mp4
+
+heading "Sweeps"
+file sw_nosweep.toml '[scene]\nn_grains = 20\n'
+try 2 "sw_nosweep.toml: sweep: missing [sweep] table" "sweep file without [sweep]" sweep sw_nosweep.toml --dry-run
+file sw_key.toml '[sweep]\nmixtures = ["DD"]\n'
+try 2 "sw_key.toml:2: sweep.mixtures: unknown key" "unknown sweep key" sweep sw_key.toml --dry-run
+file sw_mix.toml '[sweep]\nmixture = ["DD", "XX"]\n'
+try 2 "sw_mix.toml:2: sweep.mixture: unknown mixture XX" "unknown mixture on an axis" sweep sw_mix.toml --dry-run
+file sw_mixnum.toml '[sweep]\nmixture = [1]\n'
+try 2 "sw_mixnum.toml:2: sweep.mixture: unknown mixture 1" "a number as a mixture" sweep sw_mixnum.toml --dry-run
+file sw_empty.toml '[sweep]\ndipole_ratio = []\n'
+try 2 "sw_empty.toml:2: sweep.dipole_ratio: empty axis" "empty axis" sweep sw_empty.toml --dry-run
+file sw_dup.toml '[sweep]\ndipole_ratio = [1, 1]\n'
+try 2 "sw_dup.toml:2: sweep.dipole_ratio: value 1 listed twice" "value listed twice" sweep sw_dup.toml --dry-run
+file sw_same.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1, 1.0]\nmix_ratio = [1.0]\nseeds = 2\n'
+try 2 "sw_same.toml:3: sweep.dipole_ratio: values 1 and 1.0 give the same scene" "[1, 1.0]: one scene twice (was one folder counted as n = 2)" sweep sw_same.toml --dry-run
+file sw_same2.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1, 1.0, 1e0]\nseeds = 1\n'
+try 2 "sw_same2.toml:4: sweep.mix_ratio: value 1 listed twice" "[1, 1.0, 1e0] on mix_ratio (1.0 and 1e0 are one TOML value)" sweep sw_same2.toml --dry-run
+file sw_same3.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n"physics.grain_friction" = [0.5, 5e-1]\n'
+try 2 "sw_same3.toml:6: physics.grain_friction: value 0.5 listed twice" "an extra axis [0.5, 5e-1]" sweep sw_same3.toml --dry-run
+file sw_seeds.toml '[sweep]\nseeds = 0\n'
+try 2 "sw_seeds.toml:2: sweep.seeds" "no seeds" sweep sw_seeds.toml --dry-run
+file sw_seeds_max.toml '[sweep]\nseeds = 1000000\n'
+try 2 "sw_seeds_max.toml: sweep: 60000000 runs" "seeds = 1000000 on the 60 default points (was bad_alloc)" sweep sw_seeds_max.toml --dry-run
+file sw_seeds_over.toml '[sweep]\nseeds = 1000001\n'
+try 2 "sw_seeds_over.toml:2: sweep.seeds" "seeds above the documented 1000000" sweep sw_seeds_over.toml --dry-run
+file sw_seed_dup.toml '[sweep]\nseeds = [1, 2, 1]\n'
+try 2 "sw_seed_dup.toml:2: sweep.seeds: seed 1 listed twice" "a seed listed twice" sweep sw_seed_dup.toml --dry-run
+file sw_seed_neg.toml '[sweep]\nseeds = [-1]\n'
+try 2 "sw_seed_neg.toml:2: sweep.seeds" "a negative seed" sweep sw_seed_neg.toml --dry-run
+file sw_range.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1, 500]\nmix_ratio = [1.0]\nseeds = 1\n'
+try 2 "sw_range.toml:3: scene.dipole_ratio" "axis value out of range" sweep sw_range.toml --dry-run
+file sw_inline.toml '[sweep]\nmixture = ["DD"]\n[physics]\ndt_s = 1e-300\n'
+try 2 "sw_inline.toml:4: physics.dt_s" "inline scene key out of range" sweep sw_inline.toml --dry-run
+file sw_extra.toml '[sweep]\n"physics.dt" = [0.001]\n'
+try 2 "sw_extra.toml:2: physics.dt: unknown key" "extra axis with an unknown key" sweep sw_extra.toml --dry-run
+file sw_extra_range.toml '[sweep]\nmixture = ["DD"]\n"physics.grain_friction" = [0.5, 50.0]\n'
+try 2 "sw_extra_range.toml:3: physics.grain_friction" "extra axis value out of range" sweep sw_extra_range.toml --dry-run
+file sw_seedaxis.toml '[sweep]\n"scene.seed" = [1, 2]\n'
+try 2 "sw_seedaxis.toml:2: scene.seed: give seeds as sweep.seeds" "scene.seed as an axis" sweep sw_seedaxis.toml --dry-run
+file sw_grains.toml '[sweep]\nmixture = ["DD"]\n[[grains]]\ntype = 1\n'
+try 2 "sw_grains.toml:3: grains" "[[grains]] in a sweep file" sweep sw_grains.toml --dry-run
+file sw_base.toml '[sweep]\nbase = "missing.toml"\n'
+try 2 "sw_base.toml:2: sweep.base: base config missing.toml: cannot open config file" "missing base config" sweep sw_base.toml --dry-run
+file sw_base_dir.toml '[sweep]\nbase = "."\n'
+try 2 "sw_base_dir.toml:2: sweep.base: base config .: is a folder" "base = \".\" (was read as empty: the default scene ran)" sweep sw_base_dir.toml --dry-run
+file sw_base_dev.toml '[sweep]\nbase = "/dev/zero"\n'
+try 2 "sw_base_dev.toml:2: sweep.base: base config /dev/zero: not a regular file" "base = /dev/zero" sweep sw_base_dev.toml --dry-run
+file sw_base_bad.toml '[sweep]\nbase = "unknown_key.toml"\nmixture = ["DD"]\n'
+try 2 "unknown_key.toml:2: scene.n_grain" "base config with an unknown key" sweep sw_base_bad.toml --dry-run
+file sw_nl.toml '[sweep]\nmixture = ["DD", "\\n"]\n'
+try 2 'sw_nl.toml:2: sweep.mixture: string "\n" holds a control character' "string holding a newline" sweep sw_nl.toml --dry-run
+file sw_esc.toml '[sweep]\nmixture = ["DD"]\n"physics.base_friction" = ["seed\\u001b[31m"]\n'
+try 2 "sw_esc.toml:3: physics.base_friction" "string holding an escape sequence" sweep sw_esc.toml --dry-run
+file sw_syntax.toml '[sweep]\nmixture = n\n'
+try 2 "sw_syntax.toml:2:" "syntax error quoting a newline" sweep sw_syntax.toml --dry-run
+file sw_dense.toml '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n"scene.n_grains" = [300, 3000]\n'
+try 2 "sw_dense.toml: point DD_mu1_phi1_n_grains-3000_seed01: scene.n_grains: cannot place 3000 grains" "a point that cannot be placed (passed --dry-run, stopped the sweep halfway)" sweep sw_dense.toml --dry-run
+{ printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n'
+  for k in grain_friction wall_friction grain_restitution wall_restitution restitution_threshold_mps base_friction_coefficient \
+           magnetic_prefactor gravity_mps2 velocity_iterations position_iterations; do
+    printf '"physics.%s" = [0.123456, 0.234567]\n' "$k"
+  done
+  printf '"propulsion.impulse_force_fw" = [1.23456, 2.34567]\n"propulsion.lab_direction_rad" = [0.123456, 0.234567]\n'
+} > sw_long.toml
+sed -i 's/"physics.velocity_iterations" = .*/"physics.velocity_iterations" = [11, 12]/; s/"physics.position_iterations" = .*/"physics.position_iterations" = [11, 12]/' sw_long.toml
+try 2 "sw_long.toml: sweep: the run folder name" "a run folder name over 255 bytes (passed --dry-run, stopped the sweep)" sweep sw_long.toml --dry-run
+try 2 "--shard 3/2: I must be between 1 and N = 2" "--shard 3/2" sweep sw_ok.toml --shard 3/2 --dry-run
+try 2 "--shard x: expected I/N" "--shard x" sweep sw_ok.toml --shard x --dry-run
+try 2 "--shard 0/0: N must be at least 1" "--shard 0/0" sweep sw_ok.toml --shard 0/0 --dry-run
+try 2 "--shard 1/99999999999: expected I/N" "--shard beyond int" sweep sw_ok.toml --shard 1/99999999999 --dry-run
+try 2 "--jobs: Value 0 not in range 1 to 1024" "--jobs 0" sweep sw_ok.toml --jobs 0 --dry-run
+try 2 "no_such_sweep.toml: cannot open sweep file" "missing sweep file" sweep no_such_sweep.toml
+try 2 "a_folder: is a folder, not a sweep file" "a folder as the sweep file" sweep a_folder
+try 2 "/dev/zero: not a regular file" "/dev/zero as the sweep file" sweep /dev/zero
+
+heading "collect and plot (aggregate.csv from elsewhere: no injection)"
+try 2 "no_such_folder: not a folder" "collect: missing folder" collect no_such_folder
+try 2 "a_folder: no finished sweep runs found" "collect: folder without runs" collect a_folder
+try 2 "no_such.csv: cannot open table" "plot: missing aggregate.csv" plot no_such.csv
+printf 'a,b\n1,2\n' > bad_aggregate.csv
+try 2 "bad_aggregate.csv: missing column mixture" "plot: a CSV that is not an aggregate" plot bad_aggregate.csv --out fig.png
+try 2 "--out fig.jpg: the file name must end in .png, .pdf or .svg" "plot: --out not a .png, .pdf or .svg" plot bad_aggregate.csv --out fig.jpg
+try 2 "--spread: wide not in {band,bars,none}" "plot: --spread wide" plot bad_aggregate.csv --spread wide
+try 2 "--band: wide not in {sd,se}" "plot: --band wide" plot bad_aggregate.csv --band wide
+printf 'point,mixture,dipole_ratio,mix_ratio,n\n"p","DD\nset output '"'"'|touch injected'"'"'",1,1,1\n' > inject.csv
+try 2 "inject.csv:2: a cell holds a control character" "plot: a quoted cell with a newline and gnuplot commands (ran shell commands)" plot inject.csv --out fig.png
+printf 'point,mixture,dipole_ratio,mix_ratio,n\np,DD\x1b[2J,1,1,1\n' > escape.csv
+try 2 "escape.csv:2: a cell holds a control character" "plot: a cell with a terminal escape" plot escape.csv --out fig.png
+printf 't_s,k\n0,"1\n!touch injected"\n' > series_inject.csv
+try 2 "series_inject.csv:2: a cell holds a control character" "plot: series.csv with a newline in a cell" plot series_inject.csv --out s.png
+printf 'point,mixture\n"a,b\n' > unclosed.csv
+try 2 "unclosed.csv:" "plot: an unclosed quote" plot unclosed.csv --out fig.png
+try 2 "/dev/zero: not a regular file" "plot: /dev/zero as the table" plot /dev/zero --out fig.png
+
+heading "check"
+try 2 "no_such_folder: not a folder of scene configs" "check: missing folder" check no_such_folder
+try 2 "a_folder: no scene config" "check: folder without scenes" check a_folder
+mkdir -p ck_key ck_range ck_syntax ck_scene
+printf '[stop]\nt_max_s = 0.3\n' > ck_key/a.toml; cp ck_key/a.toml ck_range/a.toml; cp ck_key/a.toml ck_syntax/a.toml
+file ck_key/check.toml 'yiq = 0.1\n'
+try 2 "ck_key/check.toml:1: yiq: not a tolerance" "check.toml: unknown key" check ck_key
+file ck_range/check.toml 'max_diff_fraction = 2.0\n'
+try 2 "ck_range/check.toml:1: max_diff_fraction" "check.toml: value out of range" check ck_range
+file ck_syntax/check.toml 'k1_abs = \n'
+try 2 "ck_syntax/check.toml:1:" "check.toml: syntax error" check ck_syntax
+file ck_scene/a.toml '[physics]\ndt_s = 1e-300\n'
+try 2 "ck_scene/a.toml:2: physics.dt_s" "check: a scene with a bad value" check ck_scene
+
+heading "panel grids"
+grid='mixtures = ["DD"]\nmix_ratios = [1.0]\nruns = "panel_runs"\n'
+file p_key.toml "${grid}colour = \"type\"\n"
+try 2 "p_key.toml:4: colour: unknown key" "panel: unknown key" panel p_key.toml --out p.png
+file p_mix.toml 'mixtures = ["XX"]\nmix_ratios = [1.0]\n'
+try 2 "p_mix.toml:1: mixtures: expected one of" "panel: unknown mixture (was blamed on --set scene.mixture)" panel p_mix.toml --out p.png
+file p_ratio.toml 'mixtures = ["DD"]\nmix_ratios = [0]\n'
+try 2 "p_ratio.toml:2: mix_ratios" "panel: mix ratio 0" panel p_ratio.toml --out p.png
+file p_ratio_nan.toml 'mixtures = ["DD"]\nmix_ratios = [nan]\n'
+try 2 "p_ratio_nan.toml:2: mix_ratios" "panel: mix ratio nan" panel p_ratio_nan.toml --out p.png
+file p_mu.toml "${grid}dipole_ratio = 500\n"
+try 2 "p_mu.toml:4: dipole_ratio: scene.dipole_ratio" "panel: dipole ratio out of range (names the grid line)" panel p_mu.toml --out p.png
+file p_mu_nan.toml "${grid}dipole_ratio = nan\n"
+try 2 "p_mu_nan.toml:4: dipole_ratio" "panel: dipole ratio nan" panel p_mu_nan.toml --out p.png
+file p_set.toml "${grid}set = [\"physics.dt_s=1e-300\"]\n"
+try 2 "p_set.toml:4: set: physics.dt_s" "panel: a bad set entry names the grid line (was a --set never typed)" panel p_set.toml --out p.png
+file p_set_nl.toml "${grid}set = [\"stop.t_max_s=1\\\\nscene.n_grains=5\"]\n"
+try 2 "p_set_nl.toml:4: set: stop.t_max_s: the value holds a line break" "panel: a set entry with a newline" panel p_set_nl.toml --out p.png
+file p_set_key.toml "${grid}set = [\"n_grains=5\"]\n"
+try 2 "p_set_key.toml:4: set: n_grains=5: key must be section.name" "panel: a set entry without a section" panel p_set_key.toml --out p.png
+file p_font.toml "${grid}font_scale = 9\n"
+try 2 "p_font.toml:4: font_scale" "panel: font_scale 9" panel p_font.toml --out p.png
+file p_cell.toml "${grid}cell_px = 5\n"
+try 2 "p_cell.toml:4: cell_px" "panel: cell_px 5" panel p_cell.toml --out p.png
+file p_seed.toml "${grid}seed = -1\n"
+try 2 "p_seed.toml:4: seed" "panel: negative seed" panel p_seed.toml --out p.png
+file p_color.toml "${grid}color = \"rainbow\"\n"
+try 2 "p_color.toml: color:" "panel: unknown colour" panel p_color.toml --out p.png
+file p_base.toml "${grid}base_config = \"missing.toml\"\n"
+try 2 "missing.toml: cannot open config file" "panel: missing base config" panel p_base.toml --out p.png
+file p_nomix.toml 'mix_ratios = [1.0]\n'
+try 2 "p_nomix.toml: mixtures: missing" "panel: no mixtures" panel p_nomix.toml --out p.png
+file p_ok.toml "${grid}"
+try 2 "--out p.jpg: the file name must end in .png, .svg or .pdf" "panel: --out not a picture" panel p_ok.toml --out p.jpg
+try 2 "no_grid.toml: cannot open panel grid file" "panel: missing grid file" panel no_grid.toml --out p.png
+try 2 "/dev/zero: not a regular file" "panel: /dev/zero as the grid" panel /dev/zero --out p.png
 
 cd "$repo"
-{
-  echo "# Bad inputs and what magrains says"
-  echo
-  echo "Generated by \`scripts/bad-inputs.sh\` (do not edit by hand): every row ran the real binary"
-  echo "(magrains $("$bin" --version 2>/dev/null | awk '{print $2}')) in a scratch folder. Exit 2 is a bad input, 1 a failure of the"
-  echo "environment (unwritable or full disk), as src/core/error.hpp defines. Progress lines are"
-  echo "left out of the last column; ⏎ marks a line break in what the tool said. A row marked"
-  echo "**check** exited 0 or above 2, or said more than one line: each is a defect to fix. A row"
-  echo "marked (warned) was accepted on purpose, with a warning as its first line."
-  echo
-  echo "Defects marked: $defects."
-  printf '%s\n' "${rows[@]}"
-} > "$doc.tmp"
-mv "$doc.tmp" "$doc"
-echo "bad-inputs: wrote $doc ($defects rows marked check)"
+if [ "$failed" -gt 0 ]; then
+  printf 'bad-inputs: %s\n' "${failures[@]}" >&2
+fi
+echo "bad-inputs: $cases cases, $failed failed" >&2
+if [ "$check_only" -eq 0 ]; then
+  {
+    echo "# Bad inputs and what magrains says"
+    echo
+    echo "Generated by \`scripts/bad-inputs.sh\` (do not edit by hand; \`--check\` runs the same cases as"
+    echo "the CTest \`bad_inputs\`): every row ran the real binary (magrains"
+    echo "$("$bin" --version 2>/dev/null | awk '{print $2}')) in a scratch folder and asserted the exit status (2 a bad input, 1 a"
+    echo "failure of the environment, as src/core/error.hpp defines), one line naming the file, key,"
+    echo "line or flag at fault, and the files left: the scratch folder byte for byte as before the"
+    echo "case, unless the row says otherwise. Progress lines are left out of the last column; ⏎"
+    echo "marks a line break. A row marked (warned) was accepted on purpose, with a warning as its"
+    echo "first line; a row marked **FAILED** says what did not hold."
+    echo
+    echo "Cases: $cases. Failed: $failed."
+    printf '%s\n' "${rows[@]}"
+  } > "$doc.tmp"
+  mv "$doc.tmp" "$doc"
+  echo "bad-inputs: wrote $doc" >&2
+fi
+exit "$(( failed > 125 ? 125 : failed ))"

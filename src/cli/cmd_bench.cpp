@@ -3,6 +3,7 @@
 
 #include "bench/speed_vs_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 
 namespace mg::cli {
@@ -14,7 +15,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>("docs/bench");
   cmd->add_option("--seeds", opt->seeds, "Runs per variant")->check(CLI::Range(2, 1000))->capture_default_str();
   cmd->add_option("--jobs", opt->jobs, "Runs in parallel (1 keeps timings clean)")->check(CLI::Range(1, 256))->capture_default_str();
-  cmd->add_option("--out", *out, "Output folder")->capture_default_str();
+  cmd->add_option("--out", *out, "Output folder")->capture_default_str()->check(non_empty_path());
   cmd->add_option("--only", opt->only, "Setting groups to vary: dt iterations cutoff precision friction sleep min_time")
       ->check(CLI::IsMember({"dt", "iterations", "cutoff", "precision", "friction", "sleep", "min_time"}));
   auto sets = std::make_shared<std::vector<std::string>>();

@@ -4,6 +4,7 @@
 
 #include "check/check_run.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/interrupt.hpp"
 
 namespace mg::cli {
@@ -19,8 +20,8 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("dir", *dir, "Folder of scene configs (NAME.toml beside NAME.golden.png, NAME.golden.json)")
       ->required();
   cmd->add_flag("--update", o->update, "Write goldens that are missing or differ, and say which changed");
-  cmd->add_option("--out", *out, "Folder for the evidence of failures (default: DIR/check-out)");
-  cmd->add_option("--report", *report, "Report file, .html or .md (default: OUT/report.html)");
+  cmd->add_option("--out", *out, "Folder for the evidence of failures (default: DIR/check-out)")->check(non_empty_path());
+  cmd->add_option("--report", *report, "Report file, .html or .md (default: OUT/report.html)")->check(non_empty_path());
   cmd->add_option("--jobs,-j", o->jobs, "Scenes simulated at once (default: one per hardware thread)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet,-q", *quiet, "No progress line");

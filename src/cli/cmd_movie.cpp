@@ -48,8 +48,8 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--preset", opt->preset, "x264 preset (ultrafast .. veryslow)")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "Encoder threads, 0 = automatic")->capture_default_str()->check(CLI::Range(0, 64));
   cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str()->check(finite_range(0, 60));
-  cmd->add_option("--poster", *poster, "Also write the last frame as this PNG");
-  cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str();
+  cmd->add_option("--poster", *poster, "Also write the last frame as this PNG")->check(non_empty_path());
+  cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str()->check(non_empty_path());
   cmd->callback([args, opt, size, color, out, poster, from, &exit_code] {
     std::vector<State> frames;
     SceneConfig config;

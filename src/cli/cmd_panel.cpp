@@ -13,6 +13,7 @@
 
 #include "analysis/analysis.hpp"
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
@@ -226,7 +227,7 @@ void add_panel_command(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(2);
   cmd->add_option("grid", *grid, "GRID.toml (docs/rendering.md, \"Panels\")")->required();
-  cmd->add_option("--out", *out, "Output .png, .svg or .pdf (default: the grid's out key, else GRID.png)");
+  cmd->add_option("--out", *out, "Output .png, .svg or .pdf (default: the grid's out key, else GRID.png)")->check(non_empty_path());
   cmd->add_option("-j,--jobs", *jobs, "Simulations run in parallel")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->callback([grid, out, jobs, &exit_code] {
     GridSpec g = parse_grid(*grid);

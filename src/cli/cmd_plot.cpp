@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/error.hpp"
 #include "sweep/csv_table.hpp"
 #include "sweep/figures.hpp"
@@ -29,6 +30,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "Figure 3 as .png, .pdf or .svg (its .dat and .gp beside it); for a series.csv default "
                   "series.png beside it")
       ->capture_default_str()
+      ->check(non_empty_path())
       ->each([a](const std::string&) { a->out_given = true; });
   cmd->add_option("--band", a->band, "Shaded band: sd (over seeds) or se (standard error of the mean)")
       ->check(CLI::IsMember({"sd", "se"}))

@@ -137,7 +137,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-headings", a->no_headings, "Leave out the heading marks (triangle vertex 0, disk axis)");
   cmd->add_flag("--transparent", a->transparent, "Transparent background (RGBA PNG)");
   cmd->add_option("--size", a->size, "Image size WxH in pixels")->capture_default_str();
-  cmd->add_option("--out", a->out, "Output .png, .svg or .pdf (default: RUN_DIR/final.png, STATE.png, CONFIG.png)");
+  cmd->add_option("--out", a->out, "Output .png, .svg or .pdf (default: RUN_DIR/final.png, STATE.png, CONFIG.png)")->check(non_empty_path());
   cmd->add_option("--title", a->title, "Title (default: mixture and ratios from the config)");
   cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)");
   cmd->add_option("--frame", a->frame, "Draw this trajectory frame (0 = the first)");

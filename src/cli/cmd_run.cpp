@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/scene_args.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -19,27 +20,36 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SceneArgs>();
   auto out = std::make_shared<std::string>("out/run");
   add_scene_args(*cmd, *args);
-  cmd->add_option("--out", *out, "Output folder")->capture_default_str();
+  cmd->add_option("--out", *out, "Output folder")->capture_default_str()->check(non_empty_path());
   cmd->callback([args, out, &exit_code] {
     const SceneConfig config = resolve_scene(*args);
     const int every = config.series_every_steps;
     run::SeriesRecorder series(every);
-    if (out->empty()) throw InputError("--out: empty path (give the run folder to write)");
     check_directory_writable(*out);  // found before the simulation, not after it
     install_interrupt_handler();
     run::RunOptions opt;
     opt.interrupt = interrupt_flag();
     opt.trajectory_path = std::filesystem::path(*out) / "trajectory.xyz";
-    // trajectory.xyz is streamed into the folder during the run: mark it unfinished first.
-    if (config.trajectory_every_steps > 0) run::begin_run_folder(*out);
     if (every > 0) opt.on_step = [&](const physics::Simulation& sim) { series.sample(sim); };
-    const run::RunResult r = run::run_scene(config, opt);
-    std::vector<std::pair<std::string, std::string>> extra;
-    if (every > 0) {
-      series.finish(r.initial_state, r.final_state, r.final_kinetic_energy_J);
-      extra.emplace_back("series.csv", run::series_csv(series.rows()));
+    // A run folder this command creates is removed again when the run fails (a full disk):
+    // nothing is left half-written. A folder that existed stays, marked unfinished.
+    const bool fresh = !std::filesystem::exists(*out);
+    run::RunResult r;
+    try {
+      // trajectory.xyz is streamed into the folder during the run: mark it unfinished first.
+      if (config.trajectory_every_steps > 0) run::begin_run_folder(*out);
+      r = run::run_scene(config, opt);
+      std::vector<std::pair<std::string, std::string>> extra;
+      if (every > 0) {
+        series.finish(r.initial_state, r.final_state, r.final_kinetic_energy_J);
+        extra.emplace_back("series.csv", run::series_csv(series.rows()));
+      }
+      run::write_run_folder(*out, r, extra);
+    } catch (...) {
+      std::error_code ec;
+      if (fresh) std::filesystem::remove_all(*out, ec);
+      throw;
     }
-    run::write_run_folder(*out, r, extra);
     std::fprintf(stderr, "magrains: wrote %s/{config.toml,summary.json,final.xyz%s}\n", out->c_str(),
                  every > 0 ? ",series.csv" : "");
     exit_code = 0;

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
@@ -27,12 +28,13 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<Args>();
   cmd->add_option("sweep", a->file, "Sweep file (TOML, docs/sweeps.md)")->required();
   cmd->add_option("--out", a->out, "Output folder: one run folder per point, results.csv, aggregate.csv")
-      ->capture_default_str();
+      ->capture_default_str()->check(non_empty_path());
   cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", a->shard, "Run only shard I of N (I/N, 1 <= I <= N); merge with `magrains collect`");
   cmd->add_option("--tables", a->tables,
                   "Where to write results.csv, aggregate.csv, cluster_sizes.csv (default: --out; use it when several "
-                  "sweeps share one run folder)");
+                  "sweeps share one run folder)")
+      ->check(non_empty_path());
   cmd->add_flag("--dry-run", a->dry_run, "List the run folders of the points and exit");
   cmd->callback([a, &exit_code] {
     const sweep::SweepSpec spec = sweep::load_sweep_file(a->file);

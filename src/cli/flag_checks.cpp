@@ -26,6 +26,11 @@ CLI::Validator finite_range(double lo, double hi) {
       "FLOAT in [" + range + "]");
 }
 
+CLI::Validator non_empty_path() {
+  return CLI::Validator([](std::string& text) { return text.empty() ? std::string("empty path") : std::string(); },
+                        "PATH");
+}
+
 CLI::Validator seed_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

@@ -9,6 +9,10 @@ namespace mg::cli {
 // A finite number in [lo, hi]: "--hold nan" and "--hold inf" are refused like "--hold -1".
 CLI::Validator finite_range(double lo, double hi);
 
+// A path flag given as "": refused ("--out ''" would otherwise mean the default, or
+// nothing, and fail only after the work).
+CLI::Validator non_empty_path();
+
 // A seed: a whole number 0..2^62 (scene.seed's range), written in decimal digits. CLI11
 // alone would turn 99999999999999999999 into the largest 64-bit integer without a word.
 CLI::Validator seed_check();

@@ -64,6 +64,8 @@ void write_file_atomically(const fs::path& target, std::string_view content) {
 
 void ensure_directory(const fs::path& dir) {
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw RuntimeFailure("cannot create folder " + dir.string() + ": a file of that name is in the way");
   fs::create_directories(dir, ec);
   if (ec) throw RuntimeFailure("cannot create folder " + dir.string() + ": " + ec.message());
   if (!fs::is_directory(dir)) throw RuntimeFailure("cannot create folder " + dir.string() + ": a file of that name is in the way");
