@@ -34,5 +34,6 @@ endfunction()
 magrains_fuzzer(fuzz_config ${CMAKE_SOURCE_DIR}/src/scene/config.cpp)
 magrains_fuzzer(fuzz_xyz ${CMAKE_SOURCE_DIR}/src/io/xyz.cpp)
 magrains_fuzzer(fuzz_sweep ${CMAKE_SOURCE_DIR}/src/sweep/sweep_spec.cpp ${CMAKE_SOURCE_DIR}/src/sweep/sweep_points.cpp
-                ${CMAKE_SOURCE_DIR}/src/run/config_hash.cpp ${CMAKE_SOURCE_DIR}/src/scene/config.cpp)
+                ${CMAKE_SOURCE_DIR}/src/run/config_hash.cpp ${CMAKE_SOURCE_DIR}/src/scene/config.cpp
+                ${CMAKE_SOURCE_DIR}/src/scene/placement.cpp ${CMAKE_SOURCE_DIR}/src/core/rng.cpp)
 add_custom_target(fuzzers DEPENDS fuzz_config fuzz_xyz fuzz_sweep)
