@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "cli/commands.hpp"
+#include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
@@ -48,9 +49,9 @@ void add_movie_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", opt->threads, "Encoder threads, 0 = automatic")->capture_default_str()->check(CLI::Range(0, 64));
   cmd->add_option("--msaa", opt->msaa, "Samples per pixel (1: the shaders' own anti-aliasing, as good on these shapes)")
       ->capture_default_str()->check(CLI::IsMember({1, 2, 4, 8, 16}));
-  cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str();
-  cmd->add_option("--poster", *poster, "Also write the last frame as this PNG");
-  cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str();
+  cmd->add_option("--hold", opt->hold_s, "Seconds the final state stays on screen")->capture_default_str()->check(finite_range(0, 60));
+  cmd->add_option("--poster", *poster, "Also write the last frame as this PNG")->check(non_empty_path());
+  cmd->add_option("--out", *out, "Output movie (.mp4)")->capture_default_str()->check(non_empty_path());
   cmd->callback([args, opt, size, color, out, poster, from, &exit_code] {
     std::vector<State> frames;
     SceneConfig config;
@@ -64,8 +65,9 @@ void add_movie_command(CLI::App& app, int& exit_code) {
       frames = io::read_xyz_frames(*from);
       config = std::filesystem::exists(beside) ? load_config_file(beside.string()) : default_config({});
     }
-    check_output_extension(*out, ".mp4");
-    if (!poster->empty()) check_output_extension(*poster, ".png", "--poster");
+    // Before any simulation: a movie that cannot be written is found now, not after the run.
+    check_output_path(*out, ".mp4");
+    if (!poster->empty()) check_output_path(*poster, ".png", "--poster");
     parse_size(*size, opt->width, opt->height);
     opt->color = render::parse_color_mode(*color);
     if (opt->color == render::ColorMode::Degree)
