@@ -120,14 +120,24 @@ def analyse(magrains, args, source):
     return res.stdout
 
 
-def analyse_grains(magrains, grains, mixture, mu, source, json_out=False):
-    """`magrains analyse` of the authors' final state, through a temporary XYZ file."""
+def analyse_text(magrains, text, source, json_out=True):
+    """`magrains analyse` of an XYZ text, through a temporary file."""
     with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
-        f.write(xyz_text(grains, mixture, mu))
+        f.write(text)
     try:
         return analyse(magrains, (["--json"] if json_out else []) + [f.name], source)
     finally:
         os.unlink(f.name)
+
+
+def analyse_grains(magrains, grains, mixture, mu, source, json_out=False):
+    """`magrains analyse` of the authors' final state."""
+    return analyse_text(magrains, xyz_text(grains, mixture, mu), source, json_out)
+
+
+def magrains_run_prefix(mixture, mu, n1):
+    """The sweep's run-folder name of a point, up to its seed (MIX_muMU_phiPHI_seed)."""
+    return f"{mixture}_mu{mu:g}_phi{ {15: '0.053', 75: '0.333', 150: '1'}.get(n1)}_seed"
 
 
 def metrics(magrains, root, out_csv):
@@ -172,8 +182,7 @@ def bridges(magrains, root, ours_root):
         out = analyse_grains(magrains, read_xvc(xvc), mixture, mu, xvc, json_out=True)
         theirs.setdefault((mixture, mu, n1), []).append(type1_clusters(out))
     for (mixture, mu, n1), their in sorted(theirs.items()):
-        phi = {15: "0.053", 75: "0.333", 150: "1"}.get(n1)
-        prefix = f"{mixture}_mu{mu:g}_phi{phi}_seed"
+        prefix = magrains_run_prefix(mixture, mu, n1)
         ours = [type1_clusters(analyse(magrains, ["--json", os.path.join(ours_root, d)], d))
                 for d in sorted(os.listdir(ours_root))
                 if d.startswith(prefix) and os.path.exists(os.path.join(ours_root, d, "summary.json"))]
@@ -225,39 +234,23 @@ def structure(analysis_json):
     return type1_clusters(analysis_json)[0], j["monomer_fraction"], j["mean_degree_type1"]
 
 
-def analyse_text(magrains, text, source):
-    with tempfile.NamedTemporaryFile("w", suffix=".xyz", delete=False) as f:
-        f.write(text)
-    try:
-        return analyse(magrains, ["--json", f.name], source)
-    finally:
-        os.unlink(f.name)
-
 
 def timeline(magrains, root, ours_root):
     theirs, ours = {}, {}  # step -> [(KE, type-1 clusters, monomer fraction, <k_1>)]
     points = set()
-    for point in sorted(os.listdir(root)):
-        try:
-            mixture, mu, n1 = point.split("-")
-            mu, n1 = float(mu[2:]), int(n1[2:])
-        except ValueError:
-            continue
+    for mixture, mu, n1, _, xvc in authors_runs(root):
         points.add((mixture, mu, n1))
-        for seed in sorted(os.listdir(os.path.join(root, point))):
-            d = os.path.join(root, point, seed)
-            if not seed.startswith("seed") or seed.endswith(".tmp") or not os.path.exists(os.path.join(d, "final.xvc")):
-                continue
-            for name in sorted(os.listdir(d)):
-                if name.startswith("xvc_") and name.endswith(".xvc"):
-                    path = os.path.join(d, name)
-                    grains = read_xvc(path)
-                    fig = structure(analyse_grains(magrains, grains, mixture, mu, path, json_out=True))
-                    theirs.setdefault(int(name[4:-4]), []).append((kinetic_energy_J(grains, mixture), *fig))
+        d = os.path.dirname(xvc)
+        for name in sorted(os.listdir(d)):
+            if name.startswith("xvc_") and name.endswith(".xvc"):
+                path = os.path.join(d, name)
+                grains = read_xvc(path)
+                fig = structure(analyse_grains(magrains, grains, mixture, mu, path, json_out=True))
+                theirs.setdefault(int(name[4:-4]), []).append((kinetic_energy_J(grains, mixture), *fig))
     if len(points) != 1:
         fail(f"{root}: expected the runs of one point (MIXTURE-muMU-n1N1), found {len(points)}")
     mixture, mu, n1 = points.pop()
-    prefix = f"{mixture}_mu{mu:g}_phi{ {15: '0.053', 75: '0.333', 150: '1'}.get(n1)}_seed"
+    prefix = magrains_run_prefix(mixture, mu, n1)
     for d in sorted(os.listdir(ours_root)):
         path = os.path.join(ours_root, d, "trajectory.xyz")
         if d.startswith(prefix) and os.path.exists(os.path.join(ours_root, d, "summary.json")) and os.path.exists(path):
