@@ -29,7 +29,8 @@
       shift of <k_1>, the cluster count and the monomer fraction from the preset's runs
       (PRESET.csv, one or more comma-separated results.csv), the Welch t of the variant
       against the authors' program for each, and the variant's CPU time per run as a
-      fraction of the preset's. A variant is "equal" when every |t| <= 2 at every point.
+      fraction of the preset's; per variant, the family-wise (Holm) verdict against the program
+      and against the preset.
 
 final.xvc has a header line, then per grain: id x y angle vx vy omega type n_contacts ids...
 (positions in m = d, angle in rad, 3 decimals; the contact ids include the wall, id -100).
@@ -41,6 +42,9 @@ import os
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from two_sample import holm_min, mean_se, welch
 
 TRIANGLE_SIDE = math.sqrt(math.pi / math.sqrt(3.0))
 RADIUS = {"D": 0.5, "T": TRIANGLE_SIDE / math.sqrt(3.0)}
@@ -274,54 +278,6 @@ def timeline(magrains, root, ours_root):
               f"{m(a, 3):.2f} \\| {m(b, 3):.2f} |")
 
 
-def mean_se(xs):
-    n = len(xs)
-    m = sum(xs) / n
-    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1)) if n > 1 else float("nan")
-    return m, sd / math.sqrt(n), sd, n
-
-
-def welch(a, b):
-    """Welch's t and its two-sided p value (Student t with Welch-Satterthwaite dof)."""
-    ma, sa, _, na = mean_se(a)
-    mb, sb, _, nb = mean_se(b)
-    se = math.hypot(sa, sb)
-    if not se > 0:
-        return 0.0 if ma == mb else float("inf"), 1.0 if ma == mb else 0.0
-    t = (ma - mb) / se
-    dof = se ** 4 / (sa ** 4 / (na - 1) + sb ** 4 / (nb - 1))
-    return t, t_sf2(abs(t), dof)
-
-
-def t_sf2(t, dof):
-    """Two-sided tail of Student's t: the regularised incomplete beta I_{dof/(dof+t^2)}(dof/2, 1/2)."""
-    x = dof / (dof + t * t)
-    return betainc(dof / 2, 0.5, x)
-
-
-def betainc(a, b, x):
-    if x <= 0:
-        return 0.0
-    if x >= 1:
-        return 1.0
-    lbeta = math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log(1 - x)
-    if x > (a + 1) / (a + b + 2):
-        return 1 - betainc(b, a, 1 - x)
-    # Lentz's continued fraction (Numerical Recipes' betacf).
-    tiny, c, d = 1e-300, 1.0, 1 - (a + b) * x / (a + 1)
-    d = 1 / (d if abs(d) > tiny else tiny)
-    h = d
-    for m in range(1, 300):
-        for num in (m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
-                    -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))):
-            d = 1 + num * d
-            d = 1 / (d if abs(d) > tiny else tiny)
-            c = 1 + num / c
-            c = c if abs(c) > tiny else tiny
-            h *= d * c
-    return math.exp(lbeta) * h / a
-
-
 def load(path, key_of):
     groups = {}
     try:
@@ -374,10 +330,7 @@ def table(authors_csv, results_csvs):
     if ps:
         # Many figures are tested at once: chance alone puts about 5% of them beyond |t| = 2.
         # Holm's step-down correction of the smallest p (N p_min) is the family-wise test.
-        n, flagged, p_min = len(ps), sum(1 for p in ps if p < 0.05), min(ps)
-        print(f"\n{n} comparisons; {flagged} with p < 0.05, where chance alone gives {0.05 * n:.1f} on average; "
-              f"smallest p {p_min:.3f}, Holm-corrected {min(1.0, n * p_min):.2f} "
-              f"({'a difference' if n * p_min < 0.05 else 'no difference'} at the 5% family-wise level).")
+        print("\n" + family_verdict(ps) + ".")
     print("\n| point | CPU s per run, authors' program | magrains | ratio |")
     print("|---|---|---|---|")
     for key in sorted(theirs):
@@ -389,20 +342,33 @@ def table(authors_csv, results_csvs):
     print(f"\nLargest |t|: {worst:.2f}", file=sys.stderr)
 
 
+def family_verdict(ps):
+    """One line: how many of the p values are below 0.05 against chance, and Holm's verdict."""
+    n, flagged, p_holm = len(ps), sum(1 for p in ps if p < 0.05), holm_min(ps)
+    return (f"{n} comparisons; {flagged} with p < 0.05, where chance alone gives {0.05 * n:.1f} on average; "
+            f"smallest p {min(ps):.3f}, Holm-corrected {p_holm:.2f} "
+            f"({'a difference' if p_holm < 0.05 else 'no difference'} at the 5% family-wise level)")
+
+
 def ablation(authors_csv, preset_csvs, variants):
+    """Per variant and point: the shift from the preset with Welch's t against the preset's runs
+    (same model but for one ingredient, so the sharper test of what the ingredient moves), and
+    Welch's t against the authors' program. A variant is equal to the program when the
+    family-wise (Holm) test over all its comparisons with the program finds no difference."""
     theirs = load(authors_csv, point_key)
     preset = load_all(preset_csvs.split(","))
     figs = [("k1", "k1_mean", "<k_1>", 3), ("cluster_count", "cluster_count", "clusters", 1),
             ("monomer_fraction", "monomer_fraction", "monomer frac.", 3)]
-    print("| variant | point | " + " | ".join(f"{lab}: shift, t vs program" for _, _, lab, _ in figs)
+    print("| variant | point | " + " | ".join(f"{lab}: shift (t vs preset), t vs program" for _, _, lab, _ in figs)
           + " | CPU / preset's |")
     print("|---|---|" + "---|" * len(figs) + "---|")
+    verdicts = []
     for spec in variants:
         name, _, path = spec.partition("=")
         if not path:
             fail(f"ablation: {spec}: expected NAME=RESULTS.csv")
         ours = load(path, point_key)
-        equal, cpu = True, []
+        p_program, p_preset, cpu = [], [], []
         for key in sorted(ours):
             if key not in theirs or key not in preset or len(ours[key]) < 2:
                 continue
@@ -410,18 +376,23 @@ def ablation(authors_csv, preset_csvs, variants):
             for fig, col, _, dec in figs:
                 a = [float(r[fig]) for r in theirs[key]]
                 b = [float(r[col]) for r in ours[key]]
-                base = mean_se([float(r[col]) for r in preset[key]])[0]
-                t, _ = welch(a, b)
-                equal = equal and abs(t) <= 2
-                cells.append(f"{mean_se(b)[0] - base:+.{dec}f}, {t:+.1f}{' **' if abs(t) > 2 else ''}")
+                c = [float(r[col]) for r in preset[key]]
+                t, p = welch(a, b)
+                t_pre, p_pre = welch(b, c)
+                p_program.append(p)
+                p_preset.append(p_pre)
+                cells.append(f"{mean_se(b)[0] - mean_se(c)[0]:+.{dec}f} ({t_pre:+.1f}{'*' if p_pre < 0.05 else ''}), "
+                             f"{t:+.1f}{'*' if p < 0.05 else ''}")
             ratio = mean_se([float(r["cpu_seconds"]) for r in ours[key]])[0] / \
                 mean_se([float(r["cpu_seconds"]) for r in preset[key]])[0]
             cpu.append(ratio)
             print(f"| {name} ({len(ours[key])}) | {key[0]} mu {key[1]:g}, N_1/N_2 {key[2]}/{300 - key[2]} | "
                   + " | ".join(cells) + f" | {ratio:.2f} |")
         if cpu:
-            print(f"{name}: {'equal' if equal else 'NOT equal'} to the program at every point; "
-                  f"CPU {sum(cpu) / len(cpu):.2f} of the preset's", file=sys.stderr)
+            verdicts.append(f"- **{name}** (CPU {sum(cpu) / len(cpu):.2f} of the preset's): against the program, "
+                            f"{family_verdict(p_program)}; against the preset, {family_verdict(p_preset)}.")
+    print("\n(* p < 0.05 for that one comparison.)\n")
+    print("\n".join(verdicts))
 
 
 def main(argv):

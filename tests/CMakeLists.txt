@@ -59,3 +59,6 @@ set_tests_properties(install_package PROPERTIES LABELS install TIMEOUT 600)
 add_test(NAME authors_compare_script
          COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/authors_compare_test.py $<TARGET_FILE:magrains>
                  ${CMAKE_SOURCE_DIR}/scripts)
+# The paper's claims checked on a sweep (scripts/paper-claims.py): its collection and verdicts.
+add_test(NAME paper_claims_script
+         COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_claims_test.py ${CMAKE_SOURCE_DIR}/scripts)

@@ -6,8 +6,9 @@
    arena, is converted and analysed by `magrains analyse`: <k_1> = (2 + 0)/2 = 1 exactly,
    <k_2> = (1 + 1 + 0)/3, 3 clusters with the largest of 3, 2 monomers of 3 clusters, the
    Box2D contact lists giving the same <k_1> (the wall id -100 dropped), 1 grain outside.
-2. welch: the two-sided p of Welch's t test against known values of Student's t
-   (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3.
+2. welch (scripts/two_sample.py): the two-sided p of Welch's t test against known values of Student's t
+   (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3; Holm's
+   correction of the smallest of 3 p values is 3 p.
 3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
    samples are not, and the family-wise verdict (Holm) says so.
 4. timeline: the same snapshot on both sides (an authors' xvc, and the magrains trajectory
@@ -15,7 +16,8 @@
    kinetic energy of a disk at v = (0.1, 0.2) m/s, omega = 1 rad/s is
    (pi/4)/2 (0.1^2 + 0.2^2 + 1/8) J, within 1e-12.
 5. ablation: a variant whose <k_1> is 1.0 above the preset's shows the shift +1.000 and is
-   flagged against the program; one equal to the program is not; equal CPU gives 1.00.
+   flagged against the program, and the family-wise verdict finds a difference; one equal to
+   the program is not flagged and no difference is found; equal CPU gives 1.00.
 usage: authors_compare_test.py MAGRAINS_BINARY SCRIPTS_DIR
 """
 import csv
@@ -67,9 +69,11 @@ with tempfile.TemporaryDirectory() as d:
     check(abs(float(r["k1_box2d_contacts"]) - 1.0) < 1e-12, f"Box2D contact <k_1> = 1 (got {r['k1_box2d_contacts']})")
     check(int(r["outside_arena"]) == 1, f"one grain outside the arena (got {r['outside_arena']})")
 
+two_sample = sys.modules["two_sample"]  # loaded by authors-compare.py from SCRIPTS_DIR
 check(abs(ac.welch([0, 0], [0, 0])[1] - 1.0) < 1e-12, "equal constant samples: p = 1")
-check(abs(ac.t_sf2(2.1009, 18) - 0.05) < 1e-3, "t = 2.1009, 18 dof: p = 0.05")
-check(abs(ac.t_sf2(1.0, 1e6) - 0.3173) < 1e-3, "t = 1, large dof: p = 0.3173")
+check(abs(two_sample.t_sf2(2.1009, 18) - 0.05) < 1e-3, "t = 2.1009, 18 dof: p = 0.05")
+check(abs(two_sample.t_sf2(1.0, 1e6) - 0.3173) < 1e-3, "t = 1, large dof: p = 0.3173")
+check(abs(two_sample.holm_min([0.01, 0.5, 0.9]) - 0.03) < 1e-12, "Holm: smallest of 3 p values 0.01 -> 0.03")
 
 with tempfile.TemporaryDirectory() as d:
     def write(name, k1s, k1_column):
@@ -101,8 +105,12 @@ with tempfile.TemporaryDirectory() as d:
         ac.ablation(theirs, same, [f"near={same}", f"far={far}"])
     rows = {l.split(" |")[0].strip("| ").split(" (")[0]: l for l in buf.getvalue().splitlines() if " mu 5," in l}
     check(set(rows) == {"near", "far"}, f"one row per variant ({buf.getvalue()!r})")
-    check("+0.000, " in rows.get("near", "") and "**" not in rows.get("near", ""), f"near: no shift, not flagged: {rows}")
-    check("+1.000, " in rows.get("far", "") and "**" in rows.get("far", ""), f"far: shift +1.000, flagged: {rows}")
+    check("+0.000 (" in rows.get("near", "") and "*" not in rows.get("near", ""), f"near: no shift, not flagged: {rows}")
+    check("+1.000 (" in rows.get("far", "") and "*" in rows.get("far", ""), f"far: shift +1.000, flagged: {rows}")
+    verdicts = {l.split("**")[1]: l for l in buf.getvalue().splitlines() if l.startswith("- **")}
+    check("against the program, " in verdicts.get("far", "") and "(a difference" in verdicts.get("far", ""),
+          f"far: a family-wise difference from the program: {verdicts}")
+    check("(a difference" not in verdicts.get("near", "x(a difference"), f"near: no family-wise difference: {verdicts}")
     check(rows.get("far", "").rstrip().endswith("| 1.00 |"), f"equal CPU: ratio 1.00: {rows}")
 
 with tempfile.TemporaryDirectory() as d:

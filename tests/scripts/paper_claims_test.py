@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Tests of scripts/paper-claims.py, the paper's claims checked on a Figure 3 sweep.
+
+1. collect: a run whose summary.json holds a linear cluster of 4 grains (2 of type 1), a
+   dimer (1 of type 1) and 4 monomers (1 of type 1) gives, weighted by grains (10 in all),
+   0.4 linear, 0.2 dimer, 0.4 monomer, a mean cluster size per grain of (16 + 4 + 4)/10 =
+   2.4, and 2 of its 4 type-1 grains alone in their cluster (0.5), exactly (to 6 digits).
+2. check: on a made-up grid (4 mixtures x mu 1..5 x phi 0.053, 0.333, 1 x 3 seeds) where
+   <k_1> = 3 + 0.5 (mu - 1) for DD, TD and DT and a constant 3 for TT, with seed noise of
+   +-0.01, "<k_1> grows with mu at phi 0.053" holds for 3 of 4 mixtures ("in part (3/4)"),
+   "TT and DT never above 4" holds in part (TT does, DT reaches 5: "in part (1/2)") and "TD nearly 3 at mu 1" holds (3.0).
+3. check refuses a grid with a missing point, naming the file.
+usage: paper_claims_test.py SCRIPTS_DIR
+"""
+import csv
+import importlib.util
+import io
+import json
+import os
+import sys
+import tempfile
+from contextlib import redirect_stdout
+
+scripts = sys.argv[1]
+spec = importlib.util.spec_from_file_location("paper_claims", os.path.join(scripts, "paper-claims.py"))
+pc = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(pc)
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def result_row(mix, mu, phi, seed, k1):
+    return {"mixture": mix, "dipole_ratio": mu, "mix_ratio": phi, "seed": seed, "k1_mean": k1,
+            "contacts": 10, "mixed_contacts": 10, "cluster_count": 6, "largest_cluster": 4,
+            "psi4_local": 0.5, "psi6_local": 0.5, "run": f"{mix}_mu{mu}_phi{phi}_seed{seed:02d}"}
+
+
+with tempfile.TemporaryDirectory() as d:
+    clusters = ([{"size": 4, "n_type1": 2, "shape": "linear"}, {"size": 2, "n_type1": 1, "shape": "dimer"}]
+                + [{"size": 1, "n_type1": int(i == 0), "shape": "monomer"} for i in range(4)])
+    row = result_row("DD", 1, 0.053, 1, 1.0)
+    os.makedirs(os.path.join(d, "runs", row["run"]))
+    with open(os.path.join(d, "runs", row["run"], "summary.json"), "w") as f:
+        json.dump({"analysis": {"clusters": clusters}}, f)
+    with open(os.path.join(d, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, list(row), lineterminator="\n")
+        w.writeheader()
+        w.writerow(row)
+    pc.collect(os.path.join(d, "results.csv"), os.path.join(d, "runs"), os.path.join(d, "claims.csv"))
+    with open(os.path.join(d, "claims.csv"), newline="") as f:
+        got = next(csv.DictReader(f))
+    expect = {"grains_linear": 0.4, "grains_dimer": 0.2, "grains_monomer": 0.4, "grains_globular": 0.0,
+              "cluster_size_by_grain": 2.4, "type1_alone": 0.5}
+    for k, v in expect.items():
+        check(abs(float(got[k]) - v) < 1e-6, f"collect: {k} = {v} (got {got[k]})")
+
+    rows = []
+    for mix in pc.MIXTURES:
+        for mu in range(1, 6):
+            for phi in (0.053, 0.333, 1.0):
+                for seed, noise in ((1, -0.01), (2, 0.0), (3, 0.01)):
+                    k1 = (3.0 if mix == "TT" else 3 + 0.5 * (mu - 1)) + noise
+                    r = {k: v for k, v in result_row(mix, mu, phi, seed, k1).items() if k != "run"}
+                    r.update({c: 0.2 for c in pc.COLUMNS if c.startswith("grains_")})
+                    r.update({"cluster_size_by_grain": 2.0, "type1_alone": 0.8})
+                    rows.append(r)
+    grid = os.path.join(d, "grid.csv")
+    with open(grid, "w", newline="") as f:
+        w = csv.DictWriter(f, pc.COLUMNS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+    buf = io.StringIO()
+    with redirect_stdout(buf):
+        pc.check([f"m={grid}"])
+    lines = {l.split(" | ")[0].lstrip("| "): l for l in buf.getvalue().splitlines()}
+    check(lines.get("1 <k_1> grows with mu at phi 0.053", "").rstrip().endswith("| in part (3/4) |"),
+          f"grows at 0.053: in part (3/4): {lines.get('1 <k_1> grows with mu at phi 0.053')}")
+    check(lines.get("3 TT and DT never above 4", "").rstrip().endswith("| TT 3.00; DT 5.00 | in part (1/2) |"),
+          f"TT and DT never above 4: in part (1/2): {lines.get('3 TT and DT never above 4')}")
+    check(lines.get("4 TD nearly 3 at phi 0.053, mu 1", "").rstrip().endswith("| 3.00 | holds |"),
+          f"TD nearly 3: holds: {lines.get('4 TD nearly 3 at phi 0.053, mu 1')}")
+
+    with open(grid, "w", newline="") as f:
+        w = csv.DictWriter(f, pc.COLUMNS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(r for r in rows if not (r["mixture"] == "TT" and r["dipole_ratio"] == 2))
+    err = io.StringIO()
+    sys.stderr, saved = err, sys.stderr
+    try:
+        pc.check([f"m={grid}"])
+        check(False, "a grid with missing points is refused")
+    except SystemExit as e:
+        check(e.code == 2 and "grid.csv: no runs at 3 points" in err.getvalue(),
+              f"missing points refused naming the file: {err.getvalue()!r}")
+    finally:
+        sys.stderr = saved
+
+print("paper_claims_test:", "FAILED" if failures else "ok")
+sys.exit(1 if failures else 0)
