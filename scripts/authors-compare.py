@@ -307,7 +307,7 @@ def table(authors_csv, results_csvs):
     column = {"k1": "k1_mean", "k2": "k2_mean", "k": "k_mean"}
     print("| point | figure | authors' program | magrains | t | p |")
     print("|---|---|---|---|---|---|")
-    worst, ps = 0.0, []
+    worst, ps, pooled = 0.0, [], {}
     for key in sorted(theirs):
         if key not in ours:
             continue
@@ -321,6 +321,7 @@ def table(authors_csv, results_csvs):
             t, p = welch(a, b)
             worst = max(worst, abs(t))
             ps.append(p)
+            pooled.setdefault((fig, "small" if n1 < 50 else "even"), []).append(t)
             ma, sa, _, na = mean_se(a)
             mb, sb, _, nb = mean_se(b)
             flag = " **" if abs(t) > 2 else ""
@@ -331,6 +332,19 @@ def table(authors_csv, results_csvs):
         # Many figures are tested at once: chance alone puts about 5% of them beyond |t| = 2.
         # Holm's step-down correction of the smallest p (N p_min) is the family-wise test.
         print("\n" + family_verdict(ps) + ".")
+        # A difference too small for any one point may still push every point the same way:
+        # per figure and group of points (N_1 = 15, N_1 = 150), Stouffer's z = sum t / sqrt(n)
+        # of the points' t values (each t roughly a unit normal if the programs agree).
+        print("\n| figure | points | t per point | pooled z | p |")
+        print("|---|---|---|---|---|")
+        pz = []
+        for (fig, group), ts in sorted(pooled.items(), key=lambda kv: (FIGURES.index(kv[0][0]), kv[0][1])):
+            z = sum(ts) / math.sqrt(len(ts))
+            p = math.erfc(abs(z) / math.sqrt(2))
+            pz.append(p)
+            print(f"| {LABELS[fig]} | {len(ts)} with N_1 {'15' if group == 'small' else '150'} | "
+                  f"{', '.join(f'{t:+.1f}' for t in ts)} | {z:+.2f} | {p:.4f} |")
+        print("\nPooled: " + family_verdict(pz) + ".")
     print("\n| point | CPU s per run, authors' program | magrains | ratio |")
     print("|---|---|---|---|")
     for key in sorted(theirs):

@@ -10,7 +10,8 @@
    (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3; Holm's
    correction of the smallest of 3 p values is 3 p.
 3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
-   samples are not, and the family-wise verdict (Holm) says so.
+   samples are not, and the family-wise verdict (Holm) and the pooled one (Stouffer's z
+   per figure and group of points) say so.
 4. timeline: the same snapshot on both sides (an authors' xvc, and the magrains trajectory
    frame the converter makes of it) gives equal means and t = 0 for each figure; the
    kinetic energy of a disk at v = (0.1, 0.2) m/s, omega = 1 rad/s is
@@ -92,11 +93,14 @@ with tempfile.TemporaryDirectory() as d:
         buf = io.StringIO()
         with redirect_stdout(buf):
             ac.table(theirs, [path])
-        k1_line = [l for l in buf.getvalue().splitlines() if "<k_1>" in l]
+        k1_line = [l for l in buf.getvalue().splitlines() if "<k_1>" in l and l.startswith("| DD mu")]
         check(len(k1_line) == 1, f"one <k_1> row in the table ({buf.getvalue()!r})")
         check(len(k1_line) == 1 and ("**" in k1_line[0]) == flagged,
               f"{'flagged' if flagged else 'not flagged'}: {k1_line}")
-        family = [l for l in buf.getvalue().splitlines() if "Holm-corrected" in l]
+        family = [l for l in buf.getvalue().splitlines() if "Holm-corrected" in l and not l.startswith("Pooled")]
+        pooled = [l for l in buf.getvalue().splitlines() if l.startswith("Pooled: ")]
+        check(len(pooled) == 1 and ("a difference" in pooled[0]) == flagged,
+              f"pooled (Stouffer) verdict {'a difference' if flagged else 'no difference'}: {pooled}")
         check(len(family) == 1 and ("a difference" in family[0]) == flagged,
               f"family-wise verdict {'a difference' if flagged else 'no difference'}: {family}")
 
