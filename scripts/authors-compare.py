@@ -27,8 +27,8 @@
   authors-compare.py ablation AUTHORS.csv PRESET.csv NAME=RESULTS.csv...
       The ablation of the preset: per variant (NAME, its sweep's results.csv) and point, the
       shift of <k_1>, the cluster count and the monomer fraction from the preset's runs
-      (PRESET.csv, one or more comma-separated results.csv), the Welch t of the variant
-      against the authors' program for each, and the variant's CPU time per run as a
+      (PRESET.csv, one or more comma-separated results.csv) with the paired t over the seeds
+      both ran, the Welch t of the variant against the authors' program for each, and the variant's CPU time per run as a
       fraction of the preset's; per variant, the family-wise (Holm) verdict against the program
       and against the preset.
 
@@ -44,7 +44,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from two_sample import holm_min, mean_se, welch
+from two_sample import holm_min, mean_se, paired, welch
 
 TRIANGLE_SIDE = math.sqrt(math.pi / math.sqrt(3.0))
 RADIUS = {"D": 0.5, "T": TRIANGLE_SIDE / math.sqrt(3.0)}
@@ -365,8 +365,9 @@ def family_verdict(ps):
 
 
 def ablation(authors_csv, preset_csvs, variants):
-    """Per variant and point: the shift from the preset with Welch's t against the preset's runs
-    (same model but for one ingredient, so the sharper test of what the ingredient moves), and
+    """Per variant and point: the shift from the preset with the paired t against the preset's
+    runs of the same seeds (same model but for one ingredient, so the sharper test of what
+    the ingredient moves; Welch's t if fewer than 2 seeds match), and
     Welch's t against the authors' program. A variant is equal to the program when the
     family-wise (Holm) test over all its comparisons with the program finds no difference."""
     theirs = load(authors_csv, point_key)
@@ -387,12 +388,17 @@ def ablation(authors_csv, preset_csvs, variants):
             if key not in theirs or key not in preset or len(ours[key]) < 2:
                 continue
             cells = []
+            # The same seed starts both variants from the same state, and the damped dynamics
+            # keep them close (seed by seed the final states often agree): pair them by seed.
+            base = {r["seed"]: r for r in preset[key]}
+            pairs = [(r, base[r["seed"]]) for r in ours[key] if r["seed"] in base]
             for fig, col, _, dec in figs:
                 a = [float(r[fig]) for r in theirs[key]]
                 b = [float(r[col]) for r in ours[key]]
                 c = [float(r[col]) for r in preset[key]]
                 t, p = welch(a, b)
-                t_pre, p_pre = welch(b, c)
+                t_pre, p_pre = paired([float(v[col]) for v, _ in pairs], [float(w[col]) for _, w in pairs]) \
+                    if len(pairs) >= 2 else welch(b, c)
                 p_program.append(p)
                 p_preset.append(p_pre)
                 cells.append(f"{mean_se(b)[0] - mean_se(c)[0]:+.{dec}f} ({t_pre:+.1f}{'*' if p_pre < 0.05 else ''}), "

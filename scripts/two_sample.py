@@ -1,7 +1,7 @@
 """Two-sample statistics shared by the project's analysis scripts (authors-compare.py,
 paper-claims.py): mean and standard error, Welch's t with its two-sided p value (Student t
 with the Welch-Satterthwaite degrees of freedom, through the regularised incomplete beta
-function), and Holm's family-wise correction. Plain Python: no numpy needed.
+function), the paired t of matched samples, and Holm's family-wise correction. Plain Python: no numpy needed.
 """
 import math
 
@@ -23,6 +23,17 @@ def welch(a, b):
     t = (ma - mb) / se
     dof = se ** 4 / (sa ** 4 / (na - 1) + sb ** 4 / (nb - 1))
     return t, t_sf2(abs(t), dof)
+
+
+def paired(a, b):
+    """The paired t of two equally long samples (a_i with b_i: the same seed in two variants of
+    one model) and its two-sided p: the mean difference over its standard error."""
+    d = [x - y for x, y in zip(a, b)]
+    m, se, _, n = mean_se(d)
+    if not se > 0:
+        return 0.0 if m == 0 else math.copysign(float("inf"), m), 1.0 if m == 0 else 0.0
+    t = m / se
+    return t, t_sf2(abs(t), n - 1)
 
 
 def t_sf2(t, dof):

@@ -7,7 +7,8 @@
    <k_2> = (1 + 1 + 0)/3, 3 clusters with the largest of 3, 2 monomers of 3 clusters, the
    Box2D contact lists giving the same <k_1> (the wall id -100 dropped), 1 grain outside.
 2. welch (scripts/two_sample.py): the two-sided p of Welch's t test against known values of Student's t
-   (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3; Holm's
+   (t = 2.1009, 18 dof: p = 0.05; t = 1, large dof: p = 0.3173), within 1e-3; the paired t
+   of differences 1, 1, 2 is 4 (2 dof, p = 0.0572); Holm's
    correction of the smallest of 3 p values is 3 p.
 3. table: two samples differing by 10 standard errors are flagged (|t| > 2, "**"), two equal
    samples are not, and the family-wise verdict (Holm) and the pooled one (Stouffer's z
@@ -74,6 +75,8 @@ two_sample = sys.modules["two_sample"]  # loaded by authors-compare.py from SCRI
 check(abs(ac.welch([0, 0], [0, 0])[1] - 1.0) < 1e-12, "equal constant samples: p = 1")
 check(abs(two_sample.t_sf2(2.1009, 18) - 0.05) < 1e-3, "t = 2.1009, 18 dof: p = 0.05")
 check(abs(two_sample.t_sf2(1.0, 1e6) - 0.3173) < 1e-3, "t = 1, large dof: p = 0.3173")
+check(abs(two_sample.paired([1, 2, 4], [0, 1, 2])[0] - 4.0) < 1e-12 and
+      abs(two_sample.paired([1, 2, 4], [0, 1, 2])[1] - 0.0572) < 1e-3, "paired: differences 1, 1, 2: t = 4, 2 dof: p = 0.0572")
 check(abs(two_sample.holm_min([0.01, 0.5, 0.9]) - 0.03) < 1e-12, "Holm: smallest of 3 p values 0.01 -> 0.03")
 
 with tempfile.TemporaryDirectory() as d:
