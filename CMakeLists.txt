@@ -59,7 +59,7 @@ file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
      ${CMAKE_SOURCE_DIR}/src/video/*.cpp ${CMAKE_SOURCE_DIR}/src/sweep/*.cpp
      ${CMAKE_SOURCE_DIR}/src/check/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/run/*.cpp)
+     ${CMAKE_SOURCE_DIR}/src/run/*.cpp ${CMAKE_SOURCE_DIR}/src/panel/*.cpp)
 add_library(magrains_lib STATIC ${LIB_SOURCES} ${EMBED_CPP})
 # Installed as libmagrains.a, imported by find_package(magrains) as magrains::magrains.
 set_target_properties(magrains_lib PROPERTIES OUTPUT_NAME magrains EXPORT_NAME magrains)

@@ -359,6 +359,9 @@ try 2 "--columns: Value 0 not in range 1 to 12" "gallery --columns 0 (was clampe
 try 2 "--columns: Value 13 not in range 1 to 12" "gallery --columns 13" gallery run1 --columns 13 --out x.png
 try 2 "--font-scale: Value nan not a finite number" "gallery --font-scale nan" gallery run1 --font-scale nan --out x.png
 try 2 "--cell-px: Value 5 not in range 100 to 2000" "gallery --cell-px 5" gallery run1 --cell-px 5 --out x.png
+try 2 "--dpi: Value 0 not a finite number in range 10 to 10000" "render --dpi 0" render run1 --dpi 0 --out x.png
+try 2 "--dpi: Value nan not a finite number" "gallery --dpi nan" gallery run1 --dpi nan --out x.png
+try 2 "--dpi: Value 1e6 not a finite number in range 10 to 10000" "panel --dpi 1e6" panel no_grid.toml --dpi 1e6
 try 2 "--render-ms: Value nan not a finite number" "bench-video --render-ms nan" bench-video --quick --render-ms nan
 try 2 "--seeds: Value 1 not in range 2 to 1000" "bench --seeds 1" bench --seeds 1
 try 2 "--jobs: Value 0 not in range 1 to 256" "bench --jobs 0" bench --jobs 0
@@ -494,41 +497,83 @@ file ck_scene/a.toml '[physics]\ndt_s = 1e-300\n'
 try 2 "ck_scene/a.toml:2: physics.dt_s" "check: a scene with a bad value" check ck_scene
 
 heading "panel grids"
-grid='mixtures = ["DD"]\nmix_ratios = [1.0]\nruns = "panel_runs"\n'
+rows='rows = { key = "scene.mixture", values = ["DD"] }\n'
+grid="${rows}"'columns = { key = "scene.mix_ratio", values = [1.0] }\nruns = "panel_runs"\n'
 file p_key.toml "${grid}colour = \"type\"\n"
 try 2 "p_key.toml:4: colour: unknown key" "panel: unknown key" panel p_key.toml --out p.png
-file p_mix.toml 'mixtures = ["XX"]\nmix_ratios = [1.0]\n'
-try 2 "p_mix.toml:1: mixtures: expected one of" "panel: unknown mixture (was blamed on --set scene.mixture)" panel p_mix.toml --out p.png
-file p_ratio.toml 'mixtures = ["DD"]\nmix_ratios = [0]\n'
-try 2 "p_ratio.toml:2: mix_ratios" "panel: mix ratio 0" panel p_ratio.toml --out p.png
-file p_ratio_nan.toml 'mixtures = ["DD"]\nmix_ratios = [nan]\n'
-try 2 "p_ratio_nan.toml:2: mix_ratios" "panel: mix ratio nan" panel p_ratio_nan.toml --out p.png
-file p_mu.toml "${grid}dipole_ratio = 500\n"
-try 2 "p_mu.toml:4: dipole_ratio: scene.dipole_ratio" "panel: dipole ratio out of range (names the grid line)" panel p_mu.toml --out p.png
-file p_mu_nan.toml "${grid}dipole_ratio = nan\n"
-try 2 "p_mu_nan.toml:4: dipole_ratio" "panel: dipole ratio nan" panel p_mu_nan.toml --out p.png
-file p_set.toml "${grid}set = [\"physics.dt_s=1e-300\"]\n"
-try 2 "p_set.toml:4: set: physics.dt_s" "panel: a bad set entry names the grid line (was a --set never typed)" panel p_set.toml --out p.png
-file p_set_nl.toml "${grid}set = [\"stop.t_max_s=1\\\\nscene.n_grains=5\"]\n"
-try 2 "p_set_nl.toml:4: set: stop.t_max_s: the value holds a line break" "panel: a set entry with a newline" panel p_set_nl.toml --out p.png
-file p_set_key.toml "${grid}set = [\"n_grains=5\"]\n"
-try 2 "p_set_key.toml:4: set: n_grains=5: key must be section.name" "panel: a set entry without a section" panel p_set_key.toml --out p.png
+file p_axis_key.toml "${rows}"'columns = { key = "propulsion.perod_steps", values = [5] }\n'
+try 2 "p_axis_key.toml:2: columns: propulsion.perod_steps: unknown key" "panel: an axis of an unknown scene key" panel p_axis_key.toml --out p.png
+file p_fix_key.toml "${grid}"'fix = { "physic.dt_s" = 0.002 }\n'
+try 2 "p_fix_key.toml:4: fix: physic: unknown section" "panel: a fixed key of an unknown section" panel p_fix_key.toml --out p.png
+file p_empty.toml "${rows}"'columns = { key = "scene.dipole_ratio", values = [] }\n'
+try 2 "p_empty.toml:2: columns: scene.dipole_ratio: empty axis" "panel: empty axis" panel p_empty.toml --out p.png
+file p_novalues.toml "${rows}"'columns = { key = "scene.dipole_ratio" }\n'
+try 2 "p_novalues.toml:2: columns: scene.dipole_ratio: values: missing" "panel: an axis without values" panel p_novalues.toml --out p.png
+file p_type.toml "${rows}"'columns = { key = "propulsion.period_steps", values = [5, 2.5] }\n'
+try 2 "p_type.toml:2: columns: propulsion.period_steps: must be an integer (got 2.5)" "panel: a value of the wrong type for its key" panel p_type.toml --out p.png
+file p_type_str.toml "${rows}"'columns = { key = "physics.base_friction", values = ["coulomb", 1] }\n'
+try 2 "p_type_str.toml:2: columns: physics.base_friction: must be one of" "panel: a number for a string key" panel p_type_str.toml --out p.png
+file p_twice.toml "${rows}"'columns = { key = "scene.mixture", values = ["TT"] }\n'
+try 2 "p_twice.toml:2: columns: scene.mixture: already on the rows" "panel: a key on two axes" panel p_twice.toml --out p.png
+file p_fix_twice.toml "${grid}"'fix = { "scene.mix_ratio" = 0.5 }\n'
+try 2 "p_fix_twice.toml:4: fix: scene.mix_ratio: already on the columns" "panel: an axis key fixed too" panel p_fix_twice.toml --out p.png
+file p_pages.toml "${grid}"'pages = { key = "scene.mix_ratio", values = [0.5, 2] }\n'
+try 2 "p_pages.toml:4: pages: scene.mix_ratio: already on the columns" "panel: the pages' key on the columns" panel p_pages.toml --out p.png
+file p_dup.toml "${rows}"'columns = { key = "scene.dipole_ratio", values = [1, 1] }\n'
+try 2 "p_dup.toml:2: columns: scene.dipole_ratio: value 1 listed twice" "panel: a value listed twice" panel p_dup.toml --out p.png
+file p_axis_form.toml "${rows}"'columns = [1, 2]\n'
+try 2 "p_axis_form.toml:2: columns: expected a table" "panel: an axis that is a bare list" panel p_axis_form.toml --out p.png
+file p_axis_extra.toml "${rows}"'columns = { key = "scene.dipole_ratio", values = [1], label = "x" }\n'
+try 2 "p_axis_extra.toml:2: columns.label: unknown key" "panel: an unknown key in an axis" panel p_axis_extra.toml --out p.png
+file p_seedkey.toml "${rows}"'columns = { key = "scene.seed", values = [1, 2] }\n'
+try 2 "p_seedkey.toml:2: columns: scene.seed: give the seed as seed" "panel: seeds as an axis" panel p_seedkey.toml --out p.png
+file p_nosection.toml "${rows}"'columns = { key = "n_grains", values = [10] }\n'
+try 2 "p_nosection.toml:2: columns: key n_grains must be a scene key section.name" "panel: an axis key without a section" panel p_nosection.toml --out p.png
+file p_mix.toml 'rows = { key = "scene.mixture", values = ["XX"] }\ncolumns = { key = "scene.mix_ratio", values = [1.0] }\n'
+try 2 "p_mix.toml:1: rows: scene.mixture: must be one of" "panel: unknown mixture (names the grid line)" panel p_mix.toml --out p.png
+file p_ratio.toml "${rows}"'columns = { key = "scene.mix_ratio", values = [0] }\n'
+try 2 "p_ratio.toml:2: columns: scene.mix_ratio" "panel: mix ratio 0" panel p_ratio.toml --out p.png
+file p_ratio_nan.toml "${rows}"'columns = { key = "scene.mix_ratio", values = [nan] }\n'
+try 2 "p_ratio_nan.toml:2: columns: scene.mix_ratio: must be finite" "panel: mix ratio nan" panel p_ratio_nan.toml --out p.png
+file p_mu.toml "${grid}"'fix = { "scene.dipole_ratio" = 500 }\n'
+try 2 "p_mu.toml:4: fix: scene.dipole_ratio" "panel: dipole ratio out of range (names the grid line)" panel p_mu.toml --out p.png
+file p_fix_list.toml "${grid}"'fix = { "scene.dipole_ratio" = [1, 5] }\n'
+try 2 "p_fix_list.toml:4: fix: scene.dipole_ratio: a fixed key takes one value" "panel: a list as a fixed value" panel p_fix_list.toml --out p.png
+file p_set.toml "${grid}"'fix = { "physics.dt_s" = 1e-300 }\n'
+try 2 "p_set.toml:4: fix: physics.dt_s" "panel: a bad fixed value names the grid line (was a --set never typed)" panel p_set.toml --out p.png
+file p_legacy.toml 'mixtures = ["DD"]\nmix_ratios = [1.0]\n'
+try 2 "p_legacy.toml:2: mix_ratios: the grid format changed" "panel: a grid file of the old format" panel p_legacy.toml --out p.png
 file p_font.toml "${grid}font_scale = 9\n"
 try 2 "p_font.toml:4: font_scale" "panel: font_scale 9" panel p_font.toml --out p.png
 file p_cell.toml "${grid}cell_px = 5\n"
 try 2 "p_cell.toml:4: cell_px" "panel: cell_px 5" panel p_cell.toml --out p.png
+file p_dpi.toml "${grid}dpi = 0\n"
+try 2 "p_dpi.toml:4: dpi: expected a number 10..10000" "panel: dpi 0" panel p_dpi.toml --out p.png
 file p_seed.toml "${grid}seed = -1\n"
 try 2 "p_seed.toml:4: seed" "panel: negative seed" panel p_seed.toml --out p.png
+file p_rep.toml "${grid}seed = \"representative\"\n"
+try 2 "p_rep.toml:4: seed: \"representative\" needs seeds" "panel: representative without seeds" panel p_rep.toml --out p.png
 file p_color.toml "${grid}color = \"rainbow\"\n"
 try 2 "p_color.toml: color:" "panel: unknown colour" panel p_color.toml --out p.png
 file p_base.toml "${grid}base_config = \"missing.toml\"\n"
 try 2 "missing.toml: cannot open config file" "panel: missing base config" panel p_base.toml --out p.png
-file p_nomix.toml 'mix_ratios = [1.0]\n'
-try 2 "p_nomix.toml: mixtures: missing" "panel: no mixtures" panel p_nomix.toml --out p.png
+file p_norows.toml 'columns = { key = "scene.mix_ratio", values = [1.0] }\n'
+try 2 "p_norows.toml: rows: missing" "panel: no rows" panel p_norows.toml --out p.png
 file p_ok.toml "${grid}"
 try 2 "--out p.jpg: the file name must end in .png, .svg or .pdf" "panel: --out not a picture" panel p_ok.toml --out p.jpg
+try 2 "--seed most: expected an integer >= 0 or \"representative\"" "panel: --seed neither a number nor representative" panel p_ok.toml --seed most --out p.png
+try 2 "--rows, --cols and --pages go with --from-sweep" "panel: --rows with a grid file" panel p_ok.toml --rows scene.mixture --out p.png
 try 2 "no_grid.toml: cannot open panel grid file" "panel: missing grid file" panel no_grid.toml --out p.png
 try 2 "/dev/zero: not a regular file" "panel: /dev/zero as the grid" panel /dev/zero --out p.png
+try 2 "panel: give GRID.toml or --from-sweep SWEEP.toml" "panel: neither a grid nor a sweep" panel --out p.png
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1, 3]\nmix_ratio = [0.053, 1.0]\nseeds = 2\n' > p_sweep.toml
+try 2 "--rows scene.n_grains: not an axis of p_sweep.toml" "panel --from-sweep: --rows not an axis of the sweep" panel --from-sweep p_sweep.toml --rows scene.n_grains --cols dipole_ratio --out p.png
+try 2 "p_sweep.toml:4: scene.mix_ratio: the sweep has 2 values" "panel --from-sweep: an axis of the sweep left unplaced" panel --from-sweep p_sweep.toml --rows mixture --cols dipole_ratio --out p.png
+try 2 "--cols scene.dipole_ratio: already given with --rows" "panel --from-sweep: one key on rows and columns" panel --from-sweep p_sweep.toml --rows dipole_ratio --cols scene.dipole_ratio --fix mix_ratio=1 --out p.png
+try 2 "--fix scene.mix_ratio: scene.mix_ratio" "panel --from-sweep: a fixed value its key refuses" panel --from-sweep p_sweep.toml --rows mixture --cols dipole_ratio --fix mix_ratio=-1 --out p.png
+try 2 "--fix mix_ratio: expected KEY=VALUE" "panel --from-sweep: --fix without a value" panel --from-sweep p_sweep.toml --rows mixture --cols dipole_ratio --fix mix_ratio --out p.png
+try 2 "--from-sweep: give --rows KEY and --cols KEY" "panel --from-sweep without --cols" panel --from-sweep p_sweep.toml --rows mixture --out p.png
+try 2 "no_sweep.toml: cannot open sweep file" "panel --from-sweep: missing sweep file" panel --from-sweep no_sweep.toml --rows mixture --cols dipole_ratio --out p.png
 
 cd "$repo"
 if [ "$failed" -gt 0 ]; then

@@ -1,4 +1,4 @@
-// magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf]: representative clusters of saved states
+// magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf] [--dpi D]: representative clusters of saved states
 // (globular, linear, branched, square and triangular arrangements, the TD triangle), picked
 // by the analysis' own measures (render/gallery_pick.hpp) and drawn zoomed with captions.
 #include <algorithm>
@@ -27,6 +27,7 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
   auto columns = std::make_shared<int>(3);
   auto cell_px = std::make_shared<int>(380);
   auto font_scale = std::make_shared<double>(1.0);
+  auto dpi = std::make_shared<double>(0.0);
   auto title = std::make_shared<std::string>("Cluster structures");
   cmd->add_option("runs", *inputs, "Run folders (or .xyz states)")->required();
   cmd->add_option("--out", *out, "Output .png, .svg or .pdf")->capture_default_str()->check(non_empty_path());
@@ -41,6 +42,7 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(finite_range(0.5, 4.0));
   cmd->add_option("--title", *title, "Title")->capture_default_str();
+  add_dpi_option(cmd, *dpi);
   cmd->callback([=, &exit_code] {
     render::GallerySpec spec;
     spec.cell_options.color = render::parse_color_mode(*color);
@@ -78,7 +80,8 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
     render::Renderer renderer(64, 64, 4);
     const render::Canvas canvas = render::layout_gallery(renderer.fonts(), spec, items);
     try {
-      render::write_picture(*out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background);
+      render::write_picture(*out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background,
+                            render::PngOptions{false, false, *dpi});
     } catch (const RuntimeFailure& e) {
       throw InputError(std::string("--out: ") + e.what());
     }

@@ -1,5 +1,5 @@
 // magrains render RUN_DIR|STATE.xyz|CONFIG [--color type|cluster|degree] [--contacts]
-//                [--size WxH] [--out FILE.png|.svg|.pdf] [--msaa N] [--title T] [--transparent]
+//                [--size WxH] [--out FILE.png|.svg|.pdf] [--dpi D] [--msaa N] [--title T] [--transparent]
 // magrains render --bench: the renderer benchmark of docs/rendering.md.
 #include <cstdio>
 #include <cmath>
@@ -34,6 +34,7 @@ struct RenderArgs {
   std::string out;
   std::string title;
   int msaa = 4;
+  double dpi = 0;                    // --dpi: PNG pHYs, PDF/SVG page size; 0: none
   std::optional<double> time_s;      // --time: the trajectory frame nearest this time
   std::optional<long long> frame;    // --frame: this trajectory frame (0 = the first)
   bool bench = false;
@@ -118,7 +119,7 @@ void run_render(const RenderArgs& a) {
   render::add_scene(list, renderer.fonts(), state, &analysis, opt,
                     render::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
   try {
-    render::write_picture(out, renderer, list, w, h, opt.background, render::PngOptions{a.transparent, false});
+    render::write_picture(out, renderer, list, w, h, opt.background, render::PngOptions{a.transparent, false, a.dpi});
   } catch (const RuntimeFailure& e) {
     throw InputError(std::string("--out: ") + e.what());  // the path was the user's choice
   }
@@ -142,6 +143,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--title", a->title, "Title (default: mixture and ratios from the config)");
   cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)");
   cmd->add_option("--frame", a->frame, "Draw this trajectory frame (0 = the first)");
+  add_dpi_option(cmd, a->dpi);
   cmd->add_option("--msaa", a->msaa, "Samples per pixel (1 = shader anti-aliasing only)")->capture_default_str();
   cmd->add_option("--seed", a->scene.seed, "Scene seed when INPUT is a config")->check(seed_check());
   cmd->add_option("--set", a->scene.sets, "key=value overrides when INPUT is a config");

@@ -42,4 +42,9 @@ CLI::Validator seed_check() {
       "SEED in [0 - 2^62]");
 }
 
+CLI::Option* add_dpi_option(CLI::App* cmd, double& dpi) {
+  return cmd->add_option("--dpi", dpi, "Resolution: PNG pHYs; the PDF/SVG page is the pixel size at this DPI")
+      ->check(finite_range(10, 10000));
+}
+
 }  // namespace mg::cli

@@ -17,4 +17,8 @@ CLI::Validator non_empty_path();
 // alone would turn 99999999999999999999 into the largest 64-bit integer without a word.
 CLI::Validator seed_check();
 
+// --dpi D (10..10000) of render, panel and gallery: the PNG's pHYs resolution, and the
+// PDF/SVG page of pixels / D inches. `dpi` stays 0 (none) when the flag is not given.
+CLI::Option* add_dpi_option(CLI::App* cmd, double& dpi);
+
 }  // namespace mg::cli

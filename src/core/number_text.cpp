@@ -1,5 +1,6 @@
 #include "core/number_text.hpp"
 
+#include <charconv>
 #include <cstdio>
 
 namespace mg {
@@ -20,6 +21,12 @@ std::string short_number_text(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
+}
+
+std::string shortest_number_text(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace mg

@@ -12,5 +12,8 @@ std::string number_text(double v);
 std::string toml_float_text(double v);
 // "%g": six significant digits, for folder names and labels ("0.333", "1e+06").
 std::string short_number_text(double v);
+// The shortest decimal that reads back to exactly v, for axis labels: 0.053 -> "0.053", 1.0 ->
+// "1", 1e-300 -> "1e-300" (std::to_chars; never rounded, unlike "%g").
+std::string shortest_number_text(double v);
 
 }  // namespace mg

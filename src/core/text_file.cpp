@@ -1,6 +1,7 @@
 #include "core/text_file.hpp"
 
 #include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
 
@@ -25,6 +26,15 @@ std::string read_text_file(const std::filesystem::path& path, std::string_view w
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size) throw InputError(name + ": cannot read " + kind);
   return text;
+}
+
+std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return ss.str();
 }
 
 }  // namespace mg

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -17,5 +18,9 @@ inline constexpr std::size_t kMaxTomlBytes = std::size_t{4} << 20;
 // InputError "PATH: cannot open WHAT", "PATH: is a folder, not a WHAT", "PATH: not a
 // regular file (a WHAT must be one)" or "PATH: larger than N MiB, too large for a WHAT".
 std::string read_text_file(const std::filesystem::path& path, std::string_view what, std::size_t max_bytes);
+
+// The whole content of `path`, or nullopt when it cannot be opened or read. No cap: for the
+// files of a run folder, which this program wrote itself.
+std::optional<std::string> read_whole_file(const std::filesystem::path& path);
 
 }  // namespace mg

@@ -136,11 +136,13 @@ std::string draw_reporting(cairo_t* cr, const DrawList& list, int width, int hei
 }  // namespace
 
 void write_pdf(const std::filesystem::path& path, const DrawList& list, int width, int height,
-               const Rgba& background, const FontAtlas& fonts) {
+               const Rgba& background, const FontAtlas& fonts, double dpi) {
+  const double pt_per_px = dpi > 0 ? 72.0 / dpi : 1.0;
   produce_file_atomically(path, [&](const std::filesystem::path& tmp) {
-    cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), width, height);
+    cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), width * pt_per_px, height * pt_per_px);
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "magrains");
     cairo_t* cr = cairo_create(surface);
+    cairo_scale(cr, pt_per_px, pt_per_px);
     std::string error = draw_reporting(cr, list, width, height, background, fonts);
     cairo_destroy(cr);
     cairo_surface_finish(surface);

@@ -22,6 +22,7 @@ struct Image {
 struct PngOptions {
   bool keep_alpha = false;  // false: RGB (alpha dropped); true: RGBA (transparent backgrounds)
   bool fast = false;        // faster, larger files (libpng's PNG_IMAGE_FLAG_FAST)
+  double dpi = 0;           // > 0: a pHYs chunk of this resolution (pixels per inch); 0: none
 };
 
 // Writes `image` as a PNG (sRGB chunk) through a temporary file renamed into place.

@@ -9,6 +9,10 @@
 #include "render/scene_layout.hpp"
 
 namespace mg::render {
+namespace {
+constexpr float kFill = 0.9f;       // the most of a cell's width a label or caption takes
+constexpr float kMinTextPx = 8.0f;  // labels shrink to fit their cell, not below this
+}  // namespace
 
 Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<PanelCell>& cells) {
   const int rows = static_cast<int>(spec.row_labels.size());
@@ -27,6 +31,10 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
   TextStyle col_style;
   col_style.size_px = label_px;
   col_style.align = Align::Center;
+  // Column labels as long as "base friction = coulomb" shrink to fit their cells.
+  float widest = 0;
+  for (const auto& l : spec.column_labels) widest = std::max(widest, fonts.measure(l, col_style));
+  if (widest > kFill * cell) col_style.size_px = std::max(kMinTextPx, label_px * kFill * cell / widest);
   TextStyle row_style;
   row_style.size_px = 1.1f * label_px;
   row_style.face = FontFace::Bold;
@@ -48,13 +56,15 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
   const float bottom = std::round(pad + std::max(legend.h, 2.2f * legend_text) + pad);
 
   Canvas canvas;
-  canvas.width = static_cast<int>(left + cols * cell + pad);
+  // A title wider than the grid widens the canvas.
+  const float title_w = spec.title.empty() ? 0.0f : fonts.measure(spec.title, title) + 2 * pad;
+  canvas.width = static_cast<int>(std::max(left + cols * cell + pad, std::round(title_w)));
   canvas.height = static_cast<int>(top + rows * cell + bottom);
   DrawList& out = canvas.list;
   const float grid_center_x = left + 0.5f * cols * cell;
 
   if (!spec.title.empty())
-    fonts.add_text(out, spec.title, grid_center_x, pad + fonts.cap_height(title), title);
+    fonts.add_text(out, spec.title, std::max(grid_center_x, 0.5f * title_w), pad + fonts.cap_height(title), title);
   for (int c = 0; c < cols; ++c)
     fonts.add_text(out, spec.column_labels[static_cast<std::size_t>(c)], left + (c + 0.5f) * cell,
                    top - 0.45f * col_h, col_style);
@@ -75,12 +85,19 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
       if (!pc.state) {
         TextStyle missing = col_style;
         missing.color = palette::muted_ink();
-        fonts.add_text(out, "no state", box.x + 0.5f * box.w, box.y + 0.5f * box.h, missing);
+        fonts.add_text(out, pc.caption.empty() ? "no state" : pc.caption, box.x + 0.5f * box.w,
+                       box.y + 0.5f * box.h, missing);
         continue;
       }
       RenderOptions o = cell_options;
       o.caption = pc.caption;
       o.font_scale = cell_options.font_scale * spec.cell_caption_scale;
+      // A caption wider than its cell (small cells of a large grid) is set smaller to fit.
+      TextStyle caption;
+      caption.size_px = cell_text_px(box, o.font_scale);
+      const float caption_w = fonts.measure(o.caption, caption);
+      if (caption_w > kFill * cell)
+        o.font_scale *= std::max(kMinTextPx / caption.size_px, kFill * cell / caption_w);
       const WorldView v = add_scene(out, fonts, *pc.state, pc.analysis, o, box);
       px_per_d = v.px_per_d;
     }

@@ -25,7 +25,7 @@ struct PanelSpec {
 };
 
 struct PanelCell {
-  const State* state = nullptr;             // null: the cell says "no state"
+  const State* state = nullptr;             // null: the cell says its caption ("not run"), or "no state"
   const analysis::Analysis* analysis = nullptr;
   std::string caption;                      // bottom right of the cell, e.g. "t = 600 s"
 };

@@ -28,10 +28,10 @@ void write_picture(const std::filesystem::path& path, Renderer& renderer, const 
       write_png(path, renderer.draw(list, width, height, background), png);
       break;
     case PictureFormat::Svg:
-      write_svg(path, list, width, height, background);
+      write_svg(path, list, width, height, background, png.dpi);
       break;
     case PictureFormat::Pdf:
-      write_pdf(path, list, width, height, background, renderer.fonts());
+      write_pdf(path, list, width, height, background, renderer.fonts(), png.dpi);
       break;
   }
 }

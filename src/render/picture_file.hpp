@@ -18,6 +18,7 @@ std::optional<PictureFormat> picture_format(const std::filesystem::path& path);
 
 // Draws `list` (a width x height canvas) into `path` in the format its extension names,
 // through a temporary file renamed into place. Throws RuntimeFailure naming the path.
+// png.dpi > 0: the PNG's pHYs, and the PDF/SVG page of width / dpi by height / dpi inches.
 void write_picture(const std::filesystem::path& path, Renderer& renderer, const DrawList& list, int width,
                    int height, const Rgba& background, const PngOptions& png = {});
 

@@ -45,11 +45,12 @@ void write_text(std::ostringstream& s, const TextRun& t) {
 
 }  // namespace
 
-std::string svg_document(const DrawList& list, int width, int height, const Rgba& background) {
+std::string svg_document(const DrawList& list, int width, int height, const Rgba& background, double dpi) {
   std::ostringstream s;
+  const auto size = [&](int px) { return dpi > 0 ? num(px * 72.0 / dpi) + "pt" : std::to_string(px); };
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << width << "\" height=\"" << height
-    << "\" viewBox=\"0 0 " << width << " " << height << "\">\n";
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << size(width) << "\" height=\""
+    << size(height) << "\" viewBox=\"0 0 " << width << " " << height << "\">\n";
   if (background.a > 0)
     s << "<rect width=\"" << width << "\" height=\"" << height << "\" " << paint("fill", background) << "/>\n";
   int clips = 0, gradients = 0;
@@ -111,8 +112,8 @@ std::string svg_document(const DrawList& list, int width, int height, const Rgba
 }
 
 void write_svg(const std::filesystem::path& path, const DrawList& list, int width, int height,
-               const Rgba& background) {
-  write_file_atomically(path, svg_document(list, width, height, background));
+               const Rgba& background, double dpi) {
+  write_file_atomically(path, svg_document(list, width, height, background, dpi));
 }
 
 }  // namespace mg::render

@@ -10,11 +10,13 @@
 
 namespace mg::render {
 
-std::string svg_document(const DrawList& list, int width, int height, const Rgba& background);
+// `dpi` > 0: width and height in points, pixels * 72 / dpi (the viewBox stays in canvas pixels);
+// 0: in pixels.
+std::string svg_document(const DrawList& list, int width, int height, const Rgba& background, double dpi = 0);
 
 // Writes svg_document() through a temporary file renamed into place (RuntimeFailure naming
 // the path when that fails).
 void write_svg(const std::filesystem::path& path, const DrawList& list, int width, int height,
-               const Rgba& background);
+               const Rgba& background, double dpi = 0);
 
 }  // namespace mg::render

@@ -2,26 +2,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/fnv_hash.hpp"
+#include "core/text_file.hpp"
 #include "io/xyz.hpp"
 
 namespace mg::run {
 namespace fs = std::filesystem;
 namespace {
-
-std::optional<std::string> read_whole(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return ss.str();
-}
 
 // The fields every reader of a summary needs: without any of them it is truncated or foreign.
 const char* const kRequired[] = {"magrains_version", "mixture", "mix_ratio", "dipole_ratio", "seed", "n_grains",
@@ -57,7 +48,7 @@ void write_run_folder(const fs::path& dir, const RunResult& r,
 }
 
 std::optional<std::string> unfinished_reason(const fs::path& dir, const std::string& config_hash) {
-  const auto summary_text = read_whole(dir / kSummaryFile);
+  const auto summary_text = read_whole_file(dir / kSummaryFile);
   if (!summary_text) return "no " + std::string(kSummaryFile);
   nlohmann::json s;
   try {
@@ -71,7 +62,7 @@ std::optional<std::string> unfinished_reason(const fs::path& dir, const std::str
   if (!s["analysis"].is_object()) return std::string(kSummaryFile) + " lacks analysis";
   for (const char* k : kRequiredAnalysis)
     if (!s["analysis"].contains(k)) return std::string(kSummaryFile) + " lacks analysis." + k;
-  const auto config = read_whole(dir / "config.toml");
+  const auto config = read_whole_file(dir / "config.toml");
   if (!config) return std::string("no config.toml");
   if (!config_hash.empty() && fnv1a_hex(*config) != config_hash) return std::string("config.toml is of another scene");
   if (!s.contains("files")) {  // a summary of a version before the manifest
@@ -81,7 +72,7 @@ std::optional<std::string> unfinished_reason(const fs::path& dir, const std::str
   if (!s["files"].is_object()) return std::string(kSummaryFile) + ": files is not an object";
   for (const auto& [name, hash] : s["files"].items()) {
     if (!hash.is_string() || name.find('/') != std::string::npos) return std::string(kSummaryFile) + ": bad files entry";
-    const auto content = read_whole(dir / name);
+    const auto content = read_whole_file(dir / name);
     if (!content) return "no " + name + " (summary.json names it)";
     if (fnv1a_hex(*content) != hash.get<std::string>()) return name + " does not match summary.json (another run's?)";
   }

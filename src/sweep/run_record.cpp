@@ -2,24 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 #include "run/run_folder.hpp"
 #include "sweep/config_hash.hpp"
 
 namespace mg::sweep {
 namespace fs = std::filesystem;
 namespace {
-
-std::optional<std::string> read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
@@ -47,10 +38,10 @@ std::string point_json(const SweepPoint& p) {
 }
 
 std::optional<RunRecord> read_run_record(const fs::path& dir) {
-  const auto hash = read_text(dir / kHashFile);
-  const auto config = read_text(dir / "config.toml");
-  const auto point = read_text(dir / kPointFile);
-  const auto summary = read_text(dir / "summary.json");
+  const auto hash = read_whole_file(dir / kHashFile);
+  const auto config = read_whole_file(dir / "config.toml");
+  const auto point = read_whole_file(dir / kPointFile);
+  const auto summary = read_whole_file(dir / "summary.json");
   if (!hash || !config || !point || !summary || !run::run_folder_finished(dir)) return std::nullopt;
   if (trim(*hash) != fnv1a_hex(*config)) return std::nullopt;  // config.toml changed since the run
   RunRecord r;

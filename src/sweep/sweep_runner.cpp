@@ -6,13 +6,17 @@
 
 namespace mg::sweep {
 
+run::BatchJob sweep_job(const SweepPoint& p, const std::filesystem::path& out_dir) {
+  return {p.config, p.name, out_dir / p.name, {{kPointFile, point_json(p)}, {kHashFile, p.hash + "\n"}}, {}};
+}
+
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesystem::path& out_dir,
                        const SweepOptions& options) {
   ensure_directory(out_dir);
   std::vector<run::BatchJob> jobs;
   jobs.reserve(points.size());
   for (const SweepPoint& p : points)
-    jobs.push_back({p.config, p.name, out_dir / p.name, {{kPointFile, point_json(p)}, {kHashFile, p.hash + "\n"}}, {}});
+    jobs.push_back(sweep_job(p, out_dir));
   run::BatchOptions bo;
   bo.jobs = options.jobs;
   bo.interrupt = options.interrupt;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "run/batch.hpp"
 #include "sweep/sweep_points.hpp"
 
 namespace mg::sweep {
@@ -32,6 +33,10 @@ struct SweepOutcome {
   double run_wall_s = 0;  // sum of the wall seconds of the runs done (one thread each)
   double run_cpu_s = 0;   // sum of their CPU seconds (the thread's CPU clock)
 };
+
+// The batch job of one point: its run folder under `out_dir`, with point.json and config.hash
+// (sweep/run_record.hpp). `magrains panel --from-sweep` runs a sweep's missing points with it.
+run::BatchJob sweep_job(const SweepPoint& p, const std::filesystem::path& out_dir);
 
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesystem::path& out_dir,
                        const SweepOptions& options);

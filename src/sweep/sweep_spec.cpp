@@ -41,32 +41,25 @@ AxisValue scalar(const std::string& source, const std::string& key, const toml::
   fail(source, n, key, "must be a string, number or boolean");
 }
 
-Axis read_axis(const std::string& source, const std::string& key, const toml::node& n) {
-  Axis a{key, {}, at(source, n)};
-  const auto* arr = n.as_array();
-  if (!arr) {
-    a.values.push_back(scalar(source, key, n));  // a single value is a one-point axis
-    return a;
-  }
-  if (arr->empty()) fail(source, n, key, "empty axis (give at least one value)");
-  std::set<std::string> seen;
-  for (const toml::node& v : *arr) {
-    AxisValue av = scalar(source, key, v);
-    if (!seen.insert(av.toml).second) fail(source, v, key, "value " + av.label + " listed twice");
-    a.values.push_back(av);
-  }
-  return a;
-}
-
 Axis default_axis(const std::string& key, const std::vector<std::string>& values, bool strings) {
   Axis a{key, {}, "default"};
   for (const auto& v : values) a.values.push_back({strings ? "\"" + v + "\"" : v, v});
   return a;
 }
 
-std::vector<std::uint64_t> read_seeds(const std::string& source, const toml::node& n) {
+void check_scene_key(const std::string& source, const toml::node& n, const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos ||
+      !kSceneSections.count(key.substr(0, dot)))
+    fail(source, n, key, "unknown key (an extra axis is a scene key section.name, section one of scene, physics, "
+                         "propulsion, stop, output)");
+  if (key == "scene.seed") fail(source, n, key, "give seeds as sweep.seeds");
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> read_seeds(const std::string& source, const std::string& key, const toml::node& n) {
   std::vector<std::uint64_t> seeds;
-  const std::string key = "sweep.seeds";
   if (auto count = n.value_exact<std::int64_t>()) {
     if (*count < 1 || *count > 1000000) fail(source, n, key, "seed count must be between 1 and 1000000 (got " + std::to_string(*count) + ")");
     for (std::int64_t s = 1; s <= *count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
@@ -85,16 +78,6 @@ std::vector<std::uint64_t> read_seeds(const std::string& source, const toml::nod
   return seeds;
 }
 
-void check_scene_key(const std::string& source, const toml::node& n, const std::string& key) {
-  const auto dot = key.find('.');
-  if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos ||
-      !kSceneSections.count(key.substr(0, dot)))
-    fail(source, n, key, "unknown key (an extra axis is a scene key section.name, section one of scene, physics, "
-                         "propulsion, stop, output)");
-  if (key == "scene.seed") fail(source, n, key, "give seeds as sweep.seeds");
-}
-
-// Flattens [sweep] entries: "physics.x" = [...] (quoted) and physics.x = [...] (dotted).
 void collect_extra(const std::string& source, const std::string& prefix, const toml::table& t,
                    std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (auto&& [k, v] : t) {
@@ -104,7 +87,22 @@ void collect_extra(const std::string& source, const std::string& prefix, const t
   }
 }
 
-}  // namespace
+Axis read_axis(const std::string& source, const std::string& key, const toml::node& n) {
+  Axis a{key, {}, at(source, n)};
+  const auto* arr = n.as_array();
+  if (!arr) {
+    a.values.push_back(scalar(source, key, n));  // a single value is a one-point axis
+    return a;
+  }
+  if (arr->empty()) fail(source, n, key, "empty axis (give at least one value)");
+  std::set<std::string> seen;
+  for (const toml::node& v : *arr) {
+    AxisValue av = scalar(source, key, v);
+    if (!seen.insert(av.toml).second) fail(source, v, key, "value " + av.label + " listed twice");
+    a.values.push_back(av);
+  }
+  return a;
+}
 
 SweepSpec parse_sweep(std::string_view text, const std::string& source, const std::filesystem::path& dir) {
   const toml::table root = parse_toml(text, source);
@@ -158,7 +156,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
       mix = read_axis(source, key, n);
       mix.key = "scene.mix_ratio";
     } else if (name == "seeds") {
-      spec.seeds = read_seeds(source, n);
+      spec.seeds = read_seeds(source, key, n);
     } else if (name.find('.') != std::string::npos) {
       check_scene_key(source, n, name);
       if (name == "scene.mixture" || name == "scene.dipole_ratio" || name == "scene.mix_ratio")

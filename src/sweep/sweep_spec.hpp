@@ -15,7 +15,10 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include <toml++/toml.h>
 
 namespace mg::sweep {
 
@@ -42,6 +45,20 @@ struct SweepSpec {
   std::vector<Axis> axes;            // scene.mixture, scene.dipole_ratio, scene.mix_ratio, extras
   std::vector<std::uint64_t> seeds;
 };
+
+// One axis as written: a scalar (a one-point axis) or a non-empty array of distinct strings,
+// numbers or booleans. Throws InputError "<source>:<line>: <key>: <what>" (also used by panel
+// grid files, panel/grid_spec.hpp).
+Axis read_axis(const std::string& source, const std::string& key, const toml::node& n);
+
+// Seeds as written: a count N (seeds 1..N) or a list of distinct integers >= 0; InputError
+// naming `key` and the line otherwise.
+std::vector<std::uint64_t> read_seeds(const std::string& source, const std::string& key, const toml::node& n);
+
+// Flattens a table's entries to dotted keys: "physics.x" = v (quoted) and physics.x = v (dotted)
+// both give ("physics.x", v), `prefix` prepended.
+void collect_extra(const std::string& source, const std::string& prefix, const toml::table& t,
+                   std::vector<std::pair<std::string, const toml::node*>>& out);
 
 inline constexpr int kDefaultSeedCount = 50;  // the paper's seeds per point
 

@@ -1,13 +1,15 @@
 // magrains panel reuses a finished run folder (run/run_folder.hpp) of exactly the cell's
 // scene (the hash of its resolved config), and simulates (here: would simulate) when any key
 // differs; as SVG its cells carry their figures; a font_scale out of 0.5..4 is refused naming
-// the key's line.
+// the key's line; --from-sweep draws the representative seed of a sweep's run folders and,
+// with --no-simulate, lists and marks the cells not run.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 
 #include "core/atomic_file.hpp"
@@ -40,15 +42,16 @@ fs::path reusable_grid(const fs::path& dir, const std::string& extra_keys = "") 
   r.analysis = analysis::analyse(r.final_state);
   run::write_run_folder(dir / "runs" / "some_run", r);
   const fs::path grid = dir / "grid.toml";
-  write_file_atomically(grid, "mixtures = [\"DT\"]\nmix_ratios = [0.333]\ndipole_ratio = 5\nseed = 3\n"
-                              "set = [\"stop.t_max_s=2\"]\nruns = \"" + (dir / "new").string() + "\"\n"
+  write_file_atomically(grid, "rows = { key = \"scene.mixture\", values = [\"DT\"] }\n"
+                              "columns = { key = \"scene.mix_ratio\", values = [0.333] }\n"
+                              "fix = { \"scene.dipole_ratio\" = 5, \"stop.t_max_s\" = 2 }\nseed = 3\n"
+                              "runs = \"" + (dir / "new").string() + "\"\n"
                               "reuse = [\"" + (dir / "runs").string() + "\"]\ncell_px = 200\n" + extra_keys);
   return grid;
 }
 
-int run_panel(const fs::path& grid, const fs::path& out, const fs::path& err) {
-  const std::string cmd = std::string(MAGRAINS_BINARY) + " panel " + grid.string() + " --out " + out.string() +
-                          " 2> " + err.string();
+int run_panel(const std::string& args, const fs::path& out, const fs::path& err) {
+  const std::string cmd = std::string(MAGRAINS_BINARY) + " panel " + args + " --out " + out.string() + " 2> " + err.string();
   const int raw = std::system(cmd.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
@@ -56,12 +59,12 @@ int run_panel(const fs::path& grid, const fs::path& out, const fs::path& err) {
 TEST(RenderPanelCli, SvgCellsCarryTheirFiguresAndABadFontScaleIsRefused) {
   const fs::path dir = testing::output_dir() / "panel_figures";
   const fs::path grid = reusable_grid(dir, "font_scale = 1.5\n");
-  ASSERT_EQ(run_panel(grid, dir / "panel.svg", dir / "err.txt"), 0) << slurp(dir / "err.txt");
+  ASSERT_EQ(run_panel(grid.string(), dir / "panel.svg", dir / "err.txt"), 0) << slurp(dir / "err.txt");
   // Two grains not touching: <k_1> = 0, no cluster of two or more; seed 3.
   EXPECT_NE(slurp(dir / "panel.svg").find(">⟨k₁⟩ = 0.00 · 0 clusters · seed 3</text>"), std::string::npos);
   const fs::path bad = reusable_grid(dir, "font_scale = 9\n");
-  EXPECT_EQ(run_panel(bad, dir / "bad.png", dir / "err.txt"), 2);
-  EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:9: font_scale: expected a number 0.5..4"), std::string::npos)
+  EXPECT_EQ(run_panel(bad.string(), dir / "bad.png", dir / "err.txt"), 2);
+  EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:8: font_scale: expected a number 0.5..4"), std::string::npos)
       << slurp(dir / "err.txt");
   EXPECT_FALSE(fs::exists(dir / "bad.png"));
 }
@@ -70,12 +73,50 @@ TEST(RenderPanelCli, ReusesARunFolderWhoseSceneMatchesExactly) {
   const fs::path dir = testing::output_dir() / "panel_reuse";
   const fs::path grid = reusable_grid(dir);
   const fs::path out = dir / "panel.png", err = dir / "stderr.txt";
-  ASSERT_EQ(run_panel(grid, out, err), 0) << slurp(err);
-  EXPECT_NE(slurp(err).find("1 of 1 cells reuse"), std::string::npos) << slurp(err);
+  ASSERT_EQ(run_panel(grid.string(), out, err), 0) << slurp(err);
+  EXPECT_NE(slurp(err).find("1 of 1 runs found in run folders, 0 missing"), std::string::npos) << slurp(err);
   EXPECT_FALSE(fs::exists(dir / "new")) << "nothing simulated";
   const Image img = read_png(out);
   EXPECT_GT(img.width, 200);
   EXPECT_GT(img.height, 200);
+}
+
+// --from-sweep draws a sweep's points from its run folders: with --seed representative a cell
+// shows the seed whose <k_1> is nearest the median of the sweep's seeds and says so; with
+// --no-simulate a point without runs is listed, marked "not run", nothing is simulated, and
+// the exit status is 3.
+TEST(RenderPanelCli, FromSweepDrawsTheRepresentativeSeedAndListsWhatIsMissing) {
+  const fs::path dir = testing::output_dir() / "panel_from_sweep";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sweep");
+  write_file_atomically(dir / "s.toml", "[sweep]\nmixture = [\"DD\"]\ndipole_ratio = [1, 3]\nmix_ratio = [1.0]\n"
+                                        "seeds = 3\n[stop]\nt_max_s = 2\n");
+  // mu_1/mu_2 = 1 ran with <k_1> = 0 (seed 1), 2 (seed 2) and 1 (seed 3): seed 3 is the median.
+  const std::vector<std::vector<Grain>> states = {
+      {testing::disk(0, 0, 1), testing::disk(3, 0, 1)},
+      {testing::disk(0, 0, 1), testing::disk(1, 0, 1), testing::disk(0.5, std::sqrt(0.75), 1)},
+      {testing::disk(0, 0, 1), testing::disk(1, 0, 1)}};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    run::RunResult r;
+    r.config = default_config({"scene.dipole_ratio=1", "scene.mix_ratio=1.0", "stop.t_max_s=2",
+                               "scene.seed=" + std::to_string(seed)});
+    r.final_state.grains = states[seed - 1];
+    r.analysis = analysis::analyse(r.final_state);
+    run::write_run_folder(dir / "sweep" / ("any_name_" + std::to_string(seed)), r);
+  }
+  const fs::path out = dir / "panel.svg", err = dir / "err.txt";
+  const std::string args = "--from-sweep " + (dir / "s.toml").string() + " --rows scene.dipole_ratio --cols mix_ratio"
+                           " --seed representative --no-simulate --sweep-out " + (dir / "sweep").string() +
+                           " --runs " + (dir / "new").string();
+  EXPECT_EQ(run_panel(args, out, err), 3) << slurp(err);
+  const std::string said = slurp(err), svg = slurp(out);
+  EXPECT_NE(said.find("not run: μ₁/μ₂ = 3 · φ₁/φ₂ = 1, seed 2"), std::string::npos) << said;
+  EXPECT_NE(svg.find(">⟨k₁⟩ = 1.00 · 1 clusters · seed 3</text>"), std::string::npos) << said;
+  EXPECT_NE(svg.find("cells: the seed of the median ⟨k₁⟩ of 3</text>"), std::string::npos) << "the title says which seed";
+  EXPECT_NE(svg.find(">not run</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">μ₁/μ₂ = 3</text>"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "new")) << "nothing simulated";
+  EXPECT_FALSE(fs::exists(dir / "sweep" / "DD_mu3_phi1_seed01")) << "nothing simulated";
 }
 
 }  // namespace

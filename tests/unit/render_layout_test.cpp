@@ -117,5 +117,47 @@ TEST(RenderLayout, PanelWithWrongCellCountIsAnInputError) {
   EXPECT_GT(c.height, 2 * spec.cell_px);
 }
 
+// A 10 x 10 grid of small cells is one draw list (one pass), and stays readable: every column
+// label and cell caption fits inside its cell and is set at 8 px or more, and the labels
+// grow with the cell.
+TEST(RenderLayout, TenByTenPanelIsOnePassWithLabelsThatFitTheirCells) {
+  State s;
+  s.grains = {make(0, 0, Shape::Disk), make(1, 0, Shape::Disk)};
+  s.arena = Arena{40, 22.5};
+  PanelSpec spec;
+  spec.title = "DD   φ₁/φ₂ = 1";
+  for (int i = 0; i < 10; ++i) {
+    spec.row_labels.push_back("P = " + std::to_string(i + 1) + " steps");
+    spec.column_labels.push_back("base friction coefficient = 0." + std::to_string(i));
+  }
+  std::vector<PanelCell> cells(100, PanelCell{&s, nullptr, "⟨k₁⟩ = 1.00 · 10 clusters · seed 4"});
+  auto sizes = [&](int cell_px, float& col_px, float& caption_px) {
+    spec.cell_px = cell_px;
+    const Canvas c = layout_panel(fonts(), spec, cells);
+    EXPECT_GE(c.list.disks().size(), 200u) << "every cell in the one list";
+    col_px = caption_px = 0;
+    int captions = 0;
+    for (const TextRun& t : c.list.texts()) {
+      const float w = t.x_px.back() - t.x_px.front();
+      if (t.utf8.rfind("base friction", 0) == 0) {
+        EXPECT_LE(w, 0.95f * cell_px) << t.utf8;
+        col_px = static_cast<float>(t.size_px);
+      } else if (t.utf8.rfind("⟨k₁⟩", 0) == 0) {
+        EXPECT_LE(w, 0.95f * cell_px) << t.utf8;
+        caption_px = static_cast<float>(t.size_px);
+        ++captions;
+      }
+    }
+    EXPECT_EQ(captions, 100);
+    EXPECT_GE(col_px, 8);
+    EXPECT_GE(caption_px, 8);
+  };
+  float small_col, small_caption, large_col, large_caption;
+  sizes(160, small_col, small_caption);
+  sizes(440, large_col, large_caption);
+  EXPECT_GT(large_col, small_col);
+  EXPECT_GT(large_caption, small_caption);
+}
+
 }  // namespace
 }  // namespace mg::render
