@@ -34,10 +34,13 @@ Cluster describe_cluster(const State& s, const Adjacency& adj, std::vector<int> 
   const Gyration gy = gyration(s, members);
   c.radius_of_gyration_d = gy.radius_of_gyration_d;
   c.asphericity = gy.asphericity;
-  c.n_long_arms = count_long_arms(adj, members, kMinArmGrains);
-  c.backbone_grains = backbone_grains(adj, members);
+  const std::vector<int> backbone = backbone_path(adj, members);
+  c.backbone_grains = static_cast<int>(backbone.size());
+  const int arm = min_arm_grains(c.backbone_grains);
+  c.n_long_arms = count_long_arms(adj, members, arm);
+  c.n_side_branches = count_side_branches(adj, members, backbone, arm, kBranchMaxAttachSpan);
   c.shape = classify_shape({static_cast<int>(members.size()), c.n_contacts, c.n_long_arms,
-                            c.backbone_grains, c.asphericity});
+                            c.backbone_grains, c.asphericity, c.n_side_branches});
   const BondOrder b4 = average_bond_order(psi4, adj, members);
   const BondOrder b6 = average_bond_order(psi6, adj, members);
   c.psi4 = b4.coherent;

@@ -23,8 +23,9 @@ struct Cluster {
   double psi4 = 0, psi6 = 0;   // |mean bond-orientational order| over members with degree >= 1
   // Added by the analysis layer (docs/analysis.md):
   int n_contacts = 0;          // edges inside the cluster
-  int n_long_arms = 0;         // chain ends of >= 2 grains (shape_class.hpp)
+  int n_long_arms = 0;         // chain ends of >= min_arm_grains(backbone) grains (shape_class.hpp)
   int backbone_grains = 0;     // grains on the longest path (exact for trees)
+  int n_side_branches = 0;     // arms of >= min_arm_grains leaving the backbone locally (shape_class.hpp)
   double psi4_local = 0, psi6_local = 0;  // mean |psi_n(i)| over members with degree >= 1
 };
 

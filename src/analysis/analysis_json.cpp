@@ -22,6 +22,7 @@ nlohmann::json to_json(const Analysis& a) {
         {"branch_points", c.n_branch_points},
         {"long_arms", c.n_long_arms},
         {"backbone_grains", c.backbone_grains},
+        {"side_branches", c.n_side_branches},
         {"psi4", c.psi4},
         {"psi6", c.psi6},
         {"psi4_local", c.psi4_local},

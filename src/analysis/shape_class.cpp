@@ -18,10 +18,15 @@ std::string shape_class_name(ShapeClass c) {
   return "unknown";
 }
 
+int min_arm_grains(int backbone_grains) {
+  const double eps = 1e-9;  // backbone / 6 exactly an integer needs no extra grain
+  return std::max(kMinArmGrains, static_cast<int>(std::ceil(kMinArmPerBackbone * backbone_grains - eps)));
+}
+
 ShapeClass classify_shape(const ShapeFeatures& f) {
   if (f.size <= 1) return ShapeClass::Monomer;
   if (f.size == 2) return ShapeClass::Dimer;
-  if (f.long_arms >= kBranchedMinArms) return ShapeClass::Branched;
+  if (f.long_arms >= kBranchedMinArms || f.side_branches >= kBranchedMinSideBranches) return ShapeClass::Branched;
   const double eps = 1e-9;  // so that exact boundary values count as documented
   const double cycles_per_grain = static_cast<double>(f.contacts - f.size + 1) / f.size;
   const bool thin = cycles_per_grain < kThinMaxCyclesPerGrain - eps;

@@ -6,10 +6,23 @@
 
 namespace mg::analysis {
 
-// Arms shorter than this (single side grains) do not make a cluster branched.
+// An arm (a long arm, or a side branch) holds at least max(kMinArmGrains, ceil(backbone /
+// 6)) grains (min_arm_grains): single side grains never make a cluster branched, and an arm
+// is long against the chain it leaves, so that a long chain with a fork of two or three
+// grains at one end stays a chain, as it looks, while a Y of three arms of 5 is branched.
 inline constexpr int kMinArmGrains = 2;
+inline constexpr double kMinArmPerBackbone = 1.0 / 6.0;
+int min_arm_grains(int backbone_grains);
 // A cluster with at least this many long arms is branched (a chain has two ends).
 inline constexpr int kBranchedMinArms = 3;
+// A side branch (graph_topology.hpp, count_side_branches) reaches min_arm_grains hops from
+// the backbone, with as many backbone grains on either side of where it touches it, and
+// touches it at backbone positions at most kBranchMaxAttachSpan apart: one junction grain,
+// or the two or three grains of a kink. One side branch makes a cluster branched: with the
+// backbone's two ends it is a third arm, wherever single side grains sit along it (they cut
+// the leaf-to-junction walk of the long arms short, not the side branch).
+inline constexpr int kBranchMaxAttachSpan = 2;
+inline constexpr int kBranchedMinSideBranches = 1;
 // A cluster is one grain thick ("thin") when it has fewer independent cycles
 // (contacts - size + 1) per grain than this. The sparsest compact patch, a 2 x 2 square, has
 // exactly 1 per 4 grains (an n x n square patch (n - 1)^2 per n^2, a hexagonal one about 2 per
@@ -28,9 +41,10 @@ inline constexpr double kElongatedAsphericity = 0.64;
 struct ShapeFeatures {
   int size = 0;             // grains
   int contacts = 0;         // edges inside the cluster
-  int long_arms = 0;        // count_long_arms(.., kMinArmGrains)
+  int long_arms = 0;        // count_long_arms(.., min_arm_grains(backbone))
   int backbone_grains = 0;  // grains on the longest path (exact for trees, else a lower bound)
   double asphericity = 0;
+  int side_branches = 0;    // count_side_branches(.., min_arm_grains(backbone), kBranchMaxAttachSpan)
 };
 
 ShapeClass classify_shape(const ShapeFeatures& f);

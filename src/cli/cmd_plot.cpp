@@ -1,4 +1,6 @@
 // magrains plot RUN_DIR/series.csv [--out FILE.png|.pdf|.svg]: a run over time.
+// magrains plot SWEEP/series_aggregate.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]:
+//               sweep points over time, mean over seeds.
 // magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
 //               [--clusters FILE.png|.pdf|.svg]
 #include <cstdio>
@@ -20,21 +22,25 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   struct Args {
     std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters;
     bool no_clusters = false;
-    bool out_given = false;
+    bool out_given = false, band_given = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("aggregate", a->aggregate,
-                  "aggregate.csv written by `magrains sweep` or `collect`, or a run's series.csv")
+                  "aggregate.csv or series_aggregate.csv written by `magrains sweep` or `collect`, or a run's "
+                  "series.csv")
       ->required();
   cmd->add_option("--out", a->out,
                   "Figure 3 as .png, .pdf or .svg (its .dat and .gp beside it); for a series.csv default "
-                  "series.png beside it")
+                  "series.png beside it, for a series_aggregate.csv series-aggregate.png beside it")
       ->capture_default_str()
       ->check(non_empty_path())
       ->each([a](const std::string&) { a->out_given = true; });
-  cmd->add_option("--band", a->band, "Shaded band: sd (over seeds) or se (standard error of the mean)")
+  cmd->add_option("--band", a->band,
+                  "Shaded band: sd (over seeds) or se (standard error of the mean); for a series_aggregate.csv "
+                  "default se")
       ->check(CLI::IsMember({"sd", "se"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([a](const std::string&) { a->band_given = true; });
   cmd->add_option("--spread", a->spread, "The spread drawn: band (shaded), bars (error bars) or none")
       ->check(CLI::IsMember({"band", "bars", "none"}))
       ->capture_default_str();
@@ -59,11 +65,24 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       exit_code = 0;
       return;
     }
+    options.spread = a->spread == "bars" ? sweep::Spread::Bars : a->spread == "none" ? sweep::Spread::None : sweep::Spread::Band;
+    if (sweep::is_series_aggregate_table(table)) {  // a sweep's series over seeds
+      const fs::path out = a->out_given ? fs::path(a->out)
+                                        : fs::path(a->aggregate).parent_path() / "series-aggregate.png";
+      options.format = sweep::plot_format(out.string());
+      options.band = a->band_given && a->band == "sd" ? sweep::Band::Sd : sweep::Band::Se;
+      sweep::render_with_gnuplot(out, options.format, [&](const std::string& data, const std::string& name) {
+        return sweep::series_aggregate_figure(table, options, data, name);
+      });
+      std::fprintf(stderr, "magrains: wrote %s (band: %s)\n", out.string().c_str(),
+                   options.band == sweep::Band::Sd ? "sd" : "se");
+      exit_code = 0;
+      return;
+    }
     const sweep::PlotFormat cluster_format =
         a->clusters.empty() ? options.format : sweep::plot_format(a->clusters, "--clusters");
     const sweep::CsvTable& agg = table;
     options.band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
-    options.spread = a->spread == "bars" ? sweep::Spread::Bars : a->spread == "none" ? sweep::Spread::None : sweep::Spread::Band;
     sweep::render_with_gnuplot(a->out, options.format, [&](const std::string& data, const std::string& name) {
       return sweep::figure3(agg, options, data, name);
     });

@@ -11,7 +11,6 @@
 #include "core/interrupt.hpp"
 #include "run/run_folder.hpp"
 #include "run/run_scene.hpp"
-#include "run/time_series.hpp"
 
 namespace mg::cli {
 
@@ -24,13 +23,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->callback([args, out, &exit_code] {
     const SceneConfig config = resolve_scene(*args);
     const int every = config.series_every_steps;
-    run::SeriesRecorder series(every);
     check_directory_writable(*out);  // found before the simulation, not after it
     install_interrupt_handler();
     run::RunOptions opt;
     opt.interrupt = interrupt_flag();
     opt.trajectory_path = std::filesystem::path(*out) / "trajectory.xyz";
-    if (every > 0) opt.on_step = [&](const physics::Simulation& sim) { series.sample(sim); };
+    opt.record_series = true;  // series.csv, every output.series_every_steps (0: none)
     // A run folder this command creates is removed again when the run fails (a full disk):
     // nothing is left half-written. A folder that existed stays, marked unfinished.
     const bool fresh = !std::filesystem::exists(*out);
@@ -39,12 +37,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       // trajectory.xyz is streamed into the folder during the run: mark it unfinished first.
       if (config.trajectory_every_steps > 0) run::begin_run_folder(*out);
       r = run::run_scene(config, opt);
-      std::vector<std::pair<std::string, std::string>> extra;
-      if (every > 0) {
-        series.finish(r.initial_state, r.final_state, r.final_kinetic_energy_J);
-        extra.emplace_back("series.csv", run::series_csv(series.rows()));
-      }
-      run::write_run_folder(*out, r, extra);
+      run::write_run_folder(*out, r);
     } catch (...) {
       std::error_code ec;
       if (fresh) std::filesystem::remove_all(*out, ec);

@@ -32,8 +32,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", a->shard, "Run only shard I of N (I/N, 1 <= I <= N); merge with `magrains collect`");
   cmd->add_option("--tables", a->tables,
-                  "Where to write results.csv, aggregate.csv, cluster_sizes.csv (default: --out; use it when several "
-                  "sweeps share one run folder)")
+                  "Where to write results.csv, aggregate.csv, cluster_sizes.csv, series_aggregate.csv (default: "
+                  "--out; use it when several sweeps share one run folder)")
       ->check(non_empty_path());
   cmd->add_flag("--dry-run", a->dry_run, "List the run folders of the points and exit");
   cmd->callback([a, &exit_code] {
@@ -73,7 +73,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         if (auto r = sweep::read_run_record(std::filesystem::path(a->out) / p.name)) records.push_back(std::move(*r));
       const std::string tables = a->tables.empty() ? a->out : a->tables;
       sweep::write_tables(tables, records);
-      std::fprintf(stderr, "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv} (%zu of %zu runs)\n",
+      std::fprintf(stderr, "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv,series_aggregate.csv} (%zu of %zu runs)\n",
                    tables.c_str(), records.size(), points.size());
     }
     exit_code = o.interrupted ? kExitInterrupted : 0;

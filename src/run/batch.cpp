@@ -97,6 +97,7 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
         ro.label = job.label;
         ro.interrupt = &abort_runs;
         ro.on_step = job.on_step;
+        ro.record_series = job.record_series;
         RunResult r = run_scene(job.config, ro);
         const bool complete = r.outcome.reason != physics::StopReason::Interrupted;
         if (complete && !job.dir.empty()) write_run_folder(job.dir, r, job.extra_files);

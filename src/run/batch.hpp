@@ -22,6 +22,7 @@ struct BatchJob {
   std::filesystem::path dir;           // its run folder; empty: none, the result is only handed out
   std::vector<std::pair<std::string, std::string>> extra_files;  // (name, content) written with the run
   std::function<void(const physics::Simulation&)> on_step;       // after every step, in the worker
+  bool record_series = false;  // keep the run's series (RunOptions::record_series): series.csv in its folder
 };
 
 struct BatchOptions {

@@ -45,6 +45,7 @@ void write_run_folder(const fs::path& dir, const RunResult& r,
   io::write_xyz_frame(xyz, r.final_state, io::GrainLabels{r.analysis.cluster, r.analysis.degree});
   std::vector<std::pair<std::string, std::string>> files = {{"config.toml", to_toml(r.config)},
                                                             {"final.xyz", xyz.str()}};
+  if (!r.series.empty()) files.emplace_back(kSeriesFile, series_csv(r.series));
   files.insert(files.end(), extra_files.begin(), extra_files.end());
   nlohmann::ordered_json manifest = nlohmann::ordered_json::object();
   for (const auto& [name, content] : files) {

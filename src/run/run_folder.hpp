@@ -16,12 +16,13 @@
 namespace mg::run {
 
 inline constexpr const char* kSummaryFile = "summary.json";
+inline constexpr const char* kSeriesFile = "series.csv";
 
 // Makes `dir` and marks it unfinished (removes summary.json) before its files change.
 void begin_run_folder(const std::filesystem::path& dir);
 
-// Writes config.toml, final.xyz and `extra_files` (name, content), then summary.json with
-// their hashes. Each file is written atomically; throws RuntimeFailure on an unwritable folder.
+// Writes config.toml, final.xyz, series.csv when the run recorded its series (r.series) and
+// `extra_files` (name, content), then summary.json with their hashes. Each file is written atomically; throws RuntimeFailure on an unwritable folder.
 void write_run_folder(const std::filesystem::path& dir, const RunResult& r,
                       const std::vector<std::pair<std::string, std::string>>& extra_files = {});
 

@@ -77,6 +77,7 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
   TrajectoryWriter trajectory(options.trajectory_path, config.trajectory_every_steps);
   trajectory.maybe_write(sim.state());
 
+  SeriesRecorder series(options.record_series ? config.series_every_steps : 0);
   Progress progress(options.label, "steps", options.progress);
   const double fw_d = config.weight_N() * units::kD_m;
   const double t_expect = std::max(config.t_off_s, config.min_time_s);
@@ -84,6 +85,7 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
       sim,
       [&](const physics::Simulation& s) {
         trajectory.maybe_write(s.state());
+        series.sample(s);
         if (options.on_step) options.on_step(s);
         if (options.progress && s.state().step % 100 == 0) {
           char buf[128];
@@ -100,6 +102,8 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
   r.timings = sim.timings();
   r.final_kinetic_energy_J = sim.kinetic_energy_J();
   r.analysis = analysis::analyse(r.final_state);
+  series.finish(r.initial_state, r.final_state, r.final_kinetic_energy_J);
+  r.series = series.rows();
 
   // Box2D's touching contacts against the geometric graph (docs/analysis.md).
   auto box2d = analysis::graph_from_edges(static_cast<int>(r.final_state.grains.size()), sim.touching_pairs());

@@ -9,6 +9,7 @@
 
 #include "analysis/analysis.hpp"
 #include "physics/runner.hpp"
+#include "run/time_series.hpp"
 #include "scene/config.hpp"
 
 namespace mg::run {
@@ -19,6 +20,7 @@ struct RunOptions {
   const std::atomic<bool>* interrupt = nullptr;
   std::function<void(const physics::Simulation&)> on_step;  // after every step
   std::filesystem::path trajectory_path;  // non-empty with output.trajectory_every_steps > 0
+  bool record_series = false;            // measure the run every output.series_every_steps steps
 };
 
 struct RunResult {
@@ -31,6 +33,10 @@ struct RunResult {
   int box2d_edges = 0;                   // touching Box2D contacts between grains at the end
   int box2d_edges_not_geometric = 0;     // of those, edges the geometric graph lacks
   int geometric_edges_not_box2d = 0;     // and the other way round
+  // With RunOptions::record_series and output.series_every_steps > 0: the run over time,
+  // from the initial to the final state (time_series.hpp); write_run_folder writes it as
+  // series.csv. Empty otherwise.
+  std::vector<SeriesRow> series;
 };
 
 RunResult run_scene(const SceneConfig& config, const RunOptions& options = {});

@@ -1,6 +1,7 @@
 #include "sweep/csv_table.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -31,6 +32,13 @@ double CsvTable::number(std::size_t row, int col) const {
   } catch (const std::exception&) {
   }
   throw InputError(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" + s + ")");
+}
+
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 
 std::string csv_cell(const std::string& s) {

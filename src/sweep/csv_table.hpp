@@ -18,6 +18,8 @@ struct CsvTable {
   double number(std::size_t row, int col) const;
 };
 
+// A number as the sweep tables write it: "%.10g", "nan" for NaN.
+std::string csv_number(double v);
 // A CSV cell as written: quoted (quotes doubled) when it holds a comma, a quote or a newline.
 std::string csv_cell(const std::string& s);
 

@@ -25,8 +25,8 @@ std::string num(double v) {
   return buf;
 }
 
-// Extra-axis columns (those between mix_ratio and point_hash) that take more than one
-// value: a one-value axis labels nothing.
+}  // namespace
+
 std::vector<int> extra_columns(const CsvTable& t) {
   std::vector<int> cols;
   const int first = t.column("mix_ratio") + 1, last = t.column("point_hash");
@@ -38,6 +38,7 @@ std::vector<int> extra_columns(const CsvTable& t) {
   return cols;
 }
 
+namespace {
 // A swept key and its value as a reader says it: "P = 5 steps" for propulsion.period_steps.
 std::string axis_value_label(const std::string& column, const std::string& value) {
   if (column == "propulsion.period_steps") return "P = " + value + " steps";
@@ -47,12 +48,15 @@ std::string axis_value_label(const std::string& column, const std::string& value
   return column.substr(column.find('.') + 1) + " = " + value;
 }
 
+}  // namespace
+
 std::string extras_label(const CsvTable& t, std::size_t row, const std::vector<int>& cols) {
   std::string s;
   for (int c : cols) s += (s.empty() ? "" : ", ") + axis_value_label(t.header[c], t.rows[row][c]);
   return s;
 }
 
+namespace {
 // Distinct mix ratios, rounded to 3 decimals so 0.053 and 0.0530 are one panel.
 std::vector<double> distinct(const CsvTable& t, int col) {
   std::vector<double> v;
@@ -66,8 +70,8 @@ std::vector<double> distinct(const CsvTable& t, int col) {
 
 std::string gp_quote(const std::string& s) { return gnuplot_string(s); }
 
-// Enhanced-text titles: a literal underscore must be escaped (else it is a subscript);
-// "_{" is a subscript meant as one.
+}  // namespace
+
 std::string literal(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -75,6 +79,7 @@ std::string literal(const std::string& s) {
   return out;
 }
 
+namespace {
 // Orders labels like "period_steps 5" < "period_steps 10" (numbers by value).
 bool natural_less(const std::string& a, const std::string& b) {
   std::size_t i = 0, j = 0;
@@ -93,13 +98,13 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
+}  // namespace
+
 std::string phi_text(double phi) {
   char buf[32];
   std::snprintf(buf, sizeof buf, phi == 1.0 ? "%.2f" : "%.3g", phi);
   return buf;
 }
-
-}  // namespace
 
 PlotFormat plot_format(const std::string& out, const std::string& option) {
   std::string ext = std::filesystem::path(out).extension().string();

@@ -7,6 +7,7 @@
 // +-1 sd over seeds or +-1 standard error of the mean.
 
 #include <string>
+#include <vector>
 
 #include "sweep/csv_table.hpp"
 
@@ -41,6 +42,17 @@ struct GnuplotFigure {
 // From aggregate.csv. Throws InputError when a column is missing or no row is usable.
 GnuplotFigure figure3(const CsvTable& aggregate, const Figure3Options& options, const std::string& data_name,
                       const std::string& out_name);
+
+// Shared by the figures of the tables (this file and series_figure.hpp):
+// the extra-axis columns (between mix_ratio and point_hash) that take more than one value
+// (a one-value axis labels nothing), and their values in row `row` as a reader says them
+// ("P = 5 steps, base_friction = seed");
+std::vector<int> extra_columns(const CsvTable& t);
+std::string extras_label(const CsvTable& t, std::size_t row, const std::vector<int>& cols);
+// gnuplot enhanced text with each literal underscore escaped ("_{" stays a subscript);
+std::string literal(const std::string& s);
+// phi_1/phi_2 as a title says it: "1.00", "0.333", "0.053".
+std::string phi_text(double phi);
 
 // From cluster_sizes.csv: rows phi_1/phi_2, columns mixtures; fraction of grains in
 // clusters of size s against s, one curve per mu_1/mu_2 (and extra-axis value).

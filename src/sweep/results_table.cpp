@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "sweep/csv_table.hpp"
+#include "sweep/series_aggregate.hpp"
 #include "sweep/statistics.hpp"
 
 namespace mg::sweep {
@@ -18,12 +19,7 @@ namespace {
 
 const std::set<std::string> kMainAxes = {"scene.mixture", "scene.dipole_ratio", "scene.mix_ratio"};
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string num(double v) { return csv_number(v); }
 
 std::string cell(const std::string& s) { return csv_cell(s); }
 
@@ -32,6 +28,10 @@ std::string axis_label(const RunRecord& r, const std::string& key) {
     if (k == key) return v;
   return "";
 }
+
+bool same_point(const RunRecord& a, const RunRecord& b) { return a.group_hash == b.group_hash && a.group == b.group; }
+
+}  // namespace
 
 std::string point_cells(const RunRecord& r, const std::vector<std::string>& extras) {
   std::string s = cell(r.group) + "," + r.mixture + "," + num(r.dipole_ratio) + "," + num(r.mix_ratio);
@@ -45,9 +45,6 @@ std::string point_header(const std::vector<std::string>& extras) {
   return s;
 }
 
-bool same_point(const RunRecord& a, const RunRecord& b) { return a.group_hash == b.group_hash && a.group == b.group; }
-
-// Consecutive records of one point (records sorted).
 std::vector<std::vector<const RunRecord*>> groups_of(const std::vector<RunRecord>& records) {
   std::vector<std::vector<const RunRecord*>> groups;
   for (const auto& r : records) {
@@ -56,8 +53,6 @@ std::vector<std::vector<const RunRecord*>> groups_of(const std::vector<RunRecord
   }
   return groups;
 }
-
-}  // namespace
 
 std::vector<std::string> extra_axis_keys(const std::vector<RunRecord>& records) {
   std::vector<std::string> keys;
@@ -204,6 +199,7 @@ void write_tables(const fs::path& out_dir, std::vector<RunRecord> records) {
   write_file_atomically(out_dir / "results.csv", results_csv(records));
   write_file_atomically(out_dir / "aggregate.csv", aggregate_csv(records));
   write_file_atomically(out_dir / "cluster_sizes.csv", cluster_sizes_csv(records));
+  write_file_atomically(out_dir / kSeriesAggregateFile, series_aggregate_csv(records));
 }
 
 }  // namespace mg::sweep

@@ -1,5 +1,7 @@
 #include "sweep/series_figure.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -51,6 +53,113 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
     << "set title 'Kinetic energy'\nset ylabel 'E_{kin} (J)'\nset logscale y\nset format y '10^{%L}'\n"
     << "plot " << line(7, 0, "kinetic energy") << "\n"
     << "unset multiplot\n";
+  return {data.str(), s.str()};
+}
+
+bool is_series_aggregate_table(const CsvTable& t) { return t.has_column("point") && t.has_column("t_s"); }
+
+GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& options, const std::string& data_name,
+                                      const std::string& out_name) {
+  struct Panel {
+    const char* metric;
+    const char* title;
+    const char* ylabel;
+    bool log;
+  };
+  static const Panel panels[] = {{"k1_mean", "Mean contacts of a type-1 grain ⟨k_1⟩", "⟨k_1⟩", false},
+                                 {"clusters", "Clusters of two or more", "count", false},
+                                 {"largest_cluster", "Largest cluster", "grains", false},
+                                 {"kinetic_energy_J", "Kinetic energy", "E_{kin} (J)", true}};
+  const int c_point = t.column("point"), c_hash = t.column("point_hash"), c_mix = t.column("mixture"),
+            c_mu = t.column("dipole_ratio"), c_phi = t.column("mix_ratio"), c_t = t.column("t_s"), c_n = t.column("n");
+  const std::string spread_name = options.band == Band::Sd ? "sd" : "se";
+  std::vector<std::array<int, 2>> cols;  // per panel: mean and spread column
+  for (const Panel& p : panels)
+    cols.push_back({t.column(std::string(p.metric) + "_mean"), t.column(std::string(p.metric) + "_" + spread_name)});
+  if (t.rows.empty()) throw InputError(t.source + ": no rows to plot");
+  const auto extras = extra_columns(t);
+
+  // Curves: consecutive rows of one point.
+  std::vector<std::vector<std::size_t>> curves;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const bool same = !curves.empty() && t.rows[curves.back().front()][c_point] == t.rows[r][c_point] &&
+                      t.rows[curves.back().front()][c_hash] == t.rows[r][c_hash];
+    if (!same) curves.emplace_back();
+    curves.back().push_back(r);
+  }
+  bool one_mixture = true;
+  int n_min = 1 << 30, n_max = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    one_mixture = one_mixture && t.rows[r][c_mix] == t.rows.front()[c_mix];
+    n_min = std::min(n_min, static_cast<int>(t.number(r, c_n)));
+    n_max = std::max(n_max, static_cast<int>(t.number(r, c_n)));
+  }
+
+  const bool spread = options.spread != Spread::None;
+  std::ostringstream data;
+  data << "# magrains time series over seeds: per point, t_s then for <k_1>, clusters, largest cluster and kinetic "
+          "energy: mean, mean - "
+       << spread_name << ", mean + " << spread_name << "\n";
+  std::vector<std::string> titles;
+  char buf[64];
+  for (const auto& rows : curves) {
+    const std::size_t r0 = rows.front();
+    std::string title = mixture_label(t.rows[r0][c_mix]) + ", μ_{1}/μ_{2} = " + t.rows[r0][c_mu] +
+                        ", φ_{1}/φ_{2} = " + phi_text(t.number(r0, c_phi));
+    if (!extras.empty()) title += ", " + extras_label(t, r0, extras);
+    titles.push_back(literal(title));
+    data << "# " << t.rows[r0][c_point] << "\n";
+    for (std::size_t r : rows) {
+      std::snprintf(buf, sizeof buf, "%.6g", t.number(r, c_t));
+      data << buf;
+      for (std::size_t p = 0; p < cols.size(); ++p) {
+        const double mean = t.number(r, cols[p][0]), w = t.number(r, cols[p][1]);
+        const double half = spread && std::isfinite(w) ? w : 0.0;
+        double v[3] = {mean, mean - half, mean + half};
+        for (double x : v) {
+          std::snprintf(buf, sizeof buf, " %.6g", panels[p].log && !(x > 0) ? std::nan("") : x);
+          data << buf;
+        }
+      }
+      data << "\n";
+    }
+    data << "\n\n";
+  }
+
+  const std::string d = quoted(data_name);
+  const std::string spread_text = !spread ? "means only"
+                                  : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
+                                        (options.band == Band::Sd ? ": ± 1 sd over seeds" : ": ± 1 standard error");
+  const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
+  std::ostringstream s;
+  s << "# magrains plot: time series of sweep points over their seeds (regenerate with `gnuplot <this file>`)\n"
+    << terminal_line(options.format, 1200, 860, 11) << "set output " << quoted(out_name) << "\n"
+    << "set multiplot layout 2,2 title "
+    << quoted("Measured over time: mean of " + seeds + " seeds per point (" + spread_text + ")") << "\n"
+    << "set grid\nset xlabel 't (s)'\nset style fill transparent solid 0.15 noborder\n";
+  for (std::size_t p = 0; p < cols.size(); ++p) {
+    s << "set title " << quoted(panels[p].title) << "\nset ylabel " << quoted(panels[p].ylabel) << "\n"
+      << (p == 0 ? "set key bottom right font ',9' opaque\n" : "set key off\n");
+    if (panels[p].log) s << "set logscale y\nset format y '10^{%L}'\n";
+    const int m = 2 + 3 * static_cast<int>(p);
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      const std::size_t r0 = curves[k].front();
+      const SeriesStyle style =
+          series_style(one_mixture ? static_cast<int>(k) : mixture_rank(t.rows[r0][c_mix]), static_cast<int>(k));
+      const std::string block = d + " index " + std::to_string(k);
+      const std::string color = "lc rgb '" + style.color + "'";
+      s << (k == 0 ? "plot " : ", \\\n     ");
+      if (options.spread == Spread::Band)
+        s << block << " using 1:" << m + 1 << ":" << m + 2 << " with filledcurves " << color << " notitle, \\\n     ";
+      if (options.spread == Spread::Bars)
+        s << block << " using 1:" << m << ":" << m + 1 << ":" << m + 2 << " with yerrorbars " << color
+          << " pt " << style.point_type << " ps 0.5 lw 1 notitle, \\\n     ";
+      s << block << " using 1:" << m << " with linespoints pointinterval 20 ps 0.7 lw 2 " << gnuplot_style(style) << " title "
+        << quoted(titles[k]);
+    }
+    s << "\n";
+  }
+  s << "unset multiplot\n";
   return {data.str(), s.str()};
 }
 

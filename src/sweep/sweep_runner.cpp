@@ -12,7 +12,8 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesys
   std::vector<run::BatchJob> jobs;
   jobs.reserve(points.size());
   for (const SweepPoint& p : points)
-    jobs.push_back({p.config, p.name, out_dir / p.name, {{kPointFile, point_json(p)}, {kHashFile, p.hash + "\n"}}, {}});
+    jobs.push_back({p.config, p.name, out_dir / p.name, {{kPointFile, point_json(p)}, {kHashFile, p.hash + "\n"}}, {},
+                    /*record_series=*/true});
   run::BatchOptions bo;
   bo.jobs = options.jobs;
   bo.interrupt = options.interrupt;

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Checks scripts/slurm-sweep.sbatch under a real single-node Slurm: a 4-task array runs a
 # small sweep into one shared folder, one task is cancelled while it runs and resubmitted,
-# and `magrains collect` must then give the same results.csv, aggregate.csv and
-# cluster_sizes.csv as a local `magrains sweep` of the same sweep: the same runs, none twice,
-# none missing, every number equal except the timing columns (wall_seconds, cpu_seconds and
-# their means, which legitimately differ between two executions). It also checks that tasks
-# running at the same time into the shared folder never collide: their shards are disjoint,
-# every run folder ends complete and no temporary file is left.
+# and `magrains collect` must then give the same results.csv, aggregate.csv,
+# cluster_sizes.csv and series_aggregate.csv as a local `magrains sweep` of the same sweep:
+# the same runs, none twice, none missing, every number equal except the timing columns
+# (wall_seconds, cpu_seconds and their means, which legitimately differ between two
+# executions). It also checks that tasks running at the same time into the shared folder
+# never collide: their shards are disjoint, every run folder ends complete and no
+# temporary file is left.
 # Usage: slurm_sweep_test.sh MAGRAINS_BINARY SOURCE_DIR  (as root; see tests/slurm/single_node_slurm.sh)
 set -euo pipefail
 BIN=$(realpath "$1")
@@ -141,6 +142,7 @@ python3 "$SRC/tests/slurm/same_tables.py" "$work/shared/results.csv" "$work/loca
 python3 "$SRC/tests/slurm/same_tables.py" "$work/shared/aggregate.csv" "$work/local/aggregate.csv" \
   --key point_hash --ignore wall_seconds_mean,cpu_seconds_mean || fail "aggregate.csv differs"
 cmp -s "$work/shared/cluster_sizes.csv" "$work/local/cluster_sizes.csv" || fail "cluster_sizes.csv differs"
+cmp -s "$work/shared/series_aggregate.csv" "$work/local/series_aggregate.csv" || fail "series_aggregate.csv differs"
 rows=$(($(wc -l <"$work/shared/results.csv") - 1))
 [ "$rows" = $RUNS ] || fail "results.csv has $rows rows, expected $RUNS"
 

@@ -67,7 +67,8 @@ TEST(AnalysisJson, KeySetsAreExactlyTheDocumentedOnes) {
                                         "psi6_local", "clusters"}));
   EXPECT_EQ(cluster, (std::set<std::string>{"size", "n_type1", "n_type2", "contacts", "radius_of_gyration_d",
                                             "asphericity", "shape", "max_degree", "branch_points", "long_arms",
-                                            "backbone_grains", "psi4", "psi6", "psi4_local", "psi6_local"}));
+                                            "backbone_grains", "side_branches", "psi4", "psi6", "psi4_local",
+                                            "psi6_local"}));
 }
 
 }  // namespace

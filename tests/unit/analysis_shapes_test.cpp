@@ -183,9 +183,140 @@ TEST(AnalysisShapes, ClassifierAppliesDocumentedThresholdsAtTheirBoundaries) {
   EXPECT_EQ(classify_shape({3, 2, 2, 3, 0.5}), ShapeClass::Linear);     // a bent chain of 3
   EXPECT_EQ(classify_shape({3, 3, 0, 2, 0.0}), ShapeClass::Globular);   // three grains in a triangle
   EXPECT_EQ(classify_shape({4, 4, 0, 3, 0.0}), ShapeClass::Globular);   // 2 x 2 square
+  EXPECT_EQ(classify_shape({19, 18, 0, 11, 0.3, 1}), ShapeClass::Branched);  // one side branch
+  EXPECT_EQ(classify_shape({19, 18, 0, 11, 0.3, 0}), ShapeClass::Linear);    // the same without it
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity}), ShapeClass::Linear);
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity - 1e-6}), ShapeClass::Globular);
   EXPECT_EQ(shape_class_name(ShapeClass::Branched), "branched");
+}
+
+// The shape laws of docs/analysis.md on hand-built clusters, one law each. Disks touch at
+// centre distance 1 d exactly; grains meant apart are at least sqrt(2) d apart. Exact
+// classes and counts, no tolerance.
+
+// Unit vectors at angle a and the position k steps from (x, y) along it.
+Grain along(double x, double y, double a, double k) { return disk(x + k * std::cos(a), y + k * std::sin(a), 2); }
+
+// Law: a chain bent at every grain is still a chain. A zig-zag with 120-degree bends
+// (grains i and i + 2 are sqrt(3) d apart, a tree) and a staircase with 90-degree bends (the
+// "square arrangement" a gallery once showed) are linear with their whole length as
+// backbone and no side branch.
+TEST(AnalysisShapeLaws, ZigZagAndStaircaseChainsAreLinear) {
+  std::vector<Grain> zig, stairs;
+  for (int k = 0; k < 12; ++k) zig.push_back(disk(k * std::cos(kPi / 6), (k % 2) * 0.5));
+  for (int k = 0; k < 10; ++k) stairs.push_back(disk((k + 1) / 2, k / 2));
+  for (const auto& g : {zig, stairs}) {
+    const Cluster c = only_cluster(state_of(g));
+    EXPECT_EQ(c.n_contacts, static_cast<int>(g.size()) - 1);
+    EXPECT_EQ(c.backbone_grains, static_cast<int>(g.size()));
+    EXPECT_EQ(c.n_side_branches, 0);
+    EXPECT_EQ(c.shape, ShapeClass::Linear) << g.size();
+  }
+}
+
+// Law: three arms meeting (each of at least max(2, backbone / 6) grains) make a branched
+// cluster, wherever single side grains sit. A Y of arms of 5 at 120 degrees, each with one side grain beside its 4th
+// grain: every leaf-to-junction walk is then 1 grain long (no long arm), and the old rules
+// called it linear (thin, backbone 11 >= 2 sqrt 19). The third arm leaves the backbone at
+// the centre grain, reaching 5 hops from it: one side branch.
+TEST(AnalysisShapeLaws, YWithSideGrainsNearItsTipsIsBranched) {
+  std::vector<Grain> y{disk(0, 0)};
+  for (double a : {kPi / 2, kPi / 2 + 2 * kPi / 3, kPi / 2 + 4 * kPi / 3}) {
+    for (int k = 1; k <= 5; ++k) y.push_back(along(0, 0, a, k));
+    const Grain p4 = along(0, 0, a, 4);
+    y.push_back(along(p4.x_d, p4.y_d, a + kPi / 2, 1));
+  }
+  const Cluster c = only_cluster(state_of(y));
+  EXPECT_EQ(c.members.size(), 19u);
+  EXPECT_EQ(c.n_long_arms, 0);
+  EXPECT_EQ(c.backbone_grains, 11);
+  EXPECT_EQ(c.n_side_branches, 1);
+  EXPECT_EQ(c.shape, ShapeClass::Branched);
+}
+
+// Law: an arm that ends in a closed triangle (no grain of degree 1 at its tip) is still an
+// arm. A Y of arms of 4 whose tips each carry two grains forming a triangle with the tip.
+TEST(AnalysisShapeLaws, YWhoseArmsEndInTrianglesIsBranched) {
+  std::vector<Grain> y{disk(0, 0)};
+  for (double a : {0.2, 0.2 + 2 * kPi / 3, 0.2 + 4 * kPi / 3}) {
+    for (int k = 1; k <= 4; ++k) y.push_back(along(0, 0, a, k));
+    const Grain tip = along(0, 0, a, 4);
+    y.push_back(along(tip.x_d, tip.y_d, a + kPi / 6, 1));
+    y.push_back(along(tip.x_d, tip.y_d, a - kPi / 6, 1));
+  }
+  const Cluster c = only_cluster(state_of(y));
+  EXPECT_EQ(c.n_contacts, 12 + 3 * 3);  // the arms, then three triangles of 3 contacts
+  EXPECT_EQ(c.n_long_arms, 0);
+  EXPECT_EQ(c.n_side_branches, 1);
+  EXPECT_EQ(c.shape, ShapeClass::Branched);
+}
+
+// Law: a comb is branched, every tooth of an arm's length (max(2, ceil(backbone / 6)))
+// off the backbone is a side branch, and single side grains are none. A spine of 13 with
+// teeth of 3 at x = 2, 4, .., 10: the backbone runs from the tip of the first tooth to the
+// tip of the last (15 grains, arms of 3 or more), so the three middle teeth are the side
+// branches (the spine's two ends of 2 grains are too short). The same spine with a single
+// grain on each of its 13 grains (a "hairy" chain) is linear.
+TEST(AnalysisShapeLaws, CombIsBranchedHairyChainIsLinear) {
+  std::vector<Grain> comb = chain(13), hairy = chain(13);
+  for (int x = 2; x <= 10; x += 2)
+    for (int k = 1; k <= 3; ++k) comb.push_back(disk(x, k));
+  for (int x = 0; x < 13; ++x) hairy.push_back(disk(x, x % 2 == 0 ? 1 : -1));
+  const Cluster c = only_cluster(state_of(comb));
+  EXPECT_EQ(c.backbone_grains, 15);
+  EXPECT_EQ(min_arm_grains(c.backbone_grains), 3);
+  EXPECT_EQ(c.n_side_branches, 3);
+  EXPECT_EQ(c.n_long_arms, 5);  // the five teeth
+  EXPECT_EQ(c.shape, ShapeClass::Branched);
+  const Cluster h = only_cluster(state_of(hairy));
+  EXPECT_EQ(h.n_branch_points, 11);  // the spine but its two ends: as many as the gallery's old "linear" pick
+  EXPECT_EQ(h.n_side_branches, 0);
+  EXPECT_EQ(h.shape, ShapeClass::Linear);
+}
+
+// Law: an arm is long against the chain it leaves (at least 1/6 of the backbone). A chain of
+// 24 whose last grain forks into two arms of 2 (at +-60 degrees) is a chain with a forked
+// end: backbone 26, arms of 5 or more, so neither fork arm counts, and it is linear. With
+// fork arms of 5 (backbone 29, arms of 5) it is a Y: three long arms, branched.
+TEST(AnalysisShapeLaws, ShortForkAtTheEndOfALongChainIsNoBranch) {
+  for (int fork : {2, 5}) {
+    std::vector<Grain> g = chain(24);
+    for (double a : {kPi / 3, -kPi / 3})
+      for (int k = 1; k <= fork; ++k) g.push_back(along(23, 0, a, k));
+    const Cluster c = only_cluster(state_of(g));
+    EXPECT_EQ(c.backbone_grains, 24 + fork);
+    EXPECT_EQ(min_arm_grains(c.backbone_grains), 5);
+    EXPECT_EQ(c.n_long_arms, fork == 2 ? 1 : 3);
+    EXPECT_EQ(c.shape, fork == 2 ? ShapeClass::Linear : ShapeClass::Branched) << fork;
+  }
+  EXPECT_EQ(min_arm_grains(11), 2);  // ceil(11 / 6)
+  EXPECT_EQ(min_arm_grains(12), 2);  // exactly 12 / 6
+  EXPECT_EQ(min_arm_grains(13), 3);
+  EXPECT_EQ(min_arm_grains(3), 2);   // never below 2
+}
+
+// Law: a compact patch is globular and has no side branch, however many grains of degree
+// 3 or more it holds: every piece beside its backbone touches the backbone along its
+// length. A hexagonal patch of 3 rings (37 disks).
+TEST(AnalysisShapeLaws, CompactHexagonalPatchIsGlobularWithoutSideBranches) {
+  const Cluster c = only_cluster(hex_patch(3));
+  EXPECT_EQ(c.members.size(), 37u);
+  EXPECT_EQ(c.n_side_branches, 0);
+  EXPECT_EQ(c.n_long_arms, 0);
+  EXPECT_EQ(c.shape, ShapeClass::Globular);
+}
+
+// Law: a ring is a closed chain, never branched: its far half touches the backbone at the
+// backbone's two ends (a loop, not a branch). A ring of 20 disks is linear.
+TEST(AnalysisShapeLaws, RingIsAClosedChainNotBranched) {
+  const int n = 20;
+  const double R = 0.5 / std::sin(kPi / n);
+  std::vector<Grain> g;
+  for (int i = 0; i < n; ++i) g.push_back(disk(R * std::cos(2 * kPi * i / n), R * std::sin(2 * kPi * i / n)));
+  const Cluster c = only_cluster(state_of(g));
+  EXPECT_EQ(c.backbone_grains, n / 2 + 1);
+  EXPECT_EQ(c.n_side_branches, 0);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
 }
 
 }  // namespace

@@ -1,12 +1,17 @@
 // Gallery picks look like their labels (render/gallery_pick.hpp, docs/rendering.md): every
-// pick satisfies the criteria docs/analysis.md states for its class, and a clear example
-// wins over a larger cluster that only passes the classifier's 2 sqrt(N) allowance (a comb)
-// or over a thin zig-zag for "square arrangement". Exact picks, no tolerance.
+// pick satisfies the criteria docs/analysis.md states for its class, a clear example wins
+// over a larger cluster that is linear only by elongation (a two-grain ribbon), a Y whose
+// arms carry side grains near their tips is the "branched" pick (the old rules called it
+// linear), and a thin staircase is no "square arrangement". Exact picks, no tolerance.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
 
 #include "analysis/analysis.hpp"
 #include "analysis_states.hpp"
 #include "analysis/shape_class.hpp"
+#include "core/units.hpp"
 #include "render/gallery_pick.hpp"
 
 namespace mg::render {
@@ -14,9 +19,10 @@ namespace {
 
 using analysis::test::disk;
 
-// Far apart in one state: a straight chain of 12, a comb (a chain of 8 with a tooth on
-// each grain: 16 grains, backbone 10), a 3 x 3 square patch, a zig-zag of 10 with two
-// side grains.
+// Far apart in one state: a straight chain of 12, a ribbon two grains wide and 8 long (16
+// grains, linear by its elongation), a 3 x 3 square patch, a staircase of 10 with two side
+// grains (psi_4 = 1 but one grain thick), and a Y of arms of 5 with a side grain beside
+// the 4th grain of each arm (19 grains; docs/analysis.md's side branch).
 State scene() {
   State s;
   for (int k = 0; k < 12; ++k) s.grains.push_back(disk(-20 + k, -20));
@@ -29,6 +35,12 @@ State scene() {
   for (int k = 0; k < 10; ++k) s.grains.push_back(disk(10 + (k + 1) / 2, -20 + k / 2));
   s.grains.push_back(disk(9, -20));
   s.grains.push_back(disk(16, -16));
+  s.grains.push_back(disk(20, 20));
+  for (double a : {1.0, 1.0 + 2 * units::kPi / 3, 1.0 + 4 * units::kPi / 3}) {
+    const double c = std::cos(a), n = std::sin(a);
+    for (int k = 1; k <= 5; ++k) s.grains.push_back(disk(20 + k * c, 20 + k * n));
+    s.grains.push_back(disk(20 + 4 * c - n, 20 + 4 * n + c));
+  }
   return s;
 }
 
@@ -36,28 +48,42 @@ TEST(RenderGalleryPick, EveryPickMeetsTheCriteriaOfItsLabel) {
   const State s = scene();
   const analysis::Analysis a = analysis::analyse(s);
   const auto picks = pick_gallery_clusters({{&s, &a, "test"}});
-  ASSERT_FALSE(picks.empty());
+  std::set<std::string> categories;
   for (const GalleryPick& p : picks) {
     const analysis::Cluster& c = a.clusters[static_cast<std::size_t>(p.cluster)];
     const double n = static_cast<double>(c.members.size());
-    if (p.category == "linear") {
+    categories.insert(p.category);
+    if (p.category == "linear") {  // a chain: no branch, and most grains on its backbone
       EXPECT_EQ(c.shape, analysis::ShapeClass::Linear);
+      EXPECT_LT(c.n_long_arms, analysis::kBranchedMinArms) << p.detail;
+      EXPECT_EQ(c.n_side_branches, 0) << p.detail;
       EXPECT_GE(c.backbone_grains, analysis::kChainBackboneFraction * n - 1e-9) << p.detail;
-      EXPECT_EQ(c.members.size(), 12u) << "the straight chain, not the larger comb: " << p.detail;
-    } else if (p.category == "globular") {
+      EXPECT_EQ(c.members.size(), 12u) << "the straight chain, not the larger ribbon: " << p.detail;
+    } else if (p.category == "branched") {  // a third arm of two grains or more
+      EXPECT_EQ(c.shape, analysis::ShapeClass::Branched);
+      EXPECT_TRUE(c.n_long_arms >= analysis::kBranchedMinArms ||
+                  c.n_side_branches >= analysis::kBranchedMinSideBranches)
+          << p.detail;
+      EXPECT_EQ(c.members.size(), 19u) << "the Y: " << p.detail;
+    } else if (p.category == "globular") {  // compact: thick and not elongated
       EXPECT_EQ(c.shape, analysis::ShapeClass::Globular);
       EXPECT_TRUE(thick(c)) << p.detail;
-    } else if (p.category == "square arrangement") {
+      EXPECT_LT(c.asphericity, analysis::kElongatedAsphericity) << p.detail;
+    } else if (p.category == "square arrangement" || p.category == "triangular arrangement") {
+      const bool square = p.category == "square arrangement";
+      EXPECT_GE(c.members.size(), 6u);
+      EXPECT_GE(c.n_branch_points, 2);
       EXPECT_TRUE(thick(c)) << p.detail;
-      EXPECT_GE(c.psi4, 0.6);
-      EXPECT_EQ(c.members.size(), 9u) << "the 3 x 3 patch: " << p.detail;
+      EXPECT_GE(square ? c.psi4 : c.psi6, 0.6);
+      if (square) EXPECT_EQ(c.members.size(), 9u) << "the 3 x 3 patch, not the staircase: " << p.detail;
     }
   }
+  EXPECT_EQ(categories, (std::set<std::string>{"linear", "branched", "globular", "square arrangement"}));
 }
 
-// The comb is linear to the classifier (thin, backbone 10 >= 2 sqrt(16)) but not a clear
-// example; the chain is both.
-TEST(RenderGalleryPick, TheCombIsClassifiedLinearButIsNoClearExample) {
+// The ribbon is linear to the classifier (aspect ratio above 3) but not a clear example
+// (backbone 9 < 2/3 of 16); the chain is both.
+TEST(RenderGalleryPick, TheRibbonIsClassifiedLinearButIsNoClearExample) {
   const State s = scene();
   const analysis::Analysis a = analysis::analyse(s);
   const analysis::Cluster& chain = a.clusters[static_cast<std::size_t>(a.cluster[0])];

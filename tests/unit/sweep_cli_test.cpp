@@ -72,6 +72,22 @@ TEST(SweepCli, ShardsMergedByCollectEqualTheWholeSweep) {
   const CsvTable agg = load_csv((dir / "merged" / "aggregate.csv").string());
   ASSERT_EQ(agg.rows.size(), 4u);  // 2 mixtures x 2 dipole ratios
   for (std::size_t r = 0; r < 4; ++r) EXPECT_EQ(agg.number(r, agg.column("n")), 3);
+  // The series over seeds: every run kept its series.csv (named with its hash in the
+  // manifest, summary.json), and the merged shards give the whole sweep's table byte for byte.
+  for (std::size_t r = 0; r < 12; ++r) {
+    const fs::path run = dir / "whole" / whole.rows[r][whole.column("run")];
+    EXPECT_NE(test::read_text(run / "summary.json").find("\"series.csv\""), std::string::npos) << run;
+  }
+  const std::string series = test::read_text(dir / "whole" / "series_aggregate.csv");
+  EXPECT_EQ(test::read_text(dir / "merged" / "series_aggregate.csv"), series);
+  const CsvTable st = parse_csv(series, "series_aggregate.csv");
+  ASSERT_FALSE(st.rows.empty());
+  std::set<std::string> points;
+  for (std::size_t r = 0; r < st.rows.size(); ++r) {
+    points.insert(st.rows[r][st.column("point")]);
+    EXPECT_EQ(st.number(r, st.column("n")), 3) << r;
+  }
+  EXPECT_EQ(points.size(), 4u);
   fs::remove_all(dir);
 }
 
