@@ -1,5 +1,6 @@
 #include "render/gallery_pick.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -85,16 +86,23 @@ std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>&
                if (c.shape != shape || c.members.size() < 3 || !clear_example(c)) return std::nullopt;
                return static_cast<double>(c.members.size());
              }),
-        name, [](const Cluster& c) {
-          return c.n_branch_points > 0 ? std::to_string(c.n_branch_points) + " branch points"
-                                       : fixed2("R_g", c.radius_of_gyration_d) + " d";
+        name, [shape = shape](const Cluster& c) {
+          // The measure that makes the class (docs/analysis.md): a chain's backbone, a
+          // branched cluster's arms, a compact cluster's radius of gyration. (Grains of
+          // degree 3 or more say little: kinks and single side grains make them along chains.)
+          if (shape == ShapeClass::Linear) return "backbone " + std::to_string(c.backbone_grains);
+          if (shape == ShapeClass::Branched)
+            return std::to_string(std::max(c.n_long_arms, 2 + c.n_side_branches)) + " arms";
+          return fixed2("R_g", c.radius_of_gyration_d) + " d";
         });
   }
 
   auto lattice = [](bool square) {
     return [square](const State&, const Analysis&, const Cluster& c) -> std::optional<double> {
       const double mine = square ? c.psi4 : c.psi6, other = square ? c.psi6 : c.psi4;
-      if (c.members.size() < 6 || c.n_branch_points < 2 || mine < 0.6 || !thick(c)) return std::nullopt;
+      if (c.members.size() < 6 || c.n_branch_points < 2 || mine < 0.6 || !thick(c) ||
+          c.shape != analysis::ShapeClass::Globular)
+        return std::nullopt;
       return mine - other;
     };
   };

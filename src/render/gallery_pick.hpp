@@ -4,9 +4,10 @@
 //
 //   globular / linear / branched: the largest cluster of that shape class (>= 3 grains)
 //                           that is a clear example of it (clear_example);
-//   square arrangement:     >= 6 grains, >= 2 grains of degree >= 3, thick, psi_4 >= 0.6,
-//                           largest psi_4 - psi_6 (a chain has psi_4 = psi_6 = 1 and is
-//                           excluded, a zig-zag by being thin);
+//   square arrangement:     a globular cluster (a patch: not a network of chains with
+//                           square corners), >= 6 grains, >= 2 grains of degree >= 3,
+//                           thick, psi_4 >= 0.6, largest psi_4 - psi_6 (a chain has
+//                           psi_4 = psi_6 = 1 and is excluded, a zig-zag by being thin);
 //   triangular arrangement: the same with psi_6 and psi_4 exchanged;
 //   TD triangle:            one triangle and >= 3 disks, the triangle touching >= 3 of them,
 //                           size nearest 10 (a triangle with three disks along each side).
@@ -39,7 +40,8 @@ struct GalleryPick {
   std::size_t source = 0;  // index into the sources
   int cluster = 0;
   std::string category;    // "globular", "square arrangement", ...
-  std::string detail;      // "DT · μ₁/μ₂ = 5 · φ₁/φ₂ = 0.333\n23 grains · ψ₆ = 0.91" (source label, then figures)
+  std::string detail;      // "DT · μ₁/μ₂ = 5 · φ₁/φ₂ = 0.333\n23 grains · ψ₆ = 0.91" (source label, then figures:
+                           // backbone grains, arms, R_g or psi_n by category)
 };
 
 std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>& sources);

@@ -71,6 +71,7 @@ TEST(RenderGalleryPick, EveryPickMeetsTheCriteriaOfItsLabel) {
       EXPECT_LT(c.asphericity, analysis::kElongatedAsphericity) << p.detail;
     } else if (p.category == "square arrangement" || p.category == "triangular arrangement") {
       const bool square = p.category == "square arrangement";
+      EXPECT_EQ(c.shape, analysis::ShapeClass::Globular) << "a patch: " << p.detail;
       EXPECT_GE(c.members.size(), 6u);
       EXPECT_GE(c.n_branch_points, 2);
       EXPECT_TRUE(thick(c)) << p.detail;
