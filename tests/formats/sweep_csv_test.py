@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""Checks results.csv, aggregate.csv and cluster_sizes.csv of a sweep read with Python's csv
-module, not the project's reader, for their content: the header docs/sweeps.md lists, one row
-per run equal to that run folder's summary.json and point.json, one aggregate row per point
-whose means, sample standard deviations and standard errors are recomputed here from the
-result rows, and cluster-size fractions that add up to all the grains.
+"""Checks results.csv, aggregate.csv, cluster_sizes.csv and series_aggregate.csv of a sweep read
+with Python's csv module, not the project's reader, for their content: the header
+docs/sweeps.md lists, one row per run equal to that run folder's summary.json and point.json,
+one aggregate row per point whose means, sample standard deviations and standard errors are
+recomputed here from the result rows, cluster-size fractions that add up to all the grains,
+and the series over seeds recomputed here from every run's series.csv (the union of their
+times, each run taken at its latest row at or before t, so held at its final state).
 Usage: sweep_csv_test.py MAGRAINS WORK_DIR"""
 import csv
 import json
@@ -144,7 +146,42 @@ def main():
             fail(f"cluster_sizes.csv {point}: grain fractions add up to {total}, not 1")
     if sorted(grains) != sorted(by_point):
         fail("cluster_sizes.csv: not every point has cluster sizes")
-    print(f"sweep_csv_test: PASS ({len(results)} runs, {len(aggregate)} points, {len(sizes)} cluster-size rows)")
+    series_rows = check_series(out, by_point)
+    print(f"sweep_csv_test: PASS ({len(results)} runs, {len(aggregate)} points, {len(sizes)} cluster-size rows, "
+          f"{series_rows} series rows)")
+
+
+SERIES = ["kinetic_energy_J", "k1_mean", "k_mean", "clusters", "monomers", "largest_cluster", "monomer_fraction"]
+
+
+def check_series(out, by_point):
+    """series_aggregate.csv against the runs' own series.csv, recomputed here."""
+    header = POINT_COLS + ["point_hash", "t_s", "n", "n_running"] + [
+        f"{m}_{x}" for m in SERIES for x in ("mean", "sd", "se")]
+    table = read(out / "series_aggregate.csv", header)
+    for point, runs in by_point.items():
+        series = []
+        for r in runs:
+            with open(out / r["run"] / "series.csv", newline="") as f:
+                series.append([{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)])
+        grid = sorted({row["t_s"] for s in series for row in s})
+        mine = [row for row in table if row["point"] == point]
+        if [float(row["t_s"]) for row in mine] != grid:
+            fail(f"series_aggregate.csv {point}: times {[row['t_s'] for row in mine]}, the runs' union {grid}")
+        for row, t in zip(mine, grid):
+            held = [[x for x in s if x["t_s"] <= t][-1] for s in series]
+            w = f"series_aggregate.csv {point} t {t}"
+            if int(row["n"]) != len(series) or int(row["n_running"]) != sum(s[-1]["t_s"] >= t for s in series):
+                fail(f"{w}: n {row['n']}, n_running {row['n_running']}")
+            for m in SERIES:
+                values = [h[m] for h in held]
+                sd, scale = statistics.stdev(values), max(map(abs, values))
+                close(row[f"{m}_mean"], statistics.fmean(values), f"{w}: {m}_mean", scale)
+                close(row[f"{m}_sd"], sd, f"{w}: {m}_sd", scale)
+                close(row[f"{m}_se"], sd / math.sqrt(len(values)), f"{w}: {m}_se", scale)
+    if sorted({row["point"] for row in table}) != sorted(by_point):
+        fail("series_aggregate.csv: not every point has a series")
+    return len(table)
 
 
 if __name__ == "__main__":
