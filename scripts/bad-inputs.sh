@@ -475,6 +475,12 @@ printf 'point,mixture,dipole_ratio,mix_ratio,n\np,DD\x1b[2J,1,1,1\n' > escape.cs
 try 2 "escape.csv:2: a cell holds a control character" "plot: a cell with a terminal escape" plot escape.csv --out fig.png
 printf 't_s,k\n0,"1\n!touch injected"\n' > series_inject.csv
 try 2 "series_inject.csv:2: a cell holds a control character" "plot: series.csv with a newline in a cell" plot series_inject.csv --out s.png
+printf 'point,t_s,n\np,0,1\n' > bad_series_aggregate.csv
+try 2 "bad_series_aggregate.csv: missing column point_hash" "plot: series_aggregate.csv lacking columns" plot bad_series_aggregate.csv --out s.png
+{ printf 'point,mixture,dipole_ratio,mix_ratio,point_hash,t_s,n,n_running'
+  for m in kinetic_energy_J k1_mean k_mean clusters monomers largest_cluster monomer_fraction; do printf ',%s_mean,%s_sd,%s_se' $m $m $m; done
+  printf '\np,DD,5,1,h,zero,2,2'; for k in $(seq 21); do printf ',1'; done; printf '\n'; } > text_series_aggregate.csv
+try 2 "text_series_aggregate.csv:2: t_s: not a number (zero)" "plot: series_aggregate.csv with a word for a time" plot text_series_aggregate.csv --out s.png
 printf 'point,mixture\n"a,b\n' > unclosed.csv
 try 2 "unclosed.csv:" "plot: an unclosed quote" plot unclosed.csv --out fig.png
 try 2 "/dev/zero: not a regular file" "plot: /dev/zero as the table" plot /dev/zero --out fig.png

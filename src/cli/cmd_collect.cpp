@@ -27,8 +27,10 @@ void add_collect_command(CLI::App& app, int& exit_code) {
     const std::string out = a->out.empty() ? a->dirs.front() : a->out;
     const std::size_t n = records.size();
     sweep::write_tables(out, std::move(records));
-    std::fprintf(stderr, "magrains: collected %zu runs%s; wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv,series_aggregate.csv}\n", n,
-                 duplicates ? (" (" + std::to_string(duplicates) + " duplicates ignored)").c_str() : "", out.c_str());
+    std::fprintf(stderr,
+                 "magrains: collected %zu runs%s; wrote "
+                 "%s/{results.csv,aggregate.csv,cluster_sizes.csv,series_aggregate.csv}\n",
+                 n, duplicates ? (" (" + std::to_string(duplicates) + " duplicates ignored)").c_str() : "", out.c_str());
     exit_code = 0;
   });
 }

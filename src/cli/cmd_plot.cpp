@@ -18,7 +18,9 @@
 namespace mg::cli {
 
 void add_plot_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("plot", "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv");
+  auto* cmd = app.add_subcommand("plot",
+                                 "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv; "
+                                 "a run's series.csv or a sweep's series_aggregate.csv against time");
   struct Args {
     std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters;
     bool no_clusters = false;
@@ -65,7 +67,9 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       exit_code = 0;
       return;
     }
-    options.spread = a->spread == "bars" ? sweep::Spread::Bars : a->spread == "none" ? sweep::Spread::None : sweep::Spread::Band;
+    options.spread = a->spread == "bars"   ? sweep::Spread::Bars
+                     : a->spread == "none" ? sweep::Spread::None
+                                           : sweep::Spread::Band;
     if (sweep::is_series_aggregate_table(table)) {  // a sweep's series over seeds
       const fs::path out = a->out_given ? fs::path(a->out)
                                         : fs::path(a->aggregate).parent_path() / "series-aggregate.png";

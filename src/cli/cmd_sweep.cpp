@@ -73,7 +73,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         if (auto r = sweep::read_run_record(std::filesystem::path(a->out) / p.name)) records.push_back(std::move(*r));
       const std::string tables = a->tables.empty() ? a->out : a->tables;
       sweep::write_tables(tables, records);
-      std::fprintf(stderr, "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv,series_aggregate.csv} (%zu of %zu runs)\n",
+      std::fprintf(stderr,
+                   "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv,series_aggregate.csv} "
+                   "(%zu of %zu runs)\n",
                    tables.c_str(), records.size(), points.size());
     }
     exit_code = o.interrupted ? kExitInterrupted : 0;

@@ -26,8 +26,8 @@ namespace mg::render {
 bool thick(const analysis::Cluster& c);
 // A cluster a reader would name by its class at a glance: globular and thick and not
 // elongated (A < 0.64); linear with a chain backbone of at least 2/3 of its grains (not
-// only by the 2 sqrt(N) allowance or the elongation, which also admit long networks of
-// short side branches); branched as classified.
+// only by the 2 sqrt(N) allowance or the elongation, which also admit ribbons and chains
+// carrying many single side grains); branched as classified (a third arm).
 bool clear_example(const analysis::Cluster& c);
 
 struct GallerySource {
