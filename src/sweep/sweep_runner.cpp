@@ -7,7 +7,8 @@
 namespace mg::sweep {
 
 run::BatchJob sweep_job(const SweepPoint& p, const std::filesystem::path& out_dir) {
-  return {p.config, p.name, out_dir / p.name, {{kPointFile, point_json(p)}, {kHashFile, p.hash + "\n"}}, {}};
+  return {p.config, p.name, out_dir / p.name, {{kPointFile, point_json(p)}, {kHashFile, p.hash + "\n"}}, {},
+          /*record_series=*/true};
 }
 
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesystem::path& out_dir,
