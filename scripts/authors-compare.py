@@ -307,7 +307,7 @@ def table(authors_csv, results_csvs):
     column = {"k1": "k1_mean", "k2": "k2_mean", "k": "k_mean"}
     print("| point | figure | authors' program | magrains | t | p |")
     print("|---|---|---|---|---|---|")
-    worst, ps, pooled = 0.0, [], {}
+    worst, ps, pooled = 0.0, [], {}  # pooled[(figure, N_1)][side][seed]: standardised values
     for key in sorted(theirs):
         if key not in ours:
             continue
@@ -321,7 +321,13 @@ def table(authors_csv, results_csvs):
             t, p = welch(a, b)
             worst = max(worst, abs(t))
             ps.append(p)
-            pooled.setdefault((fig, "small" if n1 < 50 else "even"), []).append(t)
+            # Standardised by the point's mean and sd over both sides, so that points can be averaged.
+            both = a + b
+            m_all, _, sd_all, _ = mean_se(both)
+            sides = pooled.setdefault((fig, n1), ({}, {}))
+            for side, rows, col in ((0, theirs[key], fig), (1, ours[key], column.get(fig, fig))):
+                for r in rows:
+                    sides[side].setdefault(r["seed"], []).append((float(r[col]) - m_all) / (sd_all or 1.0))
             ma, sa, _, na = mean_se(a)
             mb, sb, _, nb = mean_se(b)
             flag = " **" if abs(t) > 2 else ""
@@ -332,18 +338,21 @@ def table(authors_csv, results_csvs):
         # Many figures are tested at once: chance alone puts about 5% of them beyond |t| = 2.
         # Holm's step-down correction of the smallest p (N p_min) is the family-wise test.
         print("\n" + family_verdict(ps) + ".")
-        # A difference too small for any one point may still push every point the same way:
-        # per figure and group of points (N_1 = 15, N_1 = 150), Stouffer's z = sum t / sqrt(n)
-        # of the points' t values (each t roughly a unit normal if the programs agree).
-        print("\n| figure | points | t per point | pooled z | p |")
-        print("|---|---|---|---|---|")
+        # A difference too small for any one point may still push every point the same way. The
+        # points of one N_1 are not independent samples: a seed gives the same start at each of
+        # them (the same draws for the same grain counts), on each side. So pool per seed: each
+        # seed's standardised figure averaged over the points, then Welch's t over the seeds.
+        print("\n| figure | points pooled | seeds | mean standardised difference | t | p |")
+        print("|---|---|---|---|---|---|")
         pz = []
-        for (fig, group), ts in sorted(pooled.items(), key=lambda kv: (FIGURES.index(kv[0][0]), kv[0][1])):
-            z = sum(ts) / math.sqrt(len(ts))
-            p = math.erfc(abs(z) / math.sqrt(2))
+        for (fig, n1), (sa_, sb_) in sorted(pooled.items(), key=lambda kv: (FIGURES.index(kv[0][0]), kv[0][1])):
+            a = [sum(v) / len(v) for v in sa_.values()]
+            b = [sum(v) / len(v) for v in sb_.values()]
+            t, p = welch(a, b)
             pz.append(p)
-            print(f"| {LABELS[fig]} | {len(ts)} with N_1 {'15' if group == 'small' else '150'} | "
-                  f"{', '.join(f'{t:+.1f}' for t in ts)} | {z:+.2f} | {p:.4f} |")
+            npts = max(len(v) for v in list(sa_.values()) + list(sb_.values()))
+            print(f"| {LABELS[fig]} | {npts} with N_1 = {n1} | {len(a)} \\| {len(b)} | "
+                  f"{mean_se(a)[0] - mean_se(b)[0]:+.2f} sd | {t:+.2f} | {p:.3f} |")
         print("\nPooled: " + family_verdict(pz) + ".")
     print("\n| point | CPU s per run, authors' program | magrains | ratio |")
     print("|---|---|---|---|")
