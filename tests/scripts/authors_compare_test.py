@@ -23,7 +23,6 @@
 usage: authors_compare_test.py MAGRAINS_BINARY SCRIPTS_DIR
 """
 import csv
-import importlib.util
 import io
 import math
 import os
@@ -31,17 +30,11 @@ import sys
 import tempfile
 from contextlib import redirect_stdout
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_check import check, failures, load_script  # noqa: E402
+
 magrains, scripts = sys.argv[1], sys.argv[2]
-spec = importlib.util.spec_from_file_location("authors_compare", os.path.join(scripts, "authors-compare.py"))
-ac = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(ac)
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+ac = load_script(scripts, "authors-compare.py", "authors_compare")
 
 
 XVC = """  #id       xc       yc      ang       xv       yv     angV  t nc c1 c2 ...

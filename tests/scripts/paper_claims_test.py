@@ -13,7 +13,6 @@
 usage: paper_claims_test.py SCRIPTS_DIR
 """
 import csv
-import importlib.util
 import io
 import json
 import os
@@ -21,17 +20,11 @@ import sys
 import tempfile
 from contextlib import redirect_stdout
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_check import check, failures, load_script  # noqa: E402
+
 scripts = sys.argv[1]
-spec = importlib.util.spec_from_file_location("paper_claims", os.path.join(scripts, "paper-claims.py"))
-pc = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(pc)
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+pc = load_script(scripts, "paper-claims.py", "paper_claims")
 
 
 def result_row(mix, mu, phi, seed, k1):
