@@ -22,11 +22,16 @@ endif()
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
 
-# The bad-input suite (scripts/bad-inputs.sh, docs/bad-inputs.md): some 260 hostile inputs on
+# The bad-input suite (scripts/bad-inputs.sh, docs/bad-inputs.md): some 290 hostile inputs on
 # the real binary, each asserting the exit status, one line naming the culprit and the files
 # left. As root it also mounts small tmpfs (read-only, full disk).
-add_test(NAME bad_inputs COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/bad-inputs.sh --check $<TARGET_FILE:magrains>)
-set_tests_properties(bad_inputs PROPERTIES LABELS bad_inputs TIMEOUT 900 COST 200)
+# Two shards (every other case), so that ctest -j2 runs them side by side: alone, the suite was
+# the critical path of the whole test run.
+foreach(shard 1 2)
+  add_test(NAME bad_inputs_${shard}of2
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/bad-inputs.sh --check --shard ${shard}/2 $<TARGET_FILE:magrains>)
+  set_tests_properties(bad_inputs_${shard}of2 PROPERTIES LABELS bad_inputs TIMEOUT 900 COST 200)
+endforeach()
 
 # scripts/slurm-sweep.sbatch under a real single-node Slurm (tests/slurm/; needs root and
 # slurm-wlm, munge: scripts/install-deps.sh). About 30 s, most of it waiting for the jobs.
