@@ -193,7 +193,7 @@ def bridges(magrains, root, ours_root):
         if not ours:
             continue
         m = lambda rows, i: sum(r[i] for r in rows) / len(rows)
-        print(f"| {mixture} mu {mu:g}, N_1/N_2 {n1}/{300 - n1} | {m(their, 0):.2f} ({len(their)}) | "
+        print(f"| {point_label((mixture, mu, n1))} | {m(their, 0):.2f} ({len(their)}) | "
               f"{m(ours, 0):.2f} ({len(ours)}) | {m(their, 1):.2f} | {m(ours, 1):.2f} |")
 
 
@@ -289,6 +289,11 @@ def load(path, key_of):
     return groups
 
 
+def point_label(key):
+    mix, mu, n1 = key
+    return f"{mix} mu {mu:g}, N_1/N_2 {n1}/{300 - n1}"
+
+
 def point_key(r):
     return (r["mixture"], float(r["dipole_ratio"]), int(r["n_type1"]))
 
@@ -311,8 +316,7 @@ def table(authors_csv, results_csvs):
     for key in sorted(theirs):
         if key not in ours:
             continue
-        mix, mu, n1 = key
-        phi = f"{n1}/{300 - n1}"
+        n1 = key[2]
         for fig in FIGURES:
             a = [float(r[fig]) for r in theirs[key]]
             b = [float(r[column.get(fig, fig)]) for r in ours[key]]
@@ -332,7 +336,7 @@ def table(authors_csv, results_csvs):
             mb, sb, _, nb = mean_se(b)
             flag = " **" if abs(t) > 2 else ""
             dec = 1 if fig in ("cluster_count", "largest_cluster") else 3
-            print(f"| {mix} mu {mu:g}, N_1/N_2 {phi} | {LABELS[fig]} | {ma:.{dec}f} ± {sa:.{dec}f} ({na}) | "
+            print(f"| {point_label(key)} | {LABELS[fig]} | {ma:.{dec}f} ± {sa:.{dec}f} ({na}) | "
                   f"{mb:.{dec}f} ± {sb:.{dec}f} ({nb}) | {t:+.2f}{flag} | {p:.3f} |")
     if ps:
         # Many figures are tested at once: chance alone puts about 5% of them beyond |t| = 2.
@@ -361,7 +365,7 @@ def table(authors_csv, results_csvs):
             continue
         a = mean_se([float(r["cpu_seconds"]) for r in theirs[key]])[0]
         b = mean_se([float(r["cpu_seconds"]) for r in ours[key]])[0]
-        print(f"| {key[0]} mu {key[1]:g}, N_1/N_2 {key[2]}/{300 - key[2]} | {a:.1f} | {b:.1f} | {a / b:.2f} |")
+        print(f"| {point_label(key)} | {a:.1f} | {b:.1f} | {a / b:.2f} |")
     print(f"\nLargest |t|: {worst:.2f}", file=sys.stderr)
 
 
@@ -415,7 +419,7 @@ def ablation(authors_csv, preset_csvs, variants):
             ratio = mean_se([float(r["cpu_seconds"]) for r in ours[key]])[0] / \
                 mean_se([float(r["cpu_seconds"]) for r in preset[key]])[0]
             cpu.append(ratio)
-            print(f"| {name} ({len(ours[key])}) | {key[0]} mu {key[1]:g}, N_1/N_2 {key[2]}/{300 - key[2]} | "
+            print(f"| {name} ({len(ours[key])}) | {point_label(key)} | "
                   + " | ".join(cells) + f" | {ratio:.2f} |")
         if cpu:
             verdicts.append(f"- **{name}** (CPU {sum(cpu) / len(cpu):.2f} of the preset's): against the program, "

@@ -39,9 +39,9 @@ from two_sample import mean_se, welch
 
 SHAPES = ["monomer", "dimer", "globular", "linear", "branched"]
 MIXTURES = ["DD", "TT", "DT", "TD"]
-COLUMNS = (["mixture", "dipole_ratio", "mix_ratio", "seed", "k1_mean", "contacts", "mixed_contacts",
-            "cluster_count", "largest_cluster", "psi4_local", "psi6_local"]
-           + [f"grains_{s}" for s in SHAPES] + ["cluster_size_by_grain", "type1_alone"])
+RESULT_COLUMNS = ["mixture", "dipole_ratio", "mix_ratio", "seed", "n_type1", "k1_mean", "contacts",
+                  "mixed_contacts", "cluster_count", "largest_cluster", "psi4_local", "psi6_local"]
+COLUMNS = RESULT_COLUMNS + [f"grains_{s}" for s in SHAPES] + ["cluster_size_by_grain", "type1_alone"]
 NEAR_3 = 0.5        # "nearly 3", "next to 3": within 3 +- 0.5
 UP_TO_6 = 5.5       # "rises up to 6": a mean of at least 5.5
 ROUGHLY_CONSTANT = 0.5  # "roughly constant": range of the point means at most 0.5
@@ -81,7 +81,7 @@ def collect(results_csv, runs_dir, out_csv, magrains=None):
         clusters = run_clusters(os.path.join(runs_dir, r["run"]), magrains)
         n = sum(c["size"] for c in clusters)
         n1 = sum(c["n_type1"] for c in clusters)
-        row = {k: r[k] for k in COLUMNS[:11]}
+        row = {k: r[k] for k in RESULT_COLUMNS}
         for s in SHAPES:
             row[f"grains_{s}"] = f"{sum(c['size'] for c in clusters if c['shape'] == s) / n:.6g}"
         row["cluster_size_by_grain"] = f"{sum(c['size'] ** 2 for c in clusters) / n:.6g}"
@@ -117,10 +117,9 @@ class Model:
     def same_type_per_type1(self, mix, mu, phi):
         """Same-type contacts per type-1 grain (mean over seeds)."""
         rows = self.points.get((mix, mu, phi), [])
-        n1 = {0.053: 15, 0.333: 75, 1.0: 150}.get(phi)
-        if not rows or not n1:
+        if not rows:
             return float("nan")
-        return sum(float(r["contacts"]) - float(r["mixed_contacts"]) for r in rows) / len(rows) / n1
+        return sum((float(r["contacts"]) - float(r["mixed_contacts"])) / float(r["n_type1"]) for r in rows) / len(rows)
 
 
 def trend(m, mix, phi, column="k1_mean"):

@@ -28,7 +28,7 @@ pc = load_script(scripts, "paper-claims.py", "paper_claims")
 
 
 def result_row(mix, mu, phi, seed, k1):
-    return {"mixture": mix, "dipole_ratio": mu, "mix_ratio": phi, "seed": seed, "k1_mean": k1,
+    return {"mixture": mix, "dipole_ratio": mu, "mix_ratio": phi, "seed": seed, "n_type1": 15, "k1_mean": k1,
             "contacts": 10, "mixed_contacts": 10, "cluster_count": 6, "largest_cluster": 4,
             "psi4_local": 0.5, "psi6_local": 0.5, "run": f"{mix}_mu{mu}_phi{phi}_seed{seed:02d}"}
 
