@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace mg {
@@ -19,13 +20,23 @@ std::string Progress::format_duration(double s) {
   return buf;
 }
 
+double Progress::rate_per_s(double done, double not_timed, double elapsed_s) {
+  return elapsed_s > 0 ? std::max(done - not_timed, 0.0) / elapsed_s : 0.0;
+}
+
+double Progress::eta_s(double done, double not_timed, double total, double elapsed_s) {
+  const double rate = rate_per_s(done, not_timed, elapsed_s);
+  return rate > 0 ? std::max(total - done, 0.0) / rate : -1.0;
+}
+
 void Progress::update(double done, double total, const std::string& detail) {
   if (!enabled_) return;
   const auto now = Clock::now();
   const double since_last = std::chrono::duration<double>(now - last_).count();
   if (since_last < (tty_ ? 0.2 : 5.0)) return;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? done / elapsed : 0;
+  const double rate = rate_per_s(done, not_timed_, elapsed);
+  const double eta = eta_s(done, not_timed_, total, elapsed);
   std::string line = label_;
   char buf[160];
   if (total > 0) {
@@ -33,7 +44,7 @@ void Progress::update(double done, double total, const std::string& detail) {
     const int width = 20, filled = static_cast<int>(frac * width + 0.5);
     line += " [" + std::string(std::min(filled, width), '#') + std::string(width - std::min(filled, width), '.') + "]";
     std::snprintf(buf, sizeof buf, " %3.0f%% %.0f/%.0f %s, %.4g %s/s, ETA %s", 100 * frac, done, total,
-                  unit_.c_str(), rate, unit_.c_str(), rate > 0 ? format_duration((total - done) / rate).c_str() : "?");
+                  unit_.c_str(), rate, unit_.c_str(), format_duration(eta).c_str());
   } else {
     std::snprintf(buf, sizeof buf, " %.0f %s, %.4g %s/s", done, unit_.c_str(), rate, unit_.c_str());
   }

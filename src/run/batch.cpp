@@ -156,6 +156,7 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
       char detail[160];
       std::snprintf(detail, sizeof detail, "%.1f runs/min, %d jobs, %d already done of %d",
                     minutes > 0 ? ran / minutes : 0.0, outcome.workers, reused, outcome.total);
+      progress.set_not_timed(reused);
       progress.update(ran + reused, outcome.total, detail);
     }
   } catch (...) {  // on_done threw: stop the workers before the exception leaves
