@@ -1,5 +1,6 @@
 // The OSMesa backend of GlContext: Mesa's llvmpipe on the CPU, core profile.
 #include <GL/osmesa.h>
+#include <malloc.h>
 
 #include <array>
 #include <string>
@@ -53,9 +54,24 @@ OSMesaContext try_create(int major, int minor) {
   return OSMesaCreateContextAttribs(attribs.data(), nullptr);
 }
 
+// Mesa allocates and frees two image-sized buffers in every frame it reads back (8.3 MB
+// each at 1920x1080, seen with gdb). glibc hands freed memory at the top of the heap back
+// to the kernel and the next frame faults every page in again: a quarter of a 1080p
+// frame's CPU (docs/rendering.md). Keeping up to 512 MB of freed memory, and serving
+// blocks up to 32 MB from the heap, makes the buffers free to reuse.
+void keep_freed_image_buffers() {
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    return true;
+  }();
+  (void)done;
+}
+
 }  // namespace
 
 std::unique_ptr<GlContext> create_offscreen_context() {
+  keep_freed_image_buffers();
   for (auto [major, minor] : {std::pair{4, 5}, std::pair{3, 3}}) {
     if (OSMesaContext ctx = try_create(major, minor))
       return std::make_unique<OsMesaContext>(ctx, major, minor);

@@ -228,12 +228,20 @@ struct Renderer::Impl {
                            1);
           glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, c.count);
           break;
-        case DrawList::Kind::Solid:
+        case DrawList::Kind::Solid: {
           solid->use();
           point_attributes(solids, sizeof(SolidVertex), 0,
                            {{0, 2, offsetof(SolidVertex, x_px)}, {1, 4, offsetof(SolidVertex, color)}}, 0);
+          // An opaque fill (the arena's floor, a third of a frame's pixels) is drawn without
+          // blending: the same pixels, and llvmpipe skips reading the framebuffer back
+          // (1.2 of 9.7 ms at 1920x1080, docs/rendering.md).
+          const auto v0 = list.solids().begin() + c.first;
+          const bool opaque = std::all_of(v0, v0 + c.count, [](const SolidVertex& v) { return v.color.a >= 1.0f; });
+          if (opaque) glDisable(GL_BLEND);
           glDrawArrays(GL_TRIANGLES, c.first, c.count);
+          if (opaque) glEnable(GL_BLEND);
           break;
+        }
         case DrawList::Kind::Clip: {
           const Rect& r = list.clips()[first];
           if (r.w < 0) {
