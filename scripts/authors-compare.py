@@ -24,13 +24,14 @@
       <k_1> on both sides, with Welch's t of the two structure figures. The authors' side are
       runs with snapshots (XVC_EVERY_STEPS of authors-runs.sh: seedS/xvc_NNNNNN.xvc), the
       magrains side run folders with trajectory.xyz (docs/reproduction.md, section 0, gives the runs).
-  authors-compare.py ablation AUTHORS.csv PRESET.csv NAME=RESULTS.csv...
+  authors-compare.py ablation AUTHORS.csv PRESET.csv NAME=RESULTS.csv... [--base NAME=RESULTS.csv NAME=RESULTS.csv...]
       The ablation of the preset: per variant (NAME, its sweep's results.csv) and point, the
       shift of <k_1>, the cluster count and the monomer fraction from the preset's runs
       (PRESET.csv, one or more comma-separated results.csv) with the paired t over the seeds
       both ran, the Welch t of the variant against the authors' program for each, and the variant's CPU time per run as a
       fraction of the preset's; per variant, the family-wise (Holm) verdict against the program
-      and against the preset.
+      and against the preset. `--base NAME=RESULTS.csv` before some variants pairs those with
+      another base instead of the preset (the lean preset, equal to it seed by seed).
 
 final.xvc has a header line, then per grain: id x y angle vx vy omega type n_contacts ids...
 (positions in m = d, angle in rad, 3 decimals; the contact ids include the wall, id -100).
@@ -382,20 +383,33 @@ def ablation(authors_csv, preset_csvs, variants):
     runs of the same seeds (same model but for one ingredient, so the sharper test of what
     the ingredient moves; Welch's t if fewer than 2 seeds match), and
     Welch's t against the authors' program. A variant is equal to the program when the
-    family-wise (Holm) test over all its comparisons with the program finds no difference."""
+    family-wise (Holm) test over all its comparisons with the program finds no difference.
+    `--base NAME=CSV` among the variants pairs the variants after it with another base (a
+    preset found equal to the first, e.g. the lean one) instead of the preset."""
     theirs = load(authors_csv, point_key)
     preset = load_all(preset_csvs.split(","))
+    base_name = ""
     figs = [("k1", "k1_mean", "<k_1>", 3), ("cluster_count", "cluster_count", "clusters", 1),
             ("monomer_fraction", "monomer_fraction", "monomer frac.", 3)]
     print("| variant | point | " + " | ".join(f"{lab}: shift (t vs preset), t vs program" for _, _, lab, _ in figs)
           + " | CPU / preset's |")
+    # (With --base, "preset" in the columns is that base.)
     print("|---|---|" + "---|" * len(figs) + "---|")
     verdicts = []
-    for spec in variants:
+    specs = iter(variants)
+    for spec in specs:
+        if spec == "--base":
+            base_spec = next(specs, "")
+            base_name, _, base_path = base_spec.partition("=")
+            if not base_path:
+                fail(f"ablation: --base {base_spec}: expected NAME=RESULTS.csv")
+            preset = load(base_path, point_key)
+            continue
         name, _, path = spec.partition("=")
         if not path:
             fail(f"ablation: {spec}: expected NAME=RESULTS.csv")
         ours = load(path, point_key)
+        against = f", against {base_name}" if base_name else ""
         p_program, p_preset, cpu = [], [], []
         for key in sorted(ours):
             if key not in theirs or key not in preset or len(ours[key]) < 2:
@@ -419,11 +433,12 @@ def ablation(authors_csv, preset_csvs, variants):
             ratio = mean_se([float(r["cpu_seconds"]) for r in ours[key]])[0] / \
                 mean_se([float(r["cpu_seconds"]) for r in preset[key]])[0]
             cpu.append(ratio)
-            print(f"| {name} ({len(ours[key])}) | {point_label(key)} | "
+            print(f"| {name} ({len(ours[key])}{against}) | {point_label(key)} | "
                   + " | ".join(cells) + f" | {ratio:.2f} |")
         if cpu:
-            verdicts.append(f"- **{name}** (CPU {sum(cpu) / len(cpu):.2f} of the preset's): against the program, "
-                            f"{family_verdict(p_program)}; against the preset, {family_verdict(p_preset)}.")
+            base = base_name or "the preset"
+            verdicts.append(f"- **{name}** (CPU {sum(cpu) / len(cpu):.2f} of {base}'s): against the program, "
+                            f"{family_verdict(p_program)}; against {base}, {family_verdict(p_preset)}.")
     print("\n(* p < 0.05 for that one comparison.)\n")
     print("\n".join(verdicts))
 
@@ -442,7 +457,8 @@ def main(argv):
     else:
         fail("usage: authors-compare.py metrics MAGRAINS AUTHORS_RUNS_DIR OUT.csv | "
              "bridges MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | table AUTHORS.csv RESULTS.csv... | "
-             "timeline MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | ablation AUTHORS.csv PRESET.csv[,...] NAME=RESULTS.csv...")
+             "timeline MAGRAINS AUTHORS_RUNS_DIR MAGRAINS_RUNS_DIR | ablation AUTHORS.csv PRESET.csv[,...] NAME=RESULTS.csv... "
+             "[--base NAME=RESULTS.csv NAME=RESULTS.csv...]")
 
 
 if __name__ == "__main__":

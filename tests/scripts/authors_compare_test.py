@@ -19,7 +19,9 @@
    (pi/4)/2 (0.1^2 + 0.2^2 + 1/8) J, within 1e-12.
 5. ablation: a variant whose <k_1> is 1.0 above the preset's shows the shift +1.000 and is
    flagged against the program, and the family-wise verdict finds a difference; one equal to
-   the program is not flagged and no difference is found; equal CPU gives 1.00.
+   the program is not flagged and no difference is found; equal CPU gives 1.00; with
+   `--base`, the variants after it are paired with that base instead (shift 0 against
+   itself, -1.000 for the other).
 usage: authors_compare_test.py MAGRAINS_BINARY SCRIPTS_DIR
 """
 import csv
@@ -112,6 +114,19 @@ with tempfile.TemporaryDirectory() as d:
           f"far: a family-wise difference from the program: {verdicts}")
     check("(a difference" not in verdicts.get("near", "x(a difference"), f"near: no family-wise difference: {verdicts}")
     check(rows.get("far", "").rstrip().endswith("| 1.00 |"), f"equal CPU: ratio 1.00: {rows}")
+
+    # With --base, the variants after it are paired with that base: "far" against itself
+    # shifts by nothing, "near" against "far" by -1.000.
+    buf = io.StringIO()
+    with redirect_stdout(buf):
+        ac.ablation(theirs, same, ["--base", f"farbase={far}", f"far={far}", f"near={same}"])
+    rows = {l.split(" |")[0].strip("| ").split(" (")[0]: l for l in buf.getvalue().splitlines() if " mu 5," in l}
+    check("+0.000 (" in rows.get("far", "") and "against farbase" in rows.get("far", ""),
+          f"--base: far against itself: no shift, the base named: {rows}")
+    check("-1.000 (" in rows.get("near", ""), f"--base: near against far: -1.000: {rows}")
+    verdicts = [l for l in buf.getvalue().splitlines() if l.startswith("- **")]
+    check(all("of farbase's" in l and "against farbase, " in l for l in verdicts) and len(verdicts) == 2,
+          f"--base: the verdicts name the base: {verdicts}")
 
 with tempfile.TemporaryDirectory() as d:
     moving = XVC.replace("    5    0.000    0.000    0.100    0.000    0.000    0.000",
