@@ -71,8 +71,13 @@ set(MAGRAINS_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
 target_compile_definitions(magrains_lib PRIVATE MAGRAINS_DEFAULT_FONT_DIR="${MAGRAINS_FONT_DIR}")
 target_compile_definitions(magrains_lib PUBLIC MAGRAINS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::OSMESA PkgConfig::FFMPEG
-  PkgConfig::CAIRO Threads::Threads)
+  nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::FFMPEG PkgConfig::CAIRO
+  Threads::Threads ${CMAKE_DL_LIBS})
+# OSMesa: its headers only. The library is opened at the first GL context
+# (src/core/shared_library.hpp): linked, it and LLVM cost every invocation of the
+# executable some 70 ms of CPU before main(), even `magrains --version`.
+target_include_directories(magrains_lib SYSTEM PUBLIC
+  $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(magrains ${CLI_SOURCES})

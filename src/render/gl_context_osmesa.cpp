@@ -1,4 +1,6 @@
 // The OSMesa backend of GlContext: Mesa's llvmpipe on the CPU, core profile.
+#include "render/gl_api.hpp"  // first: GL/osmesa.h includes GL/gl.h and glext.h
+
 #include <GL/osmesa.h>
 #include <malloc.h>
 
@@ -7,11 +9,46 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "render/gl.hpp"
+#include "core/shared_library.hpp"
 #include "render/gl_context.hpp"
+
+// The OSMesa functions this file calls, loaded with the GL ones by load_osmesa().
+#define MG_OSMESA_FUNCTIONS(X) \
+  X(OSMesaCreateContextAttribs) \
+  X(OSMesaMakeCurrent) \
+  X(OSMesaDestroyContext)
 
 namespace mg::render {
 namespace {
+
+// Pointers named as the functions, as in gl_api.hpp: the calls below read as plain OSMesa.
+#define MG_OSMESA_DEFINE_POINTER(name) decltype(&::name) name = nullptr;
+MG_OSMESA_FUNCTIONS(MG_OSMESA_DEFINE_POINTER)
+#undef MG_OSMESA_DEFINE_POINTER
+
+// Debian 12's soname and package (libOSMesa's headers do not give the soname).
+constexpr const char* kLibrary = "libOSMesa.so.8";
+constexpr const char* kPackage = "libosmesa6";
+
+// Opens libOSMesa (with libLLVM and ~20 more libraries: 70 ms of CPU, paid only by the
+// commands that draw) and fills the OSMesa and GL pointers, once per process: the first
+// context, in whichever thread, waits for it (a static's initialisation is thread-safe; after
+// a failure the next call tries again). The GL functions are taken by dlsym from libOSMesa,
+// which exports them: the very functions the executable called when it linked libOSMesa.
+void load_osmesa() {
+  static const bool loaded = [] {
+    void* library = open_shared_library(kLibrary, kPackage);
+    auto resolve = [library](const char* name) {
+      return shared_library_symbol(library, name, kLibrary, kPackage);
+    };
+#define MG_OSMESA_LOAD(name) name = reinterpret_cast<decltype(&::name)>(resolve(#name));
+    MG_OSMESA_FUNCTIONS(MG_OSMESA_LOAD)
+#undef MG_OSMESA_LOAD
+    load_gl_functions(resolve);
+    return true;
+  }();
+  (void)loaded;
+}
 
 class OsMesaContext final : public GlContext {
  public:
@@ -71,6 +108,7 @@ void keep_freed_image_buffers() {
 }  // namespace
 
 std::unique_ptr<GlContext> create_offscreen_context() {
+  load_osmesa();
   keep_freed_image_buffers();
   for (auto [major, minor] : {std::pair{4, 5}, std::pair{3, 3}}) {
     if (OSMesaContext ctx = try_create(major, minor))

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "render/gl.hpp"
+#include "render/gl_api.hpp"
 #include "render/gl_context.hpp"
 #include "render/scene_layout.hpp"
 #include "render/shader_program.hpp"
