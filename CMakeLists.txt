@@ -71,13 +71,15 @@ set(MAGRAINS_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
 target_compile_definitions(magrains_lib PRIVATE MAGRAINS_DEFAULT_FONT_DIR="${MAGRAINS_FONT_DIR}")
 target_compile_definitions(magrains_lib PUBLIC MAGRAINS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::FFMPEG PkgConfig::CAIRO
-  Threads::Threads ${CMAKE_DL_LIBS})
-# OSMesa: its headers only. The library is opened at the first GL context
-# (src/core/shared_library.hpp): linked, it and LLVM cost every invocation of the
-# executable some 70 ms of CPU before main(), even `magrains --version`.
-target_include_directories(magrains_lib SYSTEM PUBLIC
-  $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
+  nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::CAIRO Threads::Threads
+  ${CMAKE_DL_LIBS})
+# OSMesa and FFmpeg: their headers only. The libraries are opened at their first use
+# (src/core/shared_library.hpp): linked, their ~135 libraries cost every invocation of the
+# executable 150-200 ms of CPU before main(), even `magrains --version`.
+foreach(headers_of PkgConfig::OSMESA PkgConfig::FFMPEG)
+  target_include_directories(magrains_lib SYSTEM PUBLIC
+    $<TARGET_PROPERTY:${headers_of},INTERFACE_INCLUDE_DIRECTORIES>)
+endforeach()
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(magrains ${CLI_SOURCES})

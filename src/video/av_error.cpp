@@ -1,21 +1,20 @@
 #include "video/av_error.hpp"
 
-extern "C" {
-#include <libavutil/error.h>
-#include <libavutil/log.h>
-}
-
 #include <cstdlib>
 #include <cstring>
 
+#include "video/av_api.hpp"
+
 namespace mg::video {
 std::string av_error_text(int errnum) {
+  load_av_functions();
   char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
   av_strerror(errnum, buf, sizeof buf);
   return buf;
 }
 
 void set_libav_log_level() {
+  load_av_functions();
   static const bool done = [] {
     int level = AV_LOG_WARNING;
     if (const char* v = std::getenv("MAGRAINS_AV_LOG")) {

@@ -1,13 +1,10 @@
 #include "video/color_convert.hpp"
 
-extern "C" {
-#include <libswscale/swscale.h>
-}
-
 #include <cstring>
 #include <string>
 
 #include "core/error.hpp"
+#include "video/av_api.hpp"
 
 namespace mg::video {
 
@@ -20,6 +17,7 @@ RgbaToYuv420::RgbaToYuv420(int width, int height)
   if (width < 1 || height < 1)
     throw InputError("video: image size " + std::to_string(width) + "x" + std::to_string(height) +
                      " must be at least 1x1");
+  load_av_functions();
   // Same size in and out: only the chroma is resampled (2x2 -> 1). Full-resolution chroma
   // input with a bicubic filter and accurate rounding keeps the colour edges of grains
   // sharpest for the least time (docs/video.md "Colour conversion": +0.3 dB over bilinear

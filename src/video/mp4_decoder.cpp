@@ -1,15 +1,10 @@
 #include "video/mp4_decoder.hpp"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libswscale/swscale.h>
-}
-
 #include <algorithm>
 #include <memory>
 
 #include "core/error.hpp"
+#include "video/av_api.hpp"
 #include "video/av_error.hpp"
 
 namespace mg::video {
@@ -55,6 +50,7 @@ RgbaImage to_rgba(Decoder& d, const AVFrame* f) {
 
 DecodedVideo decode_mp4(const std::filesystem::path& path, std::vector<int> keep) {
   const std::string where = "cannot read movie " + path.string() + ": ";
+  load_av_functions();
   set_libav_log_level();
   Decoder d;
   if (int r = avformat_open_input(&d.ic, path.c_str(), nullptr, nullptr); r < 0)

@@ -1,11 +1,5 @@
 #include "video/mp4_encoder.hpp"
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/opt.h>
-}
-
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -13,6 +7,7 @@ extern "C" {
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "video/av_api.hpp"
 #include "video/av_error.hpp"
 
 namespace mg::video {
@@ -77,6 +72,7 @@ Mp4Encoder::Mp4Encoder(const fs::path& path, int width, int height,
       converter_(width, height),
       impl_(std::make_unique<Impl>()) {
   const std::string where = "movie " + path.string();
+  load_av_functions();
   set_libav_log_level();
   if (settings.fps < 1 || settings.fps > 1000)
     throw InputError(where + ": fps " + std::to_string(settings.fps) + " must be in 1..1000");

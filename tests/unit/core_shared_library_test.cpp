@@ -1,6 +1,6 @@
-// The GL stack is opened at its first use (core/shared_library.hpp): a command that does not
-// draw starts without it, and one that needs a missing library says which, and which Debian
-// package installs it, in one line (exit status 1).
+// The GL stack and FFmpeg are opened at their first use (core/shared_library.hpp): a command
+// that neither draws nor films starts without them, and one that needs a missing library
+// says which, and which Debian package installs it, in one line (exit status 1).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -74,9 +74,11 @@ class BrokenLibraries : public ::testing::Test {
   fs::path dir_;
 };
 
-// Debian 12's soname.
-TEST_F(BrokenLibraries, CommandsThatDoNotDrawDoNotLoadThem) {
-  make_broken("libOSMesa.so.8");
+// Debian 12's sonames (src/video/av_api.cpp takes FFmpeg's from its headers).
+TEST_F(BrokenLibraries, CommandsThatNeitherDrawNorFilmDoNotLoadThem) {
+  for (const char* soname : {"libOSMesa.so.8", "libavcodec.so.59", "libavformat.so.59",
+                             "libavutil.so.57", "libswscale.so.6"})
+    make_broken(soname);
   const Exec version = run_with_broken(dir_ / "libs", "--version");
   EXPECT_EQ(version.status, 0) << version.err;
   const fs::path run = dir_ / "run";
@@ -94,6 +96,18 @@ TEST_F(BrokenLibraries, CommandsThatDoNotDrawDoNotLoadThem) {
   EXPECT_NE(render.err.find("cannot load libOSMesa.so.8"), std::string::npos) << render.err;
   EXPECT_NE(render.err.find("install the Debian package libosmesa6"), std::string::npos) << render.err;
   EXPECT_FALSE(fs::exists(dir_ / "a.png"));
+}
+
+TEST_F(BrokenLibraries, FilmingNamesTheMissingFfmpegLibrary) {
+  make_broken("libavutil.so.57");
+  const fs::path out = dir_ / "m.mp4";
+  const Exec movie = run_with_broken(dir_ / "libs", "movie --set scene.n_grains=20 --set stop.t_max_s=0.2 "
+                                                    "--size 64x64 --out '" + out.string() + "'");
+  EXPECT_EQ(movie.status, kExitRuntimeFailure);
+  EXPECT_EQ(std::count(movie.err.begin(), movie.err.end(), '\n'), 1) << movie.err;
+  EXPECT_NE(movie.err.find("cannot load libavutil.so.57"), std::string::npos) << movie.err;
+  EXPECT_NE(movie.err.find("install the Debian package libavutil57"), std::string::npos) << movie.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
