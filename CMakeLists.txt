@@ -35,7 +35,11 @@ if(MAGRAINS_SANITIZE)
     add_compile_options(-O1 -g1)
   endif()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # Linked as a fixed-address executable: a position-independent one carries a million
+  # relative relocations (ASan's metadata of every global), which the loader applies at every
+  # start, 315 against 148 ms of CPU for `magrains --version`; the tests start these
+  # executables some thousand times.
+  add_link_options(-fsanitize=address,undefined -no-pie)
 endif()
 
 # Shaders are real files in shaders/, embedded at build time as C++ string literals.
