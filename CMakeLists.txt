@@ -89,6 +89,14 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(magrains ${CLI_SOURCES})
 target_link_libraries(magrains PRIVATE magrains_lib CLI11::CLI11)
 
+# The standard headers most files include, precompiled once per target: parsed in every file
+# they cost about 1.5 s of its compile time (C++20's <algorithm>, <filesystem>, <sstream>).
+# Each file still includes what it uses; the fuzz build (tests/fuzz) compiles without them.
+set(MAGRAINS_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <map> <memory>
+    <optional> <sstream> <string> <string_view> <vector>)
+target_precompile_headers(magrains_lib PRIVATE ${MAGRAINS_PCH_HEADERS})
+target_precompile_headers(magrains PRIVATE ${MAGRAINS_PCH_HEADERS})
+
 include(cmake/install.cmake)
 
 include(CTest)
@@ -102,4 +110,5 @@ endif()
 # The all-pairs dipole sum vectorises only when its additions may be reordered; the order is
 # still fixed at compile time, so results stay bit-for-bit reproducible for a build.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/physics/magnetic.cpp PROPERTIES
-  COMPILE_OPTIONS "-O3;-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
+  COMPILE_OPTIONS "-O3;-fno-math-errno;-fassociative-math;-fno-signed-zeros;-fno-trapping-math"
+  SKIP_PRECOMPILE_HEADERS ON)  # its own options: a header compiled with others is not used

@@ -7,6 +7,8 @@ target_link_libraries(unit_tests PRIVATE magrains_lib GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   MAGRAINS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAGRAINS_BINARY="$<TARGET_FILE:magrains>")
 add_dependencies(unit_tests magrains)
+# GoogleTest's header costs as much as the standard ones (CMakeLists.txt): both precompiled.
+target_precompile_headers(unit_tests PRIVATE <gtest/gtest.h> ${MAGRAINS_PCH_HEADERS})
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
@@ -16,6 +18,7 @@ if(GL_TESTS)
   target_compile_definitions(gl_tests PRIVATE
     MAGRAINS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAGRAINS_BINARY="$<TARGET_FILE:magrains>")
   add_dependencies(gl_tests magrains)
+  target_precompile_headers(gl_tests PRIVATE <gtest/gtest.h> ${MAGRAINS_PCH_HEADERS})
   gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 

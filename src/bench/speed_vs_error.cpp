@@ -70,7 +70,7 @@ std::string dipole_cost_lines(const std::vector<std::string>& base_sets) {
   for (const Case& c : cases) {
     std::vector<std::string> sets = base_sets;
     sets.insert(sets.end(), c.sets.begin(), c.sets.end());
-    sets.push_back("stop.t_max_s=1.0");
+    sets.emplace_back("stop.t_max_s=1.0");
     const SceneConfig config = default_config(sets);
     const State initial = initial_state(config);
     int dipoles = 0;
