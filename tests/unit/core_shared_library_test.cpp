@@ -2,17 +2,16 @@
 // that neither draws nor films starts without them, and one that needs a missing library
 // says which, and which Debian package installs it, in one line (exit status 1).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/error.hpp"
 #include "core/shared_library.hpp"
+#include "sweep_support.hpp"
 
 namespace mg {
 namespace {
@@ -42,24 +41,12 @@ TEST(SharedLibrary, AMissingFunctionIsNamed) {
   }
 }
 
-struct Exec {
-  int status = -1;
-  std::string err;
-};
+using sweep::test::Exec;
 
 // The binary run with LD_LIBRARY_PATH=`libs`, where `libs` holds one-byte files named as the
 // libraries to break: the dynamic loader takes them and refuses them ("file too short").
 Exec run_with_broken(const fs::path& libs, const std::string& args) {
-  const std::string cmd = "LD_LIBRARY_PATH='" + libs.string() + "' '" + MAGRAINS_BINARY + "' " +
-                          args + " 2>&1 >/dev/null";
-  Exec e;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return e;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) e.err += buf;
-  const int st = ::pclose(p);
-  e.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return e;
+  return sweep::test::run_binary(args, "LD_LIBRARY_PATH='" + libs.string() + "'");
 }
 
 class BrokenLibraries : public ::testing::Test {

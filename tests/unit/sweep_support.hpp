@@ -45,10 +45,11 @@ struct Exec {
   std::string err;  // stderr
 };
 
-// Runs MAGRAINS_BINARY with `args` (shell words), capturing stderr.
-inline Exec run_binary(const std::string& args) {
+// Runs MAGRAINS_BINARY with `args` (shell words), capturing stderr; `env` (shell words
+// such as "NAME='value'") is set for that one command.
+inline Exec run_binary(const std::string& args, const std::string& env = "") {
   Exec e;
-  const std::string cmd = std::string("'") + MAGRAINS_BINARY + "' " + args + " 2>&1 >/dev/null";
+  const std::string cmd = env + (env.empty() ? "" : " ") + "'" + MAGRAINS_BINARY + "' " + args + " 2>&1 >/dev/null";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return e;
   char buf[512];
