@@ -8,9 +8,13 @@ namespace mg {
 
 void* open_shared_library(const std::string& soname, const std::string& package) {
   if (void* handle = dlopen(soname.c_str(), RTLD_NOW | RTLD_LOCAL)) return handle;
-  const char* why = dlerror();
-  throw RuntimeFailure("cannot load " + soname + " (" + (why ? why : "unknown reason") +
-                       "): install the Debian package " + package);
+  const char* error = dlerror();
+  const std::string why = error ? error : "unknown reason";
+  // Not found: install. Found but unloadable (a truncated file, a wrong architecture): the
+  // package is there and broken, so reinstall.
+  const bool missing = why.find("No such file or directory") != std::string::npos;
+  throw RuntimeFailure("cannot load " + soname + " (" + why + "): " + (missing ? "install" : "reinstall") +
+                       " the Debian package " + package);
 }
 
 void* shared_library_symbol(void* library, const char* name, const std::string& soname,

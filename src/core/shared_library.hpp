@@ -13,7 +13,8 @@ namespace mg {
 // and LeakSanitizer names leaks by library, which a closed library loses. Opening an opened
 // library again returns the same handle. `package` is the Debian package that installs it,
 // named in the error. Throws RuntimeFailure with one line: "cannot load libOSMesa.so.8
-// (<dlerror>): install the Debian package libosmesa6".
+// (<dlerror>): install the Debian package libosmesa6", or "reinstall" when the file is there
+// but cannot be loaded.
 void* open_shared_library(const std::string& soname, const std::string& package);
 
 // The address of `name` in `library` (from open_shared_library). Throws RuntimeFailure:

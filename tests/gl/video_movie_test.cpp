@@ -164,6 +164,8 @@ TEST(VideoMovie, MovieFromSavedFramesMatchesTheFramesRenderedOneByOne) {
   for (std::size_t k = 0; k < 4; ++k) {
     EXPECT_GE(psnr_rgb(one_by_one[k], v.frames[k]), 35.0) << "frame " << k;
     for (std::size_t j = 0; j < 4; ++j)
-      if (j != k) EXPECT_LT(psnr_rgb(one_by_one[j], v.frames[k]), psnr_rgb(one_by_one[k], v.frames[k])) << k << " " << j;
+      if (j != k) {
+        EXPECT_LT(psnr_rgb(one_by_one[j], v.frames[k]), psnr_rgb(one_by_one[k], v.frames[k])) << k << " " << j;
+      }
   }
 }

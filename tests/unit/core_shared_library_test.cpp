@@ -24,7 +24,7 @@ TEST(SharedLibrary, AMissingLibraryIsNamedWithItsPackage) {
   } catch (const RuntimeFailure& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("cannot load libmagrains-absent.so.7"), std::string::npos) << m;
-    EXPECT_NE(m.find("install the Debian package libmagrains-absent7"), std::string::npos) << m;
+    EXPECT_NE(m.find("): install the Debian package libmagrains-absent7"), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
   }
 }
@@ -81,7 +81,7 @@ TEST_F(BrokenLibraries, CommandsThatNeitherDrawNorFilmDoNotLoadThem) {
   EXPECT_EQ(render.status, kExitRuntimeFailure);
   EXPECT_EQ(std::count(render.err.begin(), render.err.end(), '\n'), 1) << render.err;
   EXPECT_NE(render.err.find("cannot load libOSMesa.so.8"), std::string::npos) << render.err;
-  EXPECT_NE(render.err.find("install the Debian package libosmesa6"), std::string::npos) << render.err;
+  EXPECT_NE(render.err.find(": reinstall the Debian package libosmesa6"), std::string::npos) << render.err;
   EXPECT_FALSE(fs::exists(dir_ / "a.png"));
 }
 
@@ -93,7 +93,7 @@ TEST_F(BrokenLibraries, FilmingNamesTheMissingFfmpegLibrary) {
   EXPECT_EQ(movie.status, kExitRuntimeFailure);
   EXPECT_EQ(std::count(movie.err.begin(), movie.err.end(), '\n'), 1) << movie.err;
   EXPECT_NE(movie.err.find("cannot load libavutil.so.57"), std::string::npos) << movie.err;
-  EXPECT_NE(movie.err.find("install the Debian package libavutil57"), std::string::npos) << movie.err;
+  EXPECT_NE(movie.err.find(": reinstall the Debian package libavutil57"), std::string::npos) << movie.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -76,7 +76,9 @@ TEST(RenderGalleryPick, EveryPickMeetsTheCriteriaOfItsLabel) {
       EXPECT_GE(c.n_branch_points, 2);
       EXPECT_TRUE(thick(c)) << p.detail;
       EXPECT_GE(square ? c.psi4 : c.psi6, 0.6);
-      if (square) EXPECT_EQ(c.members.size(), 9u) << "the 3 x 3 patch, not the staircase: " << p.detail;
+      if (square) {
+        EXPECT_EQ(c.members.size(), 9u) << "the 3 x 3 patch, not the staircase: " << p.detail;
+      }
     }
   }
   EXPECT_EQ(categories, (std::set<std::string>{"linear", "branched", "globular", "square arrangement"}));
