@@ -2,7 +2,7 @@
 // magrains plot SWEEP/series_aggregate.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]:
 //               sweep points over time, mean over seeds.
 // magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
-//               [--clusters FILE.png|.pdf|.svg]
+//               [--clusters FILE.png|.pdf|.svg] [--heading TEXT]
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -22,7 +22,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                                  "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv; "
                                  "a run's series.csv or a sweep's series_aggregate.csv against time");
   struct Args {
-    std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters;
+    std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters, heading;
     bool no_clusters = false;
     bool out_given = false, band_given = false;
   };
@@ -50,6 +50,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "Cluster-size figure (.png, .pdf, .svg), from cluster_sizes.csv beside AGGREGATE "
                   "(default: cluster-sizes beside --out, in its format)");
   cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
+  cmd->add_option("--heading", a->heading,
+                  "Words put before Figure 3's heading, to name the model or sweep (\"the authors' model: "
+                  "<k_1> against ...\"); one line")
+      ->check(one_line_text());
   cmd->callback([a, &exit_code] {
     namespace fs = std::filesystem;
     sweep::Figure3Options options;
@@ -87,6 +91,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
         a->clusters.empty() ? options.format : sweep::plot_format(a->clusters, "--clusters");
     const sweep::CsvTable& agg = table;
     options.band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
+    options.heading = a->heading;
     sweep::render_with_gnuplot(a->out, options.format, [&](const std::string& data, const std::string& name) {
       return sweep::figure3(agg, options, data, name);
     });

@@ -31,6 +31,16 @@ CLI::Validator non_empty_path() {
                         "PATH");
 }
 
+CLI::Validator one_line_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        for (const char c : text)
+          if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "holds a control character (one line of text)";
+        return std::string();
+      },
+      "TEXT");
+}
+
 CLI::Validator seed_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

@@ -13,6 +13,10 @@ CLI::Validator finite_range(double lo, double hi);
 // nothing, and fail only after the work).
 CLI::Validator non_empty_path();
 
+// Text drawn in a figure (a heading): one line, no control characters (a tab or newline
+// would break the gnuplot command that draws it).
+CLI::Validator one_line_text();
+
 // A seed: a whole number 0..2^62 (scene.seed's range), written in decimal digits. CLI11
 // alone would turn 99999999999999999999 into the largest 64-bit integer without a word.
 CLI::Validator seed_check();

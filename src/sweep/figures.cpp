@@ -240,7 +240,9 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
     << terminal_line(options.format, 520 * static_cast<int>(phis.size()) + 60, 560, 12)
     << "set output " << gp_quote(out_name) << "\n"
     << "set multiplot layout 1," << phis.size() << " title "
-    << gp_quote("⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + spread_text + ")") << "\n"
+    << gp_quote((options.heading.empty() ? "" : literal(options.heading) + ": ") + "⟨k_1⟩ against μ_1/μ_2 (" + seeds +
+                " seeds per point; " + spread_text + ")")
+    << "\n"
     << "set xlabel 'μ_1/μ_2'\nset ylabel '⟨k_1⟩'\nset xrange [0.8:5.2]\nset xtics 1\n"
     // Head room above the curves for the key (about a third of the height).
     << "set yrange [0:" << num(std::ceil(std::max(ymax, 1.0) * 1.5 * 2) / 2) << "]\n"

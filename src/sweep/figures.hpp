@@ -32,6 +32,9 @@ struct Figure3Options {
   Band band = Band::Sd;
   Spread spread = Spread::Band;
   PlotFormat format = PlotFormat::Png;
+  // Put before the figure's own heading ("HEADING: ⟨k_1⟩ against μ_1/μ_2 (...)"), to name the
+  // model or sweep when two figures are set side by side; empty: the heading alone.
+  std::string heading = {};
 };
 
 struct GnuplotFigure {

@@ -29,6 +29,20 @@ TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
   EXPECT_NE(se.script.find("standard error"), std::string::npos);
 }
 
+// A heading names the model before the figure's own heading, underscores kept literal; a
+// control character (a newline would end the gnuplot command) is refused before gnuplot runs.
+TEST(SweepFigures, HeadingComesBeforeTheFiguresOwnAndRefusesAControlCharacter) {
+  const CsvTable t = parse_csv(kAggregate, "agg.csv");
+  Figure3Options options;
+  options.heading = "authors_lean model";
+  const GnuplotFigure f = figure3(t, options, "f.dat", "f.png");
+  EXPECT_NE(f.script.find("title 'authors\\_lean model: ⟨k_1⟩ against μ_1/μ_2 (4 seeds per point;"), std::string::npos)
+      << f.script;
+  EXPECT_EQ(figure3(t, {Band::Sd}, "f.dat", "f.png").script.find(": ⟨k_1⟩ against"), std::string::npos);
+  options.heading = "two\nlines";
+  EXPECT_THROW(figure3(t, options, "f.dat", "f.png"), mg::InputError);
+}
+
 TEST(SweepFigures, MissingColumnIsAnInputError) {
   const CsvTable t = parse_csv("point,mixture\nx,DD\n", "bad.csv");
   EXPECT_THROW(figure3(t, {Band::Sd}, "f.dat", "f.png"), mg::InputError);
