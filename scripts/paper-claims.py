@@ -13,7 +13,8 @@
   paper-claims.py check NAME=CLAIMS.csv...
       Prints the markdown table of the claims: per claim the measure, its value for every
       named model (mean over seeds, with the standard error where a comparison is made), and
-      the verdict "holds", "in part" or "fails" by the rule written beside the claim.
+      the verdict "holds", "in part" or "fails" by the rule written beside the claim; a last
+      row counts each model's verdicts.
 
 The claims are read as the paper writes them (Results and Conclusions):
   1  phi_1/phi_2 = 0.053: mainly monomers or dimers ("one grain of type 1 surrounded by grains
@@ -240,8 +241,13 @@ def check(specs):
               f"{seeds[0]} to {seeds[-1]} seeds per point", file=sys.stderr)
     print("| claim | measure | " + " | ".join(f"{n}: value | {n}: verdict" for n in models) + " |")
     print("|---|---|" + "---|---|" * len(models))
+    tally = {n: {"holds": 0, "in part": 0, "fails": 0} for n in models}
     for claim, measure, texts, verdicts in claims(models):
         print(f"| {claim} | {measure} | " + " | ".join(f"{texts[n]} | {verdicts[n]}" for n in models) + " |")
+        for n in models:
+            tally[n][verdicts[n].split(" (")[0]] += 1
+    print("| all | statements that hold / in part / fail | " +
+          " | ".join(f"{t['holds']} / {t['in part']} / {t['fails']} | of {sum(t.values())}" for t in tally.values()) + " |")
 
 
 def main(argv):

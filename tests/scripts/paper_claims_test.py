@@ -8,7 +8,8 @@
 2. check: on a made-up grid (4 mixtures x mu 1..5 x phi 0.053, 0.333, 1 x 3 seeds) where
    <k_1> = 3 + 0.5 (mu - 1) for DD, TD and DT and a constant 3 for TT, with seed noise of
    +-0.01, "<k_1> grows with mu at phi 0.053" holds for 3 of 4 mixtures ("in part (3/4)"),
-   "TT and DT never above 4" holds in part (TT does, DT reaches 5: "in part (1/2)") and "TD nearly 3 at mu 1" holds (3.0).
+   "TT and DT never above 4" holds in part (TT does, DT reaches 5: "in part (1/2)") and "TD nearly 3 at mu 1" holds (3.0);
+   the last row counts the 21 verdicts of the rows above it.
 3. check refuses a grid with a missing point, naming the file.
 usage: paper_claims_test.py SCRIPTS_DIR
 """
@@ -77,6 +78,9 @@ with tempfile.TemporaryDirectory() as d:
           f"TT and DT never above 4: in part (1/2): {lines.get('3 TT and DT never above 4')}")
     check(lines.get("4 TD nearly 3 at phi 0.053, mu 1", "").rstrip().endswith("| 3.00 | holds |"),
           f"TD nearly 3: holds: {lines.get('4 TD nearly 3 at phi 0.053, mu 1')}")
+    verdicts = [l.rstrip(" |").rsplit(" | ", 1)[1].split(" (")[0] for l in buf.getvalue().splitlines()[2:-1]]
+    want = f"| {verdicts.count('holds')} / {verdicts.count('in part')} / {verdicts.count('fails')} | of {len(verdicts)} |"
+    check(len(verdicts) == 21 and lines.get("all", "").endswith(want), f"the last row counts the verdicts {want}: {lines.get('all')}")
 
     with open(grid, "w", newline="") as f:
         w = csv.DictWriter(f, pc.COLUMNS, lineterminator="\n")
