@@ -485,6 +485,7 @@ try 2 "bad_aggregate.csv: missing column mixture" "plot: a CSV that is not an ag
 try 2 "--out fig.jpg: the file name must end in .png, .pdf or .svg" "plot: --out not a .png, .pdf or .svg" plot bad_aggregate.csv --out fig.jpg
 try 2 "--spread: wide not in {band,bars,none}" "plot: --spread wide" plot bad_aggregate.csv --spread wide
 try 2 "--band: wide not in {sd,se}" "plot: --band wide" plot bad_aggregate.csv --band wide
+try 2 "--ymax: Value 0 not a finite number in range 0.5 to 100" "plot: --ymax 0" plot bad_aggregate.csv --ymax 0
 try 2 "--heading: holds a control character" "plot: --heading with a newline (would end the gnuplot command)" plot bad_aggregate.csv --heading "$(printf 'one\nset output')"
 printf 'point,mixture,dipole_ratio,mix_ratio,n\n"p","DD\nset output '"'"'|touch injected'"'"'",1,1,1\n' > inject.csv
 try 2 "inject.csv:2: a cell holds a control character" "plot: a quoted cell with a newline and gnuplot commands (ran shell commands)" plot inject.csv --out fig.png

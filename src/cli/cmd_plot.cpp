@@ -2,7 +2,7 @@
 // magrains plot SWEEP/series_aggregate.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]:
 //               sweep points over time, mean over seeds.
 // magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
-//               [--clusters FILE.png|.pdf|.svg] [--heading TEXT]
+//               [--clusters FILE.png|.pdf|.svg] [--heading TEXT] [--ymax Y]
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -23,6 +23,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                                  "a run's series.csv or a sweep's series_aggregate.csv against time");
   struct Args {
     std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters, heading;
+    double ymax = 0;
     bool no_clusters = false;
     bool out_given = false, band_given = false;
   };
@@ -54,6 +55,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "Words put before Figure 3's heading, to name the model or sweep (\"the authors' model: "
                   "<k_1> against ...\"); one line")
       ->check(one_line_text());
+  cmd->add_option("--ymax", a->ymax,
+                  "Top of Figure 3's <k_1> axis (default: 1.5 times the highest band, room for the key); the "
+                  "same for two figures compared by eye")
+      ->check(finite_range(0.5, 100));
   cmd->callback([a, &exit_code] {
     namespace fs = std::filesystem;
     sweep::Figure3Options options;
@@ -92,6 +97,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     const sweep::CsvTable& agg = table;
     options.band = a->band == "se" ? sweep::Band::Se : sweep::Band::Sd;
     options.heading = a->heading;
+    options.ymax = a->ymax;
     sweep::render_with_gnuplot(a->out, options.format, [&](const std::string& data, const std::string& name) {
       return sweep::figure3(agg, options, data, name);
     });

@@ -245,7 +245,7 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
     << "\n"
     << "set xlabel 'μ_1/μ_2'\nset ylabel '⟨k_1⟩'\nset xrange [0.8:5.2]\nset xtics 1\n"
     // Head room above the curves for the key (about a third of the height).
-    << "set yrange [0:" << num(std::ceil(std::max(ymax, 1.0) * 1.5 * 2) / 2) << "]\n"
+    << "set yrange [0:" << num(options.ymax > 0 ? options.ymax : std::ceil(std::max(ymax, 1.0) * 1.5 * 2) / 2) << "]\n"
     << "set grid\nset key top left font ',10' spacing 1.1 title " << gp_quote(key_title) << " left opaque\n"
     << "set style fill transparent solid 0.15 noborder\n";
   for (const auto& p : panels) s << p;

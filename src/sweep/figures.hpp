@@ -35,6 +35,9 @@ struct Figure3Options {
   // Put before the figure's own heading ("HEADING: ⟨k_1⟩ against μ_1/μ_2 (...)"), to name the
   // model or sweep when two figures are set side by side; empty: the heading alone.
   std::string heading = {};
+  // The top of the ⟨k_1⟩ axis; 0: 1.5 times the highest band (head room for the key), rounded
+  // up to a half. Give the same to two figures that are to be compared by eye.
+  double ymax = 0;
 };
 
 struct GnuplotFigure {

@@ -29,9 +29,11 @@ TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
   EXPECT_NE(se.script.find("standard error"), std::string::npos);
 }
 
-// A heading names the model before the figure's own heading, underscores kept literal; a
-// control character (a newline would end the gnuplot command) is refused before gnuplot runs.
-TEST(SweepFigures, HeadingComesBeforeTheFiguresOwnAndRefusesAControlCharacter) {
+// Two figures to be compared: a heading names the model before the figure's own heading,
+// underscores kept literal, and a control character (a newline would end the gnuplot
+// command) is refused before gnuplot runs; the y axis is 1.5 times the highest band (up to a
+// half) unless its top is given.
+TEST(SweepFigures, HeadingAndYAxisTopForFiguresSetSideBySide) {
   const CsvTable t = parse_csv(kAggregate, "agg.csv");
   Figure3Options options;
   options.heading = "authors_lean model";
@@ -39,6 +41,9 @@ TEST(SweepFigures, HeadingComesBeforeTheFiguresOwnAndRefusesAControlCharacter) {
   EXPECT_NE(f.script.find("title 'authors\\_lean model: ⟨k_1⟩ against μ_1/μ_2 (4 seeds per point;"), std::string::npos)
       << f.script;
   EXPECT_EQ(figure3(t, {Band::Sd}, "f.dat", "f.png").script.find(": ⟨k_1⟩ against"), std::string::npos);
+  EXPECT_NE(f.script.find("set yrange [0:7.5]\n"), std::string::npos) << "auto: 1.5 x (4.5 + 0.2) = 7.05, up to a half";
+  options.ymax = 9;
+  EXPECT_NE(figure3(t, options, "f.dat", "f.png").script.find("set yrange [0:9]\n"), std::string::npos);
   options.heading = "two\nlines";
   EXPECT_THROW(figure3(t, options, "f.dat", "f.png"), mg::InputError);
 }
