@@ -12,7 +12,8 @@ MODE: period      <k_1> of the DD calibration, one row per impulse period P and 
 
 Cells are "mean ± standard error (number of seeds)". Rows are picked by the extra-axis
 columns propulsion.period_steps, physics.base_friction and stop.min_time_s; an empty
-column means the scene default (Coulomb, min_time 0).
+column, or none, means the scene default (P = 5, Coulomb, min_time 0): a sweep of one model
+with no extra axis, such as configs/sweeps/fig3-authors.toml, gives the tables of that model.
 """
 import csv
 import os
@@ -99,14 +100,14 @@ def main(path, mode):
         for phi in [0.053, 0.333, 1.0]:
             out += ["", "phi_1/phi_2 = %g" % phi, "", "| mixture | mu=1 | mu=2 | mu=3 | mu=4 | mu=5 |", "|---|---|---|---|---|---|"]
             for mix in ["DD", "TT", "DT", "TD"]:
-                cells = [cell(pick(mix, phi, mu, P=("5",), fr=coulomb, mt=no_min_time)) for mu in [1, 2, 3, 4, 5]]
+                cells = [cell(pick(mix, phi, mu, P=("5", ""), fr=coulomb, mt=no_min_time)) for mu in [1, 2, 3, 4, 5]]
                 out.append("| %s | %s |" % (mix, " | ".join(cells)))
     elif mode == "fig3shape":
         out += ["| mixture | mu_1/mu_2 | clusters | largest | monomer frac. | linear frac. | globular frac. | branched frac. | psi4 | psi6 | local psi4 | local psi6 |",
                 "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for mix in ["DD", "TT", "DT", "TD"]:
             for mu in [1, 3, 5]:
-                r = pick(mix, 1.0, mu, P=("5",), fr=coulomb, mt=no_min_time)
+                r = pick(mix, 1.0, mu, P=("5", ""), fr=coulomb, mt=no_min_time)
                 if r:
                     keys = ["cluster_count", "largest_cluster", "monomer_fraction", "frac_linear", "frac_globular",
                             "frac_branched", "psi4", "psi6", "psi4_local", "psi6_local"]
