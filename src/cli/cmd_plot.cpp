@@ -52,7 +52,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "(default: cluster-sizes beside --out, in its format)");
   cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
   cmd->add_option("--heading", a->heading,
-                  "Words put before Figure 3's heading, to name the model or sweep (\"the authors' model: "
+                  "Words put before the headings of Figure 3 and the cluster-size figure, to name the model or sweep (\"the authors' model: "
                   "<k_1> against ...\"); one line")
       ->check(one_line_text());
   cmd->add_option("--ymax", a->ymax,
@@ -112,7 +112,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                                  : fs::path(a->clusters);
         const sweep::CsvTable table = sweep::load_csv(sizes.string());
         sweep::render_with_gnuplot(png, cluster_format, [&](const std::string& data, const std::string& name) {
-          return sweep::cluster_size_figure(table, cluster_format, data, name);
+          return sweep::cluster_size_figure(table, cluster_format, data, name, a->heading);
         });
         std::fprintf(stderr, "magrains: wrote %s\n", png.string().c_str());
       }

@@ -254,7 +254,7 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
 }
 
 GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const std::string& data_name,
-                                  const std::string& out_name) {
+                                  const std::string& out_name, const std::string& heading) {
   const int c_mix = t.column("mixture"), c_mu = t.column("dipole_ratio"), c_phi = t.column("mix_ratio");
   const int c_size = t.column("size"), c_frac = t.column("grain_fraction"), c_n = t.column("n");
   const auto extras = extra_columns(t);
@@ -282,7 +282,10 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
     << terminal_line(format, 380 * static_cast<int>(mixtures.size()) + 60, 300 * static_cast<int>(phis.size()) + 60, 10)
     << "set output " << gp_quote(out_name) << "\n"
     << "set multiplot layout " << phis.size() << "," << mixtures.size()
-    << " title 'Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2'\n"
+    << " title "
+    << gp_quote((heading.empty() ? "" : literal(heading) + ": ") +
+                "Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2")
+    << "\n"
     << "set logscale x\nset xrange [0.8:300]\nset grid\n"
     << "set xlabel 'cluster size s (grains)'\nset ylabel 'grain fraction'\n";
   int block = 0;

@@ -62,8 +62,9 @@ std::string phi_text(double phi);
 
 // From cluster_sizes.csv: rows phi_1/phi_2, columns mixtures; fraction of grains in
 // clusters of size s against s, one curve per mu_1/mu_2 (and extra-axis value).
-// Each row of panels has its own y range; one key, in the first panel.
+// Each row of panels has its own y range; one key, in the first panel. `heading` as in
+// Figure3Options (words before the figure's own heading; empty: none).
 GnuplotFigure cluster_size_figure(const CsvTable& sizes, PlotFormat format, const std::string& data_name,
-                                  const std::string& out_name);
+                                  const std::string& out_name, const std::string& heading = "");
 
 }  // namespace mg::sweep

@@ -112,6 +112,10 @@ TEST(SweepPlotStyle, ClusterSizeSeriesAreDistinctForFiveDipoleRatios) {
     for (int size : {1, 2, 3}) csv += "DD," + std::to_string(mu) + ",1,h,"  + std::to_string(size) + ",0.1,2,4\n";
   const CsvTable t = parse_csv(csv, "sizes.csv");
   expect_pairwise_distinct(titled_series(cluster_size_figure(t, PlotFormat::Png, "s.dat", "s.png").script), 5);
+  // A heading names the model before the figure's own (as for Figure 3).
+  EXPECT_NE(cluster_size_figure(t, PlotFormat::Png, "s.dat", "s.png", "clean model").script.find(
+                "title 'clean model: Fraction of grains in clusters of size s"),
+            std::string::npos);
 }
 
 }  // namespace
