@@ -1,7 +1,7 @@
 # magrains plot: Figure 3 (regenerate the figure with `gnuplot <this file>`)
 set terminal pngcairo size 1620,560 enhanced font 'DejaVu Sans,12'
 set output 'fig3.png'
-set multiplot layout 1,3 title '⟨k_1⟩ against μ_1/μ_2 (50 seeds per point; shaded: mean ± 1 sd over seeds)'
+set multiplot layout 1,3 title 'The clean model (configs/default.toml): ⟨k_1⟩ against μ_1/μ_2 (50 seeds per point; shaded: mean ± 1 sd over seeds)'
 set xlabel 'μ_1/μ_2'
 set ylabel '⟨k_1⟩'
 set xrange [0.8:5.2]
