@@ -52,8 +52,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "(default: cluster-sizes beside --out, in its format)");
   cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
   cmd->add_option("--heading", a->heading,
-                  "Words put before the headings of Figure 3 and the cluster-size figure, to name the model or sweep (\"the authors' model: "
-                  "<k_1> against ...\"); one line")
+                  "Words put before the headings of Figure 3 and the cluster-size figure, to name the model "
+                  "or sweep (\"the authors' model: <k_1> against ...\"); one line")
       ->check(one_line_text());
   cmd->add_option("--ymax", a->ymax,
                   "Top of Figure 3's <k_1> axis (default: 1.5 times the highest band, room for the key); the "

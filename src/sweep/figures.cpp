@@ -70,6 +70,11 @@ std::vector<double> distinct(const CsvTable& t, int col) {
 
 std::string gp_quote(const std::string& s) { return gnuplot_string(s); }
 
+// A figure's own heading, with the user's words (--heading) before it.
+std::string headed(const std::string& words, const std::string& heading) {
+  return words.empty() ? heading : literal(words) + ": " + heading;
+}
+
 }  // namespace
 
 std::string literal(const std::string& s) {
@@ -240,8 +245,7 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
     << terminal_line(options.format, 520 * static_cast<int>(phis.size()) + 60, 560, 12)
     << "set output " << gp_quote(out_name) << "\n"
     << "set multiplot layout 1," << phis.size() << " title "
-    << gp_quote((options.heading.empty() ? "" : literal(options.heading) + ": ") + "⟨k_1⟩ against μ_1/μ_2 (" + seeds +
-                " seeds per point; " + spread_text + ")")
+    << gp_quote(headed(options.heading, "⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + spread_text + ")"))
     << "\n"
     << "set xlabel 'μ_1/μ_2'\nset ylabel '⟨k_1⟩'\nset xrange [0.8:5.2]\nset xtics 1\n"
     // Head room above the curves for the key (about a third of the height).
@@ -283,8 +287,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
     << "set output " << gp_quote(out_name) << "\n"
     << "set multiplot layout " << phis.size() << "," << mixtures.size()
     << " title "
-    << gp_quote((heading.empty() ? "" : literal(heading) + ": ") +
-                "Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2")
+    << gp_quote(headed(heading, "Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2"))
     << "\n"
     << "set logscale x\nset xrange [0.8:300]\nset grid\n"
     << "set xlabel 'cluster size s (grains)'\nset ylabel 'grain fraction'\n";
