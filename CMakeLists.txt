@@ -35,6 +35,9 @@ if(MAGRAINS_SANITIZE)
     add_compile_options(-O1 -g1)
   endif()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Assertions on: the build type defaults to Release, whose -DNDEBUG would switch off the
+  # checks inside the headers we use (Box2D's b2Assert, Eigen's index and size checks).
+  add_compile_options(-UNDEBUG)
   # Linked as a fixed-address executable: a position-independent one carries a million
   # relative relocations (ASan's metadata of every global), which the loader applies at every
   # start, 315 against 148 ms of CPU for `magrains --version`; the tests start these
