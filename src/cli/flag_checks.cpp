@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/number_text.hpp"
 
 namespace mg::cli {
@@ -33,10 +34,8 @@ CLI::Validator non_empty_path() {
 
 CLI::Validator one_line_text() {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
-        for (const char c : text)
-          if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "holds a control character (one line of text)";
-        return std::string();
+      [](std::string& text) {
+        return has_control_character(text) ? std::string("holds a control character (one line of text)") : std::string();
       },
       "TEXT");
 }

@@ -4,6 +4,12 @@
 
 namespace mg {
 
+bool has_control_character(std::string_view s) {
+  for (const char ch : s)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) return true;
+  return false;
+}
+
 std::string one_line(std::string_view s) {
   std::string out;
   for (const char ch : s) {

@@ -25,6 +25,9 @@ class RuntimeFailure : public std::runtime_error {
 // "\x1b"). A line above kMaxMessageBytes is cut there and says how much was left out.
 // Idempotent.
 std::string one_line(std::string_view s);
+// Whether `s` holds a control character (below 0x20, or 0x7f): what one_line escapes, and what
+// a label, a CSV cell or a gnuplot string must not hold.
+bool has_control_character(std::string_view s);
 inline constexpr std::size_t kMaxMessageBytes = 1000;
 
 // A value quoted in a message: up to `max_bytes` of it, then "... (N bytes)" when longer, so

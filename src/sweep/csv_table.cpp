@@ -60,10 +60,9 @@ CsvTable parse_csv(std::string_view text, const std::string& source) {
     // The tables this reads hold labels and numbers; a control character (a line break in a
     // quoted cell) would reach a gnuplot script or a folder name.
     for (const std::string& c : row)
-      for (char ch : c)
-        if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
-          throw InputError(source + ":" + std::to_string(row_line) + ": a cell holds a control character: \"" +
-                           excerpt(one_line(c), 40) + "\"");
+      if (has_control_character(c))
+        throw InputError(source + ":" + std::to_string(row_line) + ": a cell holds a control character: \"" +
+                         excerpt(one_line(c), 40) + "\"");
     cell.clear();
     if (t.header.empty()) t.header = row;
     else if (row.size() != t.header.size())

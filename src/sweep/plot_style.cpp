@@ -41,12 +41,10 @@ int mixture_rank(const std::string& m) {
 }
 
 std::string gnuplot_string(const std::string& s) {
+  if (has_control_character(s))
+    throw InputError("a string for the gnuplot script holds a control character: \"" + excerpt(one_line(s)) + "\"");
   std::string out = "'";
-  for (char c : s) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-      throw InputError("a string for the gnuplot script holds a control character: \"" + excerpt(one_line(s)) + "\"");
-    out += c == '\'' ? std::string("''") : std::string(1, c);
-  }
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
 

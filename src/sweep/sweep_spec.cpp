@@ -27,9 +27,7 @@ std::string at(const std::string& source, const toml::node& n) { return toml_at(
 AxisValue scalar(const std::string& source, const std::string& key, const toml::node& n) {
   if (auto s = n.value_exact<std::string>()) {
     // A label becomes a folder name and a CSV cell; a control character has no place there.
-    for (char c : *s)
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-        fail(source, n, key, "string " + toml_value_text(n) + " holds a control character");
+    if (has_control_character(*s)) fail(source, n, key, "string " + toml_value_text(n) + " holds a control character");
     return {toml_quoted(*s), *s};
   }
   if (auto i = n.value_exact<std::int64_t>()) return {std::to_string(*i), std::to_string(*i)};
