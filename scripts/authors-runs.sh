@@ -11,6 +11,9 @@
 # Each run goes to OUT_DIR/MIXTURE-muMU-n1N1/seedS/ with params.ini, final.xvc, energias.dat
 # and cpu_seconds (user + system CPU of the process, from bash's times).
 #
+# NOISE_FREQ=P sets the impulse period (the program's noiseFreq, in steps; default 10, its
+# example file's value); put runs of another P in another OUT_DIR.
+#
 # For `authors-compare.py timeline` (where in time two samples part): XVC_EVERY_STEPS=K writes
 # the state every K steps (xvc_NNNNNN.xvc), and T_MAX_S=T ends every run at t = T (the energy
 # test is then switched off: finEkin 0). Use another OUT_DIR for such runs.
@@ -20,8 +23,10 @@
 # prints the params.ini of one run and exits (scripts/bench-speed.py runs the program on it).
 set -euo pipefail
 xvc_every=${XVC_EVERY_STEPS:-100000000}; t_max=${T_MAX_S:-1000.0}; fin_ekin=1.039
+noise_freq=${NOISE_FREQ:-10}
 [ -z "${T_MAX_S:-}" ] || fin_ekin=0.0
 [[ $xvc_every =~ ^[1-9][0-9]*$ ]] || { echo "authors-runs: XVC_EVERY_STEPS=$xvc_every: not a positive step count" >&2; exit 2; }
+[[ $noise_freq =~ ^[1-9][0-9]*$ ]] || { echo "authors-runs: NOISE_FREQ=$noise_freq: not a positive step count" >&2; exit 2; }
 [[ $t_max =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "authors-runs: T_MAX_S=$t_max: not a time in s" >&2; exit 2; }
 if [ "${1:-}" != --params ]; then
 selfmag=${1:?usage: authors-runs.sh SELFMAG OUT_DIR JOBS POINTS_FILE SEED_FIRST SEED_LAST}
@@ -56,7 +61,7 @@ pIter: 50
 vIter: 50
 g: 9.8
 noise: 0.04164
-noiseFreq: 10
+noiseFreq: $noise_freq
 tNoiseOff: 10.0
 atenuacion_rot: 0.95
 Bullets: T
@@ -88,7 +93,7 @@ one_run() {  # MIXTURE MU N1 N2 SEED
   echo "authors-runs: $1 mu $2 n1 $3 seed $5: $(cat "$dir/cpu_seconds") s CPU" >&2
 }
 export -f one_run params
-export selfmag out xvc_every t_max fin_ekin
+export selfmag out xvc_every t_max fin_ekin noise_freq
 
 # Seed-major order: a partial batch covers every point with its first seeds.
 for s in $(seq "$first" "$last"); do
