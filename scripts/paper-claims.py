@@ -10,6 +10,12 @@
       the only type-1 grain of their cluster. With MAGRAINS (a magrains binary) the clusters
       come from `MAGRAINS analyse --json` of each final state instead, so that a changed
       cluster classifier applies to old runs. Commit OUT.csv: `check` needs nothing else.
+  paper-claims.py pscan [--seeds N] [P=]CLAIMS.csv...
+      The scan of the impulse period P (docs/reproduction.md, "Which model made the paper's
+      figures"): the DD statements that the six DD points decide, per P, with the score, the
+      tie-break distance and the best P by the rule written there before the runs. A file
+      with a propulsion.period_steps column is split by it; P=CLAIMS.csv names the P of a
+      file without one. Only seeds 1 to N (default 10) are used, the same at every P.
   paper-claims.py check NAME=CLAIMS.csv...
       Prints the markdown table of the claims: per claim the measure, its value for every
       named model (mean over seeds, with the standard error where a comparison is made), and
@@ -76,13 +82,23 @@ def run_clusters(run_dir, magrains):
         fail(f"{path}: {e}")
 
 
+def extra_axes(results):
+    """The sweep's extra-axis columns of a results.csv: those between mix_ratio and seed."""
+    if not results:
+        return []
+    names = list(results[0])
+    return names[names.index("mix_ratio") + 1:names.index("seed")]
+
+
 def collect(results_csv, runs_dir, out_csv, magrains=None):
     rows = []
-    for r in read_csv(results_csv):
+    results = read_csv(results_csv)
+    axes = extra_axes(results)
+    for r in results:
         clusters = run_clusters(os.path.join(runs_dir, r["run"]), magrains)
         n = sum(c["size"] for c in clusters)
         n1 = sum(c["n_type1"] for c in clusters)
-        row = {k: r[k] for k in RESULT_COLUMNS}
+        row = {k: r[k] for k in RESULT_COLUMNS + axes}
         for s in SHAPES:
             row[f"grains_{s}"] = f"{sum(c['size'] for c in clusters if c['shape'] == s) / n:.6g}"
         row["cluster_size_by_grain"] = f"{sum(c['size'] ** 2 for c in clusters) / n:.6g}"
@@ -90,7 +106,7 @@ def collect(results_csv, runs_dir, out_csv, magrains=None):
         rows.append(row)
     tmp = out_csv + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, COLUMNS, lineterminator="\n")
+        w = csv.DictWriter(f, COLUMNS + axes, lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
     os.replace(tmp, out_csv)
@@ -100,9 +116,9 @@ def collect(results_csv, runs_dir, out_csv, magrains=None):
 class Model:
     """One sweep's runs, grouped by point (mixture, mu_1/mu_2, phi_1/phi_2)."""
 
-    def __init__(self, path):
+    def __init__(self, path, rows=None):
         self.points = {}
-        for r in read_csv(path):
+        for r in read_csv(path) if rows is None else rows:
             key = (r["mixture"], float(r["dipole_ratio"]), float(r["mix_ratio"]))
             self.points.setdefault(key, []).append(r)
         self.mus = sorted({k[1] for k in self.points})
@@ -138,18 +154,21 @@ def verdict(oks):
     return "holds" if n == len(oks) else ("fails" if n == 0 else f"in part ({n}/{len(oks)})")
 
 
-def claims(models):
-    """Yields (claim, measure, {name: text}, {name: verdict}) rows."""
+def claims(models, mixtures=MIXTURES, only=None):
+    """Yields (claim, measure, {name: text}, {name: verdict}) rows; with `only`, just the
+    claims named there (the others are not evaluated, so their points may be missing)."""
     lo, mid, hi = 0.053, 0.333, 1.0
 
     def row(claim, measure, per_model):
+        if only is not None and claim not in only:
+            return None
         texts, verdicts = {}, {}
         for name, m in models.items():
             texts[name], verdicts[name] = per_model(m)
         return claim, measure, texts, verdicts
 
     def per_mixture(m, text_of, ok_of):
-        return "; ".join(f"{mix} {text_of(m, mix)}" for mix in MIXTURES), verdict([ok_of(m, mix) for mix in MIXTURES])
+        return "; ".join(f"{mix} {text_of(m, mix)}" for mix in mixtures), verdict([ok_of(m, mix) for mix in mixtures])
 
     yield row("1 mainly monomers or dimers at phi 0.053",
               "fraction of type-1 grains alone in their cluster, lowest over mu (> 0.5)",
@@ -226,6 +245,77 @@ def claims(models):
                                       verdict([max(m.mean(x, m.mus[-1], phi, "k1_mean") for x in MIXTURES) >= UP_TO_6])))
 
 
+# The statements about DD that the six DD points of the validation decide (mu_1/mu_2 = 1, 3,
+# 5 by phi_1/phi_2 = 0.053, 1): the score of the P scan, all of weight 1.
+DD_STATEMENTS = [
+    "1 mainly monomers or dimers at phi 0.053",
+    "1 <k_1> grows with mu at phi 0.053",
+    "2 reversed at phi 1",
+    "2 larger at phi 1 (mu 5) than at phi 0.053",
+    "2 but linear at phi 1, mu 5",
+    "2 globular at phi 1, mu 1",
+    "2 square arrangement at phi 1, mu 1",
+    "3 DD reaches k_1 = 6",
+    "5 next to 3 at mu 1, phi 0.053",
+    "5 next to 3 at mu 1, phi 1",
+]
+DD_POINTS = {("DD", mu, phi) for mu in (1.0, 3.0, 5.0) for phi in (0.053, 1.0)}
+
+
+def scan_models(specs, max_seed):
+    """{P: Model} of the DD points, seeds 1..max_seed, from [P=]CLAIMS.csv specs."""
+    by_p = {}
+    for spec in specs:
+        p, sep, path = spec.partition("=")
+        if not sep:
+            p, path = None, spec
+        for r in read_csv(path):
+            key = (r["mixture"], float(r["dipole_ratio"]), float(r["mix_ratio"]))
+            if key not in DD_POINTS or int(r["seed"]) > max_seed:
+                continue
+            period = p if p is not None else r.get("propulsion.period_steps")
+            if period is None:
+                fail(f"pscan: {path}: no propulsion.period_steps column; name its P as P={path}")
+            by_p.setdefault(float(period), []).append(r)
+    models = {}
+    for period in sorted(by_p):
+        m = Model(None, by_p[period])
+        for point in sorted(DD_POINTS):
+            n = len(m.points.get(point, []))
+            if n != max_seed:
+                fail(f"pscan: P = {period:g}: {n} runs at {point}, need seeds 1 to {max_seed}")
+        models[f"P = {period:g}"] = m
+    return models
+
+
+def pscan(args):
+    max_seed = 10
+    if len(args) >= 2 and args[0] == "--seeds":
+        try:
+            max_seed = int(args[1])
+        except ValueError:
+            fail(f"pscan: --seeds {args[1]}: not a whole number")
+        args = args[2:]
+    if not args:
+        fail("usage: paper-claims.py pscan [--seeds N] [P=]CLAIMS.csv...")
+    models = scan_models(args, max_seed)
+    names = list(models)
+    print("| statement | " + " | ".join(names) + " |")
+    print("|---|" + "---|" * len(names))
+    score = {n: 0 for n in names}
+    for claim, _, texts, verdicts in filter(None, claims(models, ["DD"], DD_STATEMENTS)):
+        print(f"| {claim} | " + " | ".join(f"{verdicts[n]}: {texts[n].removeprefix('DD ')}" for n in names) + " |")
+        for n in names:
+            score[n] += verdicts[n] == "holds"
+    dist = {n: (models[n].mean("DD", 1.0, 0.053, "k1_mean") - 3) ** 2 +
+               (models[n].mean("DD", 5.0, 0.053, "k1_mean") - 6) ** 2 for n in names}
+    print("| score (statements that hold, of %d) | " % len(DD_STATEMENTS) + " | ".join(str(score[n]) for n in names) + " |")
+    print("| tie-break: (<k_1>(mu 1) - 3)^2 + (<k_1>(mu 5) - 6)^2 at phi 0.053 | " +
+          " | ".join(f"{dist[n]:.2f}" for n in names) + " |")
+    best = min(names, key=lambda n: (-score[n], dist[n], abs(float(n.split()[-1]) - 10)))
+    print(f"\nBest by the rule: {best} ({score[best]} of {len(DD_STATEMENTS)} statements hold; seeds 1 to {max_seed}).")
+
+
 def check(specs):
     models = {}
     for spec in specs:
@@ -242,7 +332,7 @@ def check(specs):
     print("| claim | measure | " + " | ".join(f"{n}: value | {n}: verdict" for n in models) + " |")
     print("|---|---|" + "---|---|" * len(models))
     tally = {n: {"holds": 0, "in part": 0, "fails": 0} for n in models}
-    for claim, measure, texts, verdicts in claims(models):
+    for claim, measure, texts, verdicts in filter(None, claims(models)):
         print(f"| {claim} | {measure} | " + " | ".join(f"{texts[n]} | {verdicts[n]}" for n in models) + " |")
         for n in models:
             tally[n][verdicts[n].split(" (")[0]] += 1
@@ -253,10 +343,13 @@ def check(specs):
 def main(argv):
     if len(argv) in (4, 5) and argv[0] == "collect":
         collect(*argv[1:])
+    elif len(argv) >= 2 and argv[0] == "pscan":
+        pscan(argv[1:])
     elif len(argv) >= 2 and argv[0] == "check":
         check(argv[1:])
     else:
-        fail("usage: paper-claims.py collect RESULTS.csv RUNS_DIR OUT.csv [MAGRAINS] | check NAME=CLAIMS.csv...")
+        fail("usage: paper-claims.py collect RESULTS.csv RUNS_DIR OUT.csv [MAGRAINS] | pscan [--seeds N] [P=]CLAIMS.csv... "
+             "| check NAME=CLAIMS.csv...")
 
 
 if __name__ == "__main__":
