@@ -83,7 +83,7 @@ def read_xvc(path):
 def xyz_text(grains, mixture, mu):
     """The project's extended XYZ (src/io/xyz.hpp), grains in id order."""
     L = 2 * ARENA_R
-    props = ("id:I:1:species:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:"
+    props = ("id:I:1:type:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:"
              "degree:I:1:velo:R:3:omega:R:1:angle:R:1")
     out = [str(len(grains)),
            f'Lattice="{L} 0 0 0 {L} 0 0 0 1" Origin="{-ARENA_R} {-ARENA_R} -0.5" Properties={props} '
@@ -225,7 +225,7 @@ def trajectory_frames(path):
             grains = []
             for line in lines[i + 2:i + 2 + n]:
                 w = line.split()
-                grains.append({"type": 1 if w[cols["species"]] == "type1" else 2, "vx": float(w[cols["velo"]]),
+                grains.append({"type": 1 if w[cols.get("type", cols.get("species"))] == "type1" else 2, "vx": float(w[cols["velo"]]),
                                "vy": float(w[cols["velo"] + 1]), "w": float(w[cols["omega"]])})
         except (IndexError, KeyError, ValueError):
             fail(f"{path}:{i + 1}: not a magrains XYZ frame")

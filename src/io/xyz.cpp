@@ -15,7 +15,7 @@
 namespace mg::io {
 namespace {
 constexpr const char* kProperties =
-    "id:I:1:species:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:degree:I:1:"
+    "id:I:1:type:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:degree:I:1:"
     "velo:R:3:omega:R:1:angle:R:1";
 
 // One entry of Properties=name:type:count:...; `first` is its first word on a grain line.
@@ -61,16 +61,20 @@ std::vector<Column> parse_properties(const std::string& value, std::string* erro
   return cols;
 }
 
-// Where the columns a state is read from start on a grain line (-1: absent).
+// Where the columns a state is read from start on a grain line (-1: absent). The grain type
+// is the `type` column (what magrains writes: ASE reads it as a plain array and OVITO maps it
+// to Particle Type), or in files written before it, and in files of other programs, `species`.
 struct Layout {
-  int species = -1, pos = -1, shape = -1, mu = -1, angle = -1, orientation = -1;
+  int type = -1, species = -1, pos = -1, shape = -1, mu = -1, angle = -1, orientation = -1;
   int velo = -1, omega = -1, cluster = -1, degree = -1;
   int words = 0;
 };
 
 // Columns are found by name, in any order, among any others (ASE writes species and pos
-// first and may add its own): required species:S:1, pos:R:3, shape:S:1, mu:R:1 and
-// angle:R:1 or orientation:R:4; optional velo:R:3, omega:R:1, cluster:I:1, degree:I:1.
+// first and may add its own): required type:S:1 (or species:S:1), pos:R:3, shape:S:1, mu:R:1
+// and angle:R:1 or orientation:R:4; optional velo:R:3, omega:R:1, cluster:I:1, degree:I:1.
+// With both type and species present (a magrains file written back by ASE, whose species
+// are then its chemical symbols), type is the grain type.
 Layout layout_of(const std::vector<Column>& cols, std::string* error) {
   Layout l;
   struct Want {
@@ -80,7 +84,8 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
     int* at;
   };
   const Want wants[] = {
-      {"species", 'S', 1, &l.species}, {"pos", 'R', 3, &l.pos},     {"shape", 'S', 1, &l.shape},
+      {"type", 'S', 1, &l.type},       {"species", 'S', 1, &l.species},
+      {"pos", 'R', 3, &l.pos},         {"shape", 'S', 1, &l.shape},
       {"mu", 'R', 1, &l.mu},           {"angle", 'R', 1, &l.angle}, {"orientation", 'R', 4, &l.orientation},
       {"velo", 'R', 3, &l.velo},       {"omega", 'R', 1, &l.omega}, {"cluster", 'I', 1, &l.cluster},
       {"degree", 'I', 1, &l.degree}};
@@ -96,7 +101,8 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
       *w.at = c.first;
     }
   }
-  const char* missing = l.species < 0                       ? "species:S:1"
+  if (l.type >= 0) l.species = l.type;
+  const char* missing = l.species < 0                       ? "type:S:1 (or species:S:1)"
                         : l.pos < 0                           ? "pos:R:3"
                         : l.shape < 0                         ? "shape:S:1"
                         : l.mu < 0                            ? "mu:R:1"
@@ -104,7 +110,7 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
                                                               : nullptr;
   if (missing)
     *error = std::string("Properties= lacks ") + missing +
-             " (a magrains state needs species, pos, shape, mu and angle or orientation; docs/file-formats.md)";
+             " (a magrains state needs type, pos, shape, mu and angle or orientation; docs/file-formats.md)";
   return missing ? Layout{} : l;
 }
 
@@ -219,7 +225,7 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       const std::string& species = col[lay.species];
       if (species == "type1") g.type = 1;
       else if (species == "type2") g.type = 2;
-      else throw bad("species must be type1 or type2, got \"" + excerpt(species, 40) + "\"");
+      else throw bad(std::string(lay.type >= 0 ? "type" : "species") + " must be type1 or type2, got \"" + excerpt(species, 40) + "\"");
       const std::string& shape = col[lay.shape];
       if (shape == "disk") g.shape = Shape::Disk;
       else if (shape == "triangle") g.shape = Shape::Triangle;

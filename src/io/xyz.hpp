@@ -1,9 +1,9 @@
 #pragma once
-// Extended XYZ states that OVITO opens as is (docs/file-formats.md).
+// Extended XYZ states that OVITO opens and ASE reads as they are (docs/file-formats.md).
 //
 // Line 2 carries Lattice= (a box around the arena), Origin=, Properties= and the scene's
 // time, step and arena. One line per grain:
-//   id species pos(3, z = 0) orientation(4, quaternion about z: 0 0 sin(a/2) cos(a/2))
+//   id type pos(3, z = 0) orientation(4, quaternion about z: 0 0 sin(a/2) cos(a/2))
 //   radius shape mu cluster degree velo(3) omega angle
 // `angle` (rad) repeats the orientation exactly, so a state reads back bit for bit.
 
@@ -29,7 +29,7 @@ void write_xyz_file(const std::filesystem::path& path, const State& s, const Gra
 
 // Reads the last frame of an extended XYZ file: one written by magrains, or by another
 // program (ASE, OVITO) with the columns a state needs, found by name in any order among
-// others: species (type1|type2), pos, shape (disk|triangle), mu, and angle or orientation;
+// others: type (type1|type2; in older files and other programs' files species), pos, shape (disk|triangle), mu, and angle or orientation;
 // velo, omega, cluster and degree when present (else 0, 0, -1, 0).
 // Throws InputError "<path>:<line>: <what is wrong>".
 State read_xyz_file(const std::filesystem::path& path, GrainLabels* labels = nullptr);

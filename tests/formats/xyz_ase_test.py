@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Checks final.xyz and trajectory.xyz with an independent reader, ASE's extended-XYZ reader:
+"""Checks final.xyz and trajectory.xyz with an independent reader, ASE's extended-XYZ reader,
+called plainly, as a user types it first (ase.io.read(path), index=":" for a trajectory):
 the number of frames, positions, species, orientation quaternions, radii and the per-grain
 columns (cluster, degree, velocities) must agree with summary.json and with the project's own
 reader (xyz_dump); and the other way round, a state written by ASE is read by magrains render
@@ -17,7 +18,6 @@ import ase.io
 import matplotlib.image
 import numpy as np
 from ase import Atoms
-from ase.io.extxyz import key_val_str_to_dict
 
 BIN, DUMP, WORK = sys.argv[1], sys.argv[2], Path(sys.argv[3])
 EVERY = 250  # output.trajectory_every_steps
@@ -32,16 +32,9 @@ def check(cond, what):
         fail(what)
 
 
-def magrains_properties(line):
-    """ASE reads a `species` column as chemical symbols and refuses type1/type2; the
-    documented way round (docs/file-formats.md) renames it before ASE sees it."""
-    info = key_val_str_to_dict(line)
-    info["Properties"] = info["Properties"].replace("species:S:1", "grain_type:S:1")
-    return info
-
-
 def read_ase(path):
-    return ase.io.read(path, index=":", format="extxyz", properties_parser=magrains_properties)
+    """Every frame, by the plain call: no format, no properties parser."""
+    return ase.io.read(str(path), index=":")
 
 
 def own_reader(path):
@@ -57,7 +50,7 @@ def same_frame(atoms, own, where):
     q = atoms.arrays["orientation"]
     for i, x in enumerate(g):
         w = f"{where}: grain {i}"
-        check(atoms.arrays["grain_type"][i] == f"type{x['type']}", f"{w}: species")
+        check(atoms.arrays["type"][i] == f"type{x['type']}", f"{w}: species")
         check(atoms.arrays["shape"][i] == x["shape"], f"{w}: shape")
         check(pos[i, 0] == x["x_d"] and pos[i, 1] == x["y_d"] and pos[i, 2] == 0, f"{w}: position")
         half = x["angle_rad"] / 2
@@ -87,15 +80,16 @@ def main():
 
     final = read_ase(run / "final.xyz")
     check(len(final) == 1, f"final.xyz: ASE reads {len(final)} frames, expected 1")
-    f = final[0]
+    f = ase.io.read(str(run / "final.xyz"))  # the plainest call: one Atoms
+    check(isinstance(f, Atoms) and len(f) == len(final[0]), "ase.io.read(final.xyz) is not one state")
     same_frame(f, own_reader(run / "final.xyz"), "final.xyz")
     # Against summary.json.
     n = summary["n_grains"]
     check(len(f) == n, f"final.xyz: {len(f)} grains, summary.json says {n}")
-    types = collections.Counter(f.arrays["grain_type"])
+    types = collections.Counter(f.arrays["type"])
     check(types["type1"] == summary["n_type1"] and types["type2"] == n - summary["n_type1"], f"species counts {types}")
-    check(set(f.arrays["shape"][f.arrays["grain_type"] == "type1"]) == {"triangle"}
-          and set(f.arrays["shape"][f.arrays["grain_type"] == "type2"]) == {"disk"}, "TD: type 1 triangles, type 2 disks")
+    check(set(f.arrays["shape"][f.arrays["type"] == "type1"]) == {"triangle"}
+          and set(f.arrays["shape"][f.arrays["type"] == "type2"]) == {"disk"}, "TD: type 1 triangles, type 2 disks")
     check(f.info["step"] == summary["steps"], "final.xyz step differs from summary.json steps")
     sizes = collections.Counter(f.arrays["cluster"])
     check(min(sizes) >= 0, "final.xyz: a grain without a cluster")
@@ -118,19 +112,20 @@ def main():
     same_frame(traj[-1], own_reader(run / "trajectory.xyz"), "trajectory.xyz (last frame)")
     check(np.any(traj[0].get_positions() != traj[-1].get_positions()), "trajectory: the grains never moved")
 
-    # The other way round: a state built and written by ASE, its own column order (species and
-    # pos first), with only the columns magrains requires plus one of ASE's own.
+    # The other way round: a state built and written by ASE, its own column order (species, here
+    # ASE's chemical symbols "X", and pos first), with only the columns magrains requires plus
+    # one of ASE's own: magrains takes the grain type from the type column, not from species.
     out = Atoms(positions=f.get_positions(), cell=f.cell, pbc=False)
-    out.new_array("species", f.arrays["grain_type"])
+    out.new_array("type", f.arrays["type"])
     for key in ("shape", "mu", "orientation", "cluster"):
         out.new_array(key, f.arrays[key])
     out.new_array("masses_of_ase", np.ones(len(f)))
     out.info.update({k: f.info[k] for k in ("Time", "step", "arena_sides", "arena_circumradius_d")})
     written = WORK / "by-ase.xyz"
     ase.io.write(written, out, format="extxyz",
-                 columns=["species", "positions", "orientation", "shape", "mu", "cluster", "masses_of_ase"])
+                 columns=["symbols", "positions", "type", "orientation", "shape", "mu", "cluster", "masses_of_ase"])
     header = written.read_text().splitlines()[1]
-    check("Properties=species:S:1:pos:R:3:orientation:R:4:shape:S:1:mu:R:1:cluster:I:1" in header,
+    check("Properties=species:S:1:pos:R:3:type:S:1:orientation:R:4:shape:S:1:mu:R:1:cluster:I:1" in header,
           f"ASE wrote another layout than meant: {header}")
     own = own_reader(written)
     for i, x in enumerate(own["grains"]):

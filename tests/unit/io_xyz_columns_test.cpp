@@ -75,7 +75,7 @@ TEST(XyzColumns, OnlyTheNeededColumnsAndAQuaternion) {
 
 TEST(XyzColumns, AMissingOrMistypedColumnIsNamed) {
   EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:R:3:shape:S:1:mu:R:1" + kComment + "type1 0 0 0 disk 3\n"),
-            "s.xyz:2: Properties= lacks angle:R:1 or orientation:R:4 (a magrains state needs species, pos, shape, "
+            "s.xyz:2: Properties= lacks angle:R:1 or orientation:R:4 (a magrains state needs type, pos, shape, "
             "mu and angle or orientation; docs/file-formats.md)");
   EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:R:2:shape:S:1:mu:R:1:angle:R:1" + kComment),
             "s.xyz:2: Properties= column pos must be pos:R:3, got pos:R:2");
@@ -83,4 +83,29 @@ TEST(XyzColumns, AMissingOrMistypedColumnIsNamed) {
             "s.xyz:2: Properties= must be name:type:count triples, got \"species:S:1:pos:R\"");
   EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:Q:3" + kComment),
             "s.xyz:2: Properties= entry pos:Q:3 is not name:R|I|S|L:count");
+}
+
+// The grain type is the `type` column, which magrains writes (ASE reads it as a plain array,
+// OVITO maps it to Particle Type). A file ASE writes back carries its chemical symbols in
+// `species` ("X") beside it: type wins. Files of before, with type1/type2 in `species`, still read.
+TEST(XyzColumns, TypeColumnIsTheGrainTypeAndOldSpeciesFilesStillRead) {
+  mg::State s;
+  s.arena.sides = 40;
+  s.arena.circumradius_d = 5;
+  mg::Grain g;
+  g.type = 2, g.shape = mg::Shape::Disk, g.mu = -1;
+  s.grains = {g};
+  std::ostringstream own;
+  mg::io::write_xyz_frame(own, s);
+  EXPECT_NE(own.str().find("Properties=id:I:1:type:S:1:pos:R:3:"), std::string::npos) << own.str();
+  EXPECT_EQ(own.str().find("species"), std::string::npos) << own.str();
+  const std::string by_ase = "1\nProperties=species:S:1:pos:R:3:type:S:1:shape:S:1:mu:R:1:angle:R:1" + kComment +
+                             "X 0 0 0 type2 disk -1 0\n";
+  EXPECT_EQ(mg::io::read_xyz_text(by_ase, "ase.xyz").grains.at(0).type, 2);
+  const std::string old = "1\nProperties=species:S:1:pos:R:3:shape:S:1:mu:R:1:angle:R:1" + kComment +
+                          "type2 0 0 0 disk -1 0\n";
+  EXPECT_EQ(mg::io::read_xyz_text(old, "old.xyz").grains.at(0).type, 2);
+  EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:R:3:type:S:1:shape:S:1:mu:R:1:angle:R:1" + kComment +
+                       "type1 0 0 0 X disk -1 0\n"),
+            "s.xyz:3: type must be type1 or type2, got \"X\"");
 }
