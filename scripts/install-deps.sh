@@ -11,12 +11,13 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libfreetype-dev fonts-dejavu-core gnuplot-nox
-  libcairo2-dev poppler-utils librsvg2-bin
-  clang libclang-rt-14-dev
+  libcairo2-dev
 )
-# Only for the tests: a private single-node Slurm (tests/slurm/) and the independent readers
-# of the output files (tests/formats/). MAGRAINS_NO_TEST_DEPS=1 leaves them out.
-test_packages=(slurm-wlm munge python3-ase python3-jsonschema)
+# Only for the tests: a private single-node Slurm (tests/slurm/), the independent readers of
+# the output files (tests/formats/), the rasterisers of the PDF and SVG test (poppler-utils,
+# librsvg2-bin) and clang for the fuzzers and the sanitizer runtime. MAGRAINS_NO_TEST_DEPS=1
+# (what `scripts/bootstrap demo` sets) leaves them out.
+test_packages=(slurm-wlm munge python3-ase python3-jsonschema poppler-utils librsvg2-bin clang libclang-rt-14-dev)
 if [ "${MAGRAINS_NO_TEST_DEPS:-0}" != 1 ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()
