@@ -98,6 +98,8 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
         ro.interrupt = &abort_runs;
         ro.on_step = job.on_step;
         ro.record_series = job.record_series;
+        // output.trajectory_every_steps: the run's trajectory.xyz, streamed into its folder.
+        if (!job.dir.empty() && job.config.trajectory_every_steps > 0) ro.trajectory_path = job.dir / "trajectory.xyz";
         RunResult r = run_scene(job.config, ro);
         const bool complete = r.outcome.reason != physics::StopReason::Interrupted;
         if (complete && !job.dir.empty()) write_run_folder(job.dir, r, job.extra_files);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 
+#include "io/xyz.hpp"
 #include "run/batch.hpp"
 #include "run/run_folder.hpp"
 #include "core/error.hpp"
@@ -90,3 +91,29 @@ TEST(RunBatch, FirstErrorNamesTheJobAndKeepsItsKind) {
 }
 
 }  // namespace
+
+// output.trajectory_every_steps reaches every run of a batch (so a sweep's and a panel's):
+// each run folder gets trajectory.xyz with one frame every K steps from step 0 (0.2 s at
+// dt 1 ms and K = 50: steps 0, 50, ..., 200, 5 frames), its last frame the final state.
+TEST(RunBatch, TrajectoryEveryStepsWritesEachRunsTrajectory) {
+  const fs::path out = sweep::test::fresh_dir("run-batch-trajectory");
+  std::vector<run::BatchJob> jobs;
+  for (std::uint64_t s = 1; s <= 2; ++s) {
+    run::BatchJob j = small_job(out / ("r" + std::to_string(s)), s);
+    j.config.trajectory_every_steps = 50;
+    j.config.min_time_s = 0.2;  // no stop at rest before t_max
+    jobs.push_back(j);
+  }
+  run::BatchOptions o;
+  o.jobs = 2;
+  EXPECT_EQ(run::run_batch(jobs, o).ran, 2);
+  for (const auto& j : jobs) {
+    const auto frames = io::read_xyz_frames(j.dir / "trajectory.xyz");
+    const State final_state = io::read_xyz_file(j.dir / "final.xyz");
+    ASSERT_EQ(final_state.step, 200) << j.label;  // stopped at t_max = 0.2 s
+    ASSERT_EQ(frames.size(), 5u) << j.label;
+    for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_EQ(frames[k].step, static_cast<long long>(50 * k));
+    EXPECT_EQ(frames.back().grains.at(3).x_d, final_state.grains.at(3).x_d) << j.label;
+    EXPECT_TRUE(run::job_finished(j)) << j.label;
+  }
+}
