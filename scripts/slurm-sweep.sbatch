@@ -37,4 +37,12 @@ fi
 PID=$!
 trap 'kill -INT $PID' INT
 trap ':' TERM
-wait $PID || wait $PID
+# A trapped signal interrupts `wait` (status > 128) while the sweep runs on: wait again until
+# the sweep itself has ended, and exit with its status (a second `wait` on a sweep already
+# reaped would return 127 instead of the sweep's own code).
+status=0
+while :; do
+  wait "$PID" && status=0 || status=$?
+  kill -0 "$PID" 2>/dev/null || break
+done
+exit "$status"

@@ -70,3 +70,6 @@ add_test(NAME authors_compare_script
 # The paper's claims checked on a sweep (scripts/paper-claims.py): its collection and verdicts.
 add_test(NAME paper_claims_script
          COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_claims_test.py ${CMAKE_SOURCE_DIR}/scripts)
+# scripts/slurm-sweep.sbatch exits with the sweep's own status, also when signals interrupt its wait.
+add_test(NAME slurm_sbatch_status
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sbatch_status_test.sh ${CMAKE_SOURCE_DIR})

@@ -64,7 +64,10 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                    o.run_cpu_s / o.ran);
     if (o.unstable > 0)
       std::fprintf(stderr, "magrains: warning: %d runs stopped unstable (left out of aggregate.csv)\n", o.unstable);
-    if (sharded) {
+    if (sharded && o.interrupted) {
+      std::fprintf(stderr, "magrains: shard %s interrupted, finished runs kept; run the same command again to finish it\n",
+                   a->shard.c_str());
+    } else if (sharded) {
       std::fprintf(stderr, "magrains: shard %s done; merge the shards with `magrains collect %s`\n", a->shard.c_str(),
                    a->out.c_str());
     } else {
