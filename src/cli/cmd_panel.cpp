@@ -123,35 +123,56 @@ void simulate_missing(std::vector<panel::GridPage>& pages, int jobs, double& cpu
   if (o.interrupted) throw RuntimeFailure("panel: interrupted; finished cells are kept in their run folders");
 }
 
-// The cells of one page drawn into its picture; returns the cells left empty.
-int draw_page(const panel::GridPage& page, const panel::GridSpec& g, render::Renderer& renderer, double& sim_cpu) {
+// "1, 2, 4" (the seeds of `runs` that were found, or `!found` those that were not).
+std::string seed_list(const std::vector<panel::CellRun>& runs, bool found) {
+  std::string out;
+  for (const auto& r : runs)
+    if (r.found.empty() != found) out += (out.empty() ? "" : ", ") + std::to_string(r.seed);
+  return out;
+}
+
+// How the cells of a page were filled.
+struct PageCounts {
+  int empty = 0;    // no run found: the cell says "not run"
+  int partial = 0;  // a representative cell drawn from the seeds found, not all of its seeds
+};
+
+// The cells of one page drawn into its picture. A cell whose runs are all missing says "not
+// run"; a representative cell with some of its seeds found shows the representative of those,
+// and says how many it had ("median of 3/4 seeds"; the seeds used are named on stderr).
+PageCounts draw_page(const panel::GridPage& page, const panel::GridSpec& g, render::Renderer& renderer,
+                     double& sim_cpu) {
   std::vector<State> states(page.cells.size());
   std::vector<analysis::Analysis> analyses(page.cells.size());
   std::vector<render::PanelCell> pcs(page.cells.size());
-  int empty = 0;
+  PageCounts counts;
   for (std::size_t i = 0; i < page.cells.size(); ++i) {
     const panel::GridCell& cell = page.cells[i];
     std::vector<double> k1;
-    bool complete = true;
+    std::vector<const panel::CellRun*> found;
     for (const auto& r : cell.runs) {
-      if (r.found.empty()) {
-        complete = false;
-        continue;
-      }
+      if (r.found.empty()) continue;
       const panel::RunFigures f = panel::read_run_figures(r.found);
       k1.push_back(f.k1);
+      found.push_back(&r);
       sim_cpu += f.cpu_s;
     }
-    if (!complete) {
-      ++empty;
+    if (found.empty()) {
+      ++counts.empty;
       pcs[i].caption = "not run";
       continue;
     }
-    const std::size_t pick = cell.runs.size() > 1 ? panel::representative_index(k1) : 0;
-    const panel::CellRun& shown = cell.runs[pick];
+    const panel::CellRun& shown = *found[found.size() > 1 ? panel::representative_index(k1) : 0];
     states[i] = io::read_xyz_file(shown.found / "final.xyz");
     analyses[i] = analysis::analyse(states[i]);
     std::string caption = g.style.figures ? figures_caption(analyses[i], shown.seed) : time_caption(states[i]);
+    if (found.size() < cell.runs.size()) {
+      ++counts.partial;
+      caption += "  (median of " + std::to_string(found.size()) + "/" + std::to_string(cell.runs.size()) + " seeds)";
+      std::fprintf(stderr, "panel: %s: the representative of seeds %s only (%zu of %zu; not run: %s)\n",
+                   cell.label.c_str(), seed_list(cell.runs, true).c_str(), found.size(), cell.runs.size(),
+                   seed_list(cell.runs, false).c_str());
+    }
     pcs[i] = {&states[i], &analyses[i], caption};
   }
   render::PanelSpec spec;
@@ -175,7 +196,7 @@ int draw_page(const panel::GridPage& page, const panel::GridSpec& g, render::Ren
   }
   std::fprintf(stderr, "magrains: wrote %s (%dx%d, %zu cells)\n", page.out.c_str(), canvas.width, canvas.height,
                page.cells.size());
-  return empty;
+  return counts;
 }
 
 void run_panel(const PanelArgs& a, int& exit_code) {
@@ -214,16 +235,23 @@ void run_panel(const PanelArgs& a, int& exit_code) {
   const double cpu0 = process_cpu_s();
   render::Renderer renderer(64, 64, 4);
   double sim_cpu = 0;
-  int empty = 0;
-  for (const auto& page : pages) empty += draw_page(page, g, renderer, sim_cpu);
+  int empty = 0, partial = 0;
+  for (const auto& page : pages) {
+    const PageCounts c = draw_page(page, g, renderer, sim_cpu);
+    empty += c.empty, partial += c.partial;
+  }
   const double draw_cpu = process_cpu_s() - cpu0;
   const double draw_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::fprintf(stderr,
                "panel: drawing took %.2f s CPU (%.2f s wall: reading states, analysis, layout, pixels, file); "
                "the runs drawn cost %.1f s CPU to simulate (%.1f s of it now)\n",
                draw_cpu, draw_wall, sim_cpu, cpu_now);
-  if (empty > 0) {
-    std::fprintf(stderr, "magrains: %d cell(s) not run (--no-simulate); they say \"not run\" in the picture\n", empty);
+  if (empty > 0 || partial > 0) {
+    if (empty > 0)
+      std::fprintf(stderr, "magrains: %d cell(s) not run (--no-simulate); they say \"not run\" in the picture\n", empty);
+    if (partial > 0)
+      std::fprintf(stderr, "magrains: %d cell(s) drawn from some of their seeds (--no-simulate); their captions say how many\n",
+                   partial);
     exit_code = kExitIncomplete;
     return;
   }

@@ -48,17 +48,28 @@ std::filesystem::path default_out(const std::filesystem::path& input, bool from_
   return std::filesystem::path(input.stem().string() + ".png");
 }
 
-void run_bench(int frames) {
+void check_msaa(int msaa) {
+  if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8 && msaa != 16)
+    throw InputError("--msaa " + std::to_string(msaa) + ": expected 1, 2, 4, 8 or 16 samples per pixel");
+}
+
+// The renderer benchmark: every size and MSAA of the table in docs/rendering.md, then the
+// error against a 16-sample reference; or, with --size (and --msaa), that one case alone.
+void run_bench(int frames, std::optional<std::pair<int, int>> size, std::optional<int> msaa) {
+  std::vector<std::pair<int, int>> sizes = {{640, 360}, {1280, 720}, {1920, 1080}, {3840, 2160}};
+  std::vector<int> samples = {4, 1};
+  if (size) sizes = {*size};
+  if (msaa) check_msaa(*msaa), samples = {*msaa};
   std::vector<bench::RenderBenchResult> results;
-  for (auto [w, h] : {std::pair{640, 360}, std::pair{1280, 720}, std::pair{1920, 1080}, std::pair{3840, 2160}})
-    for (int msaa : {4, 1}) {
+  for (auto [w, h] : sizes)
+    for (int m : samples) {
       bench::RenderBenchCase c;
-      c.width = w, c.height = h, c.msaa = msaa;
+      c.width = w, c.height = h, c.msaa = m;
       results.push_back(bench::bench_render(c, frames));
-      std::fprintf(stderr, "render bench: %dx%d msaa %d: %.2f ms\n", w, h, msaa, results.back().mean_ms);
+      std::fprintf(stderr, "render bench: %dx%d msaa %d: %.2f ms\n", w, h, m, results.back().mean_ms);
     }
   std::fputs(bench::render_bench_table(results).c_str(), stdout);
-  std::fputs(bench::msaa_error_table(bench::msaa_error(1920, 1080, {1, 2, 4})).c_str(), stdout);
+  if (!size && !msaa) std::fputs(bench::msaa_error_table(bench::msaa_error(1920, 1080, {1, 2, 4})).c_str(), stdout);
 }
 
 void run_render(const RenderArgs& a) {
@@ -85,8 +96,7 @@ void run_render(const RenderArgs& a) {
   const std::filesystem::path out =
       a.out.empty() ? default_out(input, moment) : std::filesystem::path(a.out);
   check_picture_output(out);
-  if (a.msaa != 1 && a.msaa != 2 && a.msaa != 4 && a.msaa != 8 && a.msaa != 16)
-    throw InputError("--msaa " + std::to_string(a.msaa) + ": expected 1, 2, 4, 8 or 16 samples per pixel");
+  check_msaa(a.msaa);
 
   State state;
   std::optional<SceneConfig> config;
@@ -147,12 +157,16 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--msaa", a->msaa, "Samples per pixel (1 = shader anti-aliasing only)")->capture_default_str();
   cmd->add_option("--seed", a->scene.seed, "Scene seed when INPUT is a config")->check(seed_check());
   cmd->add_option("--set", a->scene.sets, "key=value overrides when INPUT is a config");
-  cmd->add_flag("--bench", a->bench, "Time the renderer (docs/rendering.md) and print a table");
+  cmd->add_flag("--bench", a->bench, "Time the renderer (docs/rendering.md) and print a table; with --size (and --msaa), that case alone");
   cmd->add_option("--bench-frames", a->bench_frames, "Frames per benchmark case")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->callback([a, &exit_code] {
-    if (a->bench)
-      run_bench(a->bench_frames);
-    else
+  cmd->callback([a, cmd, &exit_code] {
+    if (a->bench) {
+      std::optional<std::pair<int, int>> size;
+      std::optional<int> msaa;
+      if (cmd->count("--size") > 0) size = parse_size(a->size);
+      if (cmd->count("--msaa") > 0) msaa = a->msaa;
+      run_bench(a->bench_frames, size, msaa);
+    } else
       run_render(*a);
     exit_code = 0;
   });

@@ -101,6 +101,7 @@ std::vector<GridPage> expand_grid(const GridSpec& g) {
             char tail[48];
             std::snprintf(tail, sizeof tail, "_seed%02llu_h%.8s", static_cast<unsigned long long>(seed), hash.c_str());
             run.job = {config, cell.label + " seed " + std::to_string(seed), g.runs_dir / (name + tail), {}, {}};
+            run.job.record_series = true;  // series.csv in the folder, as `magrains run` writes it
           }
           cell.runs.push_back(std::move(run));
         }
