@@ -2,7 +2,7 @@
 // magrains plot SWEEP/series_aggregate.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]:
 //               sweep points over time, mean over seeds.
 // magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
-//               [--clusters FILE.png|.pdf|.svg] [--heading TEXT] [--ymax Y]
+//               [--clusters FILE.png|.pdf|.svg] [--sizes CLUSTER_SIZES.csv] [--heading TEXT] [--ymax Y]
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -22,16 +22,16 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                                  "Figure 3 of the paper (and a cluster-size figure) from a sweep's aggregate.csv; "
                                  "a run's series.csv or a sweep's series_aggregate.csv against time");
   struct Args {
-    std::string aggregate, out = "fig3.png", band = "sd", spread = "band", clusters, heading;
+    std::string aggregate, out = "fig3.png", band = "se", spread = "band", clusters, heading;
     double ymax = 0;
     bool no_clusters = false;
-    bool out_given = false, band_given = false;
+    std::string style_sheet, sizes;
+    bool out_given = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("aggregate", a->aggregate,
                   "aggregate.csv or series_aggregate.csv written by `magrains sweep` or `collect`, or a run's "
-                  "series.csv")
-      ->required();
+                  "series.csv");
   cmd->add_option("--out", a->out,
                   "Figure 3 as .png, .pdf or .svg (its .dat and .gp beside it); for a series.csv default "
                   "series.png beside it, for a series_aggregate.csv series-aggregate.png beside it")
@@ -39,11 +39,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       ->check(non_empty_path())
       ->each([a](const std::string&) { a->out_given = true; });
   cmd->add_option("--band", a->band,
-                  "Shaded band: sd (over seeds) or se (standard error of the mean); for a series_aggregate.csv "
-                  "default se")
+                  "Shaded band: se (standard error of the mean, the paper's \"standard deviation of the mean\") "
+                  "or sd (over seeds)")
       ->check(CLI::IsMember({"sd", "se"}))
-      ->capture_default_str()
-      ->each([a](const std::string&) { a->band_given = true; });
+      ->capture_default_str();
   cmd->add_option("--spread", a->spread, "The spread drawn: band (shaded), bars (error bars) or none")
       ->check(CLI::IsMember({"band", "bars", "none"}))
       ->capture_default_str();
@@ -51,16 +50,33 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "Cluster-size figure (.png, .pdf, .svg), from cluster_sizes.csv beside AGGREGATE "
                   "(default: cluster-sizes beside --out, in its format)");
   cmd->add_flag("--no-clusters", a->no_clusters, "Skip the cluster-size figure");
+  cmd->add_option("--sizes", a->sizes,
+                  "The cluster-size table to draw (default: cluster_sizes.csv beside AGGREGATE)")
+      ->check(non_empty_path());
+  cmd->add_option("--style-sheet", a->style_sheet,
+                  "Draw the style sheet instead (.png, .pdf, .svg): every mark of the plots (docs/figures.md)")
+      ->check(non_empty_path());
   cmd->add_option("--heading", a->heading,
                   "Words put before the headings of Figure 3 and the cluster-size figure, to name the model "
                   "or sweep (\"the authors' model: <k_1> against ...\"); one line")
       ->check(one_line_text());
   cmd->add_option("--ymax", a->ymax,
-                  "Top of Figure 3's <k_1> axis (default: 1.5 times the highest band, room for the key); the "
-                  "same for two figures compared by eye")
+                  "Top of every panel's <k_1> axis of Figure 3 (default: each panel its own, from its data); "
+                  "the same for two figures compared by eye")
       ->check(finite_range(0.5, 100));
   cmd->callback([a, &exit_code] {
     namespace fs = std::filesystem;
+    if (!a->style_sheet.empty()) {
+      if (!a->aggregate.empty()) throw InputError("--style-sheet: draws the style sheet alone; give no " + a->aggregate);
+      const sweep::PlotFormat format = sweep::plot_format(a->style_sheet, "--style-sheet");
+      sweep::render_with_gnuplot(a->style_sheet, format, [&](const std::string& data, const std::string& name) {
+        return sweep::style_sheet_figure(format, data, name);
+      });
+      std::fprintf(stderr, "magrains: wrote %s\n", a->style_sheet.c_str());
+      exit_code = 0;
+      return;
+    }
+    if (a->aggregate.empty()) throw InputError("plot: give an aggregate.csv, series_aggregate.csv or series.csv");
     sweep::Figure3Options options;
     options.format = sweep::plot_format(a->out);
     const sweep::CsvTable table = sweep::load_csv(a->aggregate);
@@ -83,7 +99,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       const fs::path out = a->out_given ? fs::path(a->out)
                                         : fs::path(a->aggregate).parent_path() / "series-aggregate.png";
       options.format = sweep::plot_format(out.string());
-      options.band = a->band_given && a->band == "sd" ? sweep::Band::Sd : sweep::Band::Se;
+      options.band = a->band == "sd" ? sweep::Band::Sd : sweep::Band::Se;
       sweep::render_with_gnuplot(out, options.format, [&](const std::string& data, const std::string& name) {
         return sweep::series_aggregate_figure(table, options, data, name);
       });
@@ -103,9 +119,11 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     });
     std::fprintf(stderr, "magrains: wrote %s (band: %s)\n", a->out.c_str(), a->band.c_str());
     if (!a->no_clusters) {
-      const fs::path sizes = fs::path(a->aggregate).parent_path() / "cluster_sizes.csv";
+      const fs::path sizes =
+          a->sizes.empty() ? fs::path(a->aggregate).parent_path() / "cluster_sizes.csv" : fs::path(a->sizes);
       if (!fs::exists(sizes)) {
-        if (!a->clusters.empty()) throw InputError(sizes.string() + ": missing (needed for --clusters)");
+        if (!a->clusters.empty() || !a->sizes.empty())
+          throw InputError(sizes.string() + ": missing (needed for " + (a->sizes.empty() ? "--clusters" : "--sizes") + ")");
       } else {
         const fs::path png = a->clusters.empty()
                                  ? fs::path(a->out).parent_path() / ("cluster-sizes" + fs::path(a->out).extension().string())

@@ -41,7 +41,7 @@ std::vector<int> extra_columns(const CsvTable& t) {
 namespace {
 // A swept key and its value as a reader says it: "P = 5 steps" for propulsion.period_steps.
 std::string axis_value_label(const std::string& column, const std::string& value) {
-  if (column == "propulsion.period_steps") return "P = " + value + " steps";
+  if (column == "propulsion.period_steps") return "P = " + value + (value == "1" ? " step" : " steps");
   if (column == "physics.base_friction") return value + " friction";
   if (column == "stop.min_time_s") return "t_{min} = " + (value.empty() ? std::string("0") : value) + " s";
   if (column == "physics.dt_s") return "dt = " + value + " s";
@@ -179,20 +179,20 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
     if (std::find(extra_list.begin(), extra_list.end(), curves[k].extras) == extra_list.end())
       extra_list.push_back(curves[k].extras);
   }
-  // One mixture: colour by extra-axis value instead (the mixture is in the title). Every
-  // curve has its own marker and dash (plot_style.hpp).
+  // One mixture: the extra-axis values as levels instead (the mixture is in the key's title);
+  // several mixtures and several values: the mixture's colour, the value's marker and dash.
   const bool colour_by_extra = mixtures_present.size() == 1 && extra_list.size() > 1;
 
   std::ostringstream data;
   data << "# magrains Figure 3 data: <k_1> against mu_1/mu_2; band = mean -+ " << (band == Band::Sd ? "sd" : "se")
        << "\n# columns: mu_1/mu_2  k1_mean  band_low  band_high  k1_sd  k1_se  n\n";
   int block = 0;
-  double ymax = 0;
   std::vector<std::string> panels;
   std::set<std::string> keyed;  // curve titles already in a key: a panel repeats none
   for (std::size_t p = 0; p < phis.size(); ++p) {
     std::ostringstream cmds;
     bool first = true, new_titles = false;
+    double panel_max = 0;  // the panel's highest band: its own y range (axis ranges follow the data)
     for (std::size_t k = 0; k < curve_keys.size(); ++k) {
       const Curve& cv = curves[curve_keys[k]];
       std::vector<std::size_t> rows;
@@ -206,13 +206,17 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
         const double mean = t.number(r, c_mean), sd = t.number(r, c_sd), se = t.number(r, c_se);
         const double w = band == Band::Sd ? sd : se;
         const double half = std::isnan(w) || options.spread == Spread::None ? 0 : w;
-        ymax = std::max(ymax, mean + half);
+        panel_max = std::max(panel_max, mean + half);
         data << num(t.number(r, c_mu)) << " " << num(mean) << " " << num(mean - half) << " " << num(mean + half) << " "
              << num(sd) << " " << num(se) << " " << num(t.number(r, c_n)) << "\n";
       }
       data << "\n\n";
       const auto variant = static_cast<int>(std::find(extra_list.begin(), extra_list.end(), cv.extras) - extra_list.begin());
-      const SeriesStyle style = series_style(colour_by_extra ? variant : mixture_rank(cv.mixture), static_cast<int>(k));
+      // The mixture's style; with a second variable, its levels (plot_style.hpp).
+      const int levels = static_cast<int>(extra_list.size());
+      const SeriesStyle style = colour_by_extra ? level_style(variant, levels)
+                                : levels > 1    ? mixture_level_style(cv.mixture, variant)
+                                                : mixture_style(cv.mixture);
       const std::string title =
           colour_by_extra ? literal(cv.extras) : literal(mixture_label(cv.mixture) + (cv.extras.empty() ? "" : ", " + cv.extras));
       const std::string color = "lc rgb '" + style.color + "'";
@@ -231,12 +235,15 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
     }
     char title[128];
     std::snprintf(title, sizeof title, "(%c) φ_1/φ_2 = %s", char('a' + p), phi_text(phis[p]).c_str());
+    // Head room above the curves: a third of the height where the key is drawn, else a tenth.
+    const double room = new_titles ? 1.5 : 1.15;
+    const double top = options.ymax > 0 ? options.ymax : std::ceil(std::max(panel_max, 1.0) * room * 2) / 2;
     panels.push_back(std::string("set title ") + gp_quote(title) + "\n" + (new_titles ? "set key on\n" : "set key off\n") +
-                     cmds.str() + "\n");
+                     "set yrange [0:" + num(top) + "]\n" + cmds.str() + "\n");
   }
   const std::string spread_text = options.spread == Spread::None ? "means only"
                                   : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
-                                        (band == Band::Sd ? ": mean ± 1 sd over seeds" : ": mean ± 1 standard error");
+                                        (band == Band::Sd ? ": mean ± 1 sd over seeds" : ": mean ± 1 standard error of the mean");
   const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
   std::string key_title = "type 1 + type 2";
   if (colour_by_extra) key_title = literal(mixture_label(*mixtures_present.begin()));
@@ -248,8 +255,6 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
     << gp_quote(headed(options.heading, "⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + spread_text + ")"))
     << "\n"
     << "set xlabel 'μ_1/μ_2'\nset ylabel '⟨k_1⟩'\nset xrange [0.8:5.2]\nset xtics 1\n"
-    // Head room above the curves for the key (about a third of the height).
-    << "set yrange [0:" << num(options.ymax > 0 ? options.ymax : std::ceil(std::max(ymax, 1.0) * 1.5 * 2) / 2) << "]\n"
     << "set grid\nset key top left font ',10' spacing 1.1 title " << gp_quote(key_title) << " left opaque\n"
     << "set style fill transparent solid 0.15 noborder\n";
   for (const auto& p : panels) s << p;
@@ -320,7 +325,8 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
                << num(t.number(r, t.column("clusters_per_run"))) << " " << num(t.number(r, c_n)) << "\n";
         data << "\n\n";
         cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
-             << " using 1:2 with linespoints ps 0.6 lw 1.5 " << gnuplot_style(series_style(k, k)) << " title "
+             << " using 1:2 with linespoints ps 0.6 lw 1.5 "
+             << gnuplot_style(level_style(k, static_cast<int>(series.size()))) << " title "
              << gp_quote(key);
         first = false;
         ++block;
@@ -338,6 +344,36 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
     }
   }
   s << "unset multiplot\n";
+  return {data.str(), s.str()};
+}
+
+GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name, const std::string& out_name) {
+  std::ostringstream data, s, cmds, labels;
+  data << "# magrains style sheet: one short line per style\n# columns: x y\n";
+  int block = 0;
+  // A short line of `style` at height y from x0, its name to the right.
+  auto line = [&](double y, const SeriesStyle& style, const std::string& name, double x0) {
+    for (int i = 0; i <= 3; ++i) data << num(x0 + 0.5 * i) << " " << num(y) << "\n";
+    data << "\n\n";
+    cmds << (block == 0 ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
+         << " using 1:2 with linespoints lw 2 ps 1.2 " << gnuplot_style(style) << " notitle";
+    labels << "set label " << block + 1 << " " << gp_quote(name + "   " + style.color) << " at " << num(x0 + 1.8) << ","
+           << num(y) << " left font ',11'\n";
+    ++block;
+  };
+  for (std::size_t m = 0; m < kMixtures.size(); ++m) {
+    const std::string mix(kMixtures[m]);
+    line(static_cast<double>(kDistinctLevels - m), mixture_style(mix), mixture_label(mix), 0);
+  }
+  for (int k = 0; k < kDistinctLevels; ++k)
+    line(static_cast<double>(kDistinctLevels - k), level_style(k, kDistinctLevels),
+         "level " + std::to_string(k + 1) + " of " + std::to_string(kDistinctLevels), 5.2);
+  s << "# magrains plot --style-sheet: every mark of the plots (regenerate with `gnuplot <this file>`)\n"
+    << terminal_line(format, 900, 380, 12) << "set output " << gp_quote(out_name) << "\n"
+    << "set title " << gp_quote("Mixtures: colour, filled marker, dash (left). A second variable: levels (right)")
+    << "\nunset xtics\nunset ytics\nunset border\nunset key\nset xrange [-0.3:9.6]\nset yrange [0.4:"
+    << kDistinctLevels + 0.6 << "]\n"
+    << labels.str() << cmds.str() << "\n";
   return {data.str(), s.str()};
 }
 

@@ -29,14 +29,15 @@ std::string terminal_line(PlotFormat format, int w_px, int h_px, int font_pt);
 std::string terminal_name(PlotFormat format);
 
 struct Figure3Options {
-  Band band = Band::Sd;
+  Band band = Band::Se;  // the paper's Figure 3: "standard deviation of the mean"
   Spread spread = Spread::Band;
   PlotFormat format = PlotFormat::Png;
   // Put before the figure's own heading ("HEADING: ⟨k_1⟩ against μ_1/μ_2 (...)"), to name the
   // model or sweep when two figures are set side by side; empty: the heading alone.
   std::string heading = {};
-  // The top of the ⟨k_1⟩ axis; 0: 1.5 times the highest band (head room for the key), rounded
-  // up to a half. Give the same to two figures that are to be compared by eye.
+  // The top of every panel's ⟨k_1⟩ axis; 0: each panel its own, from its highest band with
+  // head room (a third of the height in the panel with the key, else a tenth), rounded up to
+  // a half. Give the same to two figures that are to be compared by eye.
   double ymax = 0;
 };
 
@@ -64,6 +65,10 @@ std::string phi_text(double phi);
 // clusters of size s against s, one curve per mu_1/mu_2 (and extra-axis value).
 // Each row of panels has its own y range; one key, in the first panel. `heading` as in
 // Figure3Options (words before the figure's own heading; empty: none).
+// The style sheet of docs/figures.md: every mark of the plots, each mixture's style and six
+// levels of a second variable, drawn by the style code itself (sweep/plot_style.hpp).
+GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name, const std::string& out_name);
+
 GnuplotFigure cluster_size_figure(const CsvTable& sizes, PlotFormat format, const std::string& data_name,
                                   const std::string& out_name, const std::string& heading = "");
 

@@ -1,25 +1,53 @@
 #include "sweep/plot_style.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 #include "scene/config.hpp"
 
 namespace mg::sweep {
 
-std::string palette_color(int k) {
-  // Tol, "Colour schemes" (SRON/EPS/TN/09-002), high-contrast scheme, with black first.
-  static const std::array<const char*, kPaletteColors> colors = {"#000000", "#004488", "#BB5566", "#DDAA33"};
-  return colors[static_cast<std::size_t>(k % kPaletteColors)];
+SeriesStyle mixture_style(const std::string& mixture) {
+  // Tol's high-contrast black and yellow, his wine and green (CIE L* 0, 32, 49, 72), filled
+  // circle, square, triangle and diamond.
+  static const std::array<SeriesStyle, kMixtureStyles> styles = {{{"#000000", 7, "1"},
+                                                                  {"#882255", 5, "(10,5)"},
+                                                                  {"#228833", 9, "(2,4)"},
+                                                                  {"#DDAA33", 13, "(10,4,2,4)"}}};
+  const int rank = mixture_rank(mixture);
+  return styles[static_cast<std::size_t>(rank < kMixtureStyles ? rank : 0)];
 }
 
-SeriesStyle series_style(int color_index, int variant) {
-  // Filled circle, square, triangle, diamond, inverted triangle, pentagon; open circle, square.
-  static const std::array<int, kDistinctSeries> points = {7, 5, 9, 13, 11, 15, 6, 4};
-  static const std::array<const char*, kDistinctSeries> dashes = {
-      "1", "(10,5)", "(2,4)", "(10,4,2,4)", "(18,6)", "(6,3,2,3,2,3)", "(3,8)", "(14,4,4,4)"};
-  const auto v = static_cast<std::size_t>(variant % kDistinctSeries);
-  return {palette_color(color_index), points[v], dashes[v]};
+namespace {
+// Open circle, square, triangle, diamond, inverted triangle, pentagon.
+constexpr std::array<int, kDistinctLevels> kLevelPoints = {6, 4, 8, 12, 10, 14};
+constexpr std::array<const char*, kDistinctLevels> kLevelDashes = {"1", "(10,5)", "(2,4)", "(10,4,2,4)", "(18,6)",
+                                                                  "(6,3,2,3,2,3)"};
+
+// The sRGB grey of CIE lightness L* (0..100), "#RRGGBB".
+std::string grey_of_lightness(double l_star) {
+  const double f = (l_star + 16) / 116;
+  const double y = l_star > 8 ? f * f * f : l_star / 903.3;
+  const double c = y <= 0.0031308 ? 12.92 * y : 1.055 * std::pow(y, 1 / 2.4) - 0.055;
+  const int v = static_cast<int>(std::lround(std::clamp(c, 0.0, 1.0) * 255));
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "#%02X%02X%02X", v, v, v);
+  return hex;
+}
+}  // namespace
+
+SeriesStyle level_style(int k, int count) {
+  const double t = count > 1 ? static_cast<double>(k) / (count - 1) : 0.0;
+  const auto v = static_cast<std::size_t>(k % kDistinctLevels);
+  return {grey_of_lightness(15 + 55 * std::clamp(t, 0.0, 1.0)), kLevelPoints[v], kLevelDashes[v]};
+}
+
+SeriesStyle mixture_level_style(const std::string& mixture, int k) {
+  const auto v = static_cast<std::size_t>(k % kDistinctLevels);
+  return {mixture_style(mixture).color, kLevelPoints[v], kLevelDashes[v]};
 }
 
 std::string gnuplot_style(const SeriesStyle& s) {

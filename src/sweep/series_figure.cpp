@@ -37,7 +37,7 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
   const std::string d = quoted(data_name);
   auto line = [&](int column, int series, const std::string& key) {
     return d + " using 1:" + std::to_string(column) + " with linespoints lw 2 ps 0.6 " +
-           gnuplot_style(series_style(series, series)) + " title " + quoted(key);
+           gnuplot_style(level_style(series, 2)) + " title " + quoted(key);
   };
   std::ostringstream s;
   s << "# magrains plot: time series of one run (regenerate the figure with `gnuplot <this file>`)\n"
@@ -129,7 +129,7 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
   const std::string d = quoted(data_name);
   const std::string spread_text = !spread ? "means only"
                                   : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
-                                        (options.band == Band::Sd ? ": ± 1 sd over seeds" : ": ± 1 standard error");
+                                        (options.band == Band::Sd ? ": ± 1 sd over seeds" : ": ± 1 standard error of the mean");
   const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
   std::ostringstream s;
   s << "# magrains plot: time series of sweep points over their seeds (regenerate with `gnuplot <this file>`)\n"
@@ -144,8 +144,8 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
     const int m = 2 + 3 * static_cast<int>(p);
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const std::size_t r0 = curves[k].front();
-      const SeriesStyle style =
-          series_style(one_mixture ? static_cast<int>(k) : mixture_rank(t.rows[r0][c_mix]), static_cast<int>(k));
+      const SeriesStyle style = one_mixture ? level_style(static_cast<int>(k), static_cast<int>(curves.size()))
+                                            : mixture_style(t.rows[r0][c_mix]);
       const std::string block = d + " index " + std::to_string(k);
       const std::string color = "lc rgb '" + style.color + "'";
       s << (k == 0 ? "plot " : ", \\\n     ");

@@ -31,8 +31,10 @@ TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
 
 // Two figures to be compared: a heading names the model before the figure's own heading,
 // underscores kept literal, and a control character (a newline would end the gnuplot
-// command) is refused before gnuplot runs; the y axis is 1.5 times the highest band (up to a
-// half) unless its top is given.
+// command) is refused before gnuplot runs; each panel's y axis follows its own data (its
+// highest band times 1.5 in the panel that draws the key, 1.15 in the others, up to a half)
+// unless a top is given for all; the default band is the standard error of the mean (the
+// paper's caption).
 TEST(SweepFigures, HeadingAndYAxisTopForFiguresSetSideBySide) {
   const CsvTable t = parse_csv(kAggregate, "agg.csv");
   Figure3Options options;
@@ -41,7 +43,13 @@ TEST(SweepFigures, HeadingAndYAxisTopForFiguresSetSideBySide) {
   EXPECT_NE(f.script.find("title 'authors\\_lean model: ⟨k_1⟩ against μ_1/μ_2 (4 seeds per point;"), std::string::npos)
       << f.script;
   EXPECT_EQ(figure3(t, {Band::Sd}, "f.dat", "f.png").script.find(": ⟨k_1⟩ against"), std::string::npos);
-  EXPECT_NE(f.script.find("set yrange [0:7.5]\n"), std::string::npos) << "auto: 1.5 x (4.5 + 0.2) = 7.05, up to a half";
+  EXPECT_NE(f.script.find("shaded: mean ± 1 standard error of the mean"), std::string::npos) << "the default band";
+  const auto a = f.script.find("(a) φ_1/φ_2 = 0.053"), b = f.script.find("(b) φ_1/φ_2 = 1.00");
+  ASSERT_LT(a, b);
+  EXPECT_EQ(f.script.find("set yrange [0:7]\n", a), f.script.find("set yrange", a))
+      << "panel (a), with the key: 1.5 x (4.5 + 0.1) = 6.9, up to a half";
+  EXPECT_EQ(f.script.find("set yrange [0:3]\n", b), f.script.find("set yrange", b))
+      << "panel (b), whose TD is keyed there: 1.5 x (1.5 + 0.3) = 2.7, up to a half";
   options.ymax = 9;
   EXPECT_NE(figure3(t, options, "f.dat", "f.png").script.find("set yrange [0:9]\n"), std::string::npos);
   options.heading = "two\nlines";
