@@ -46,10 +46,12 @@ namespace palette {
 Rgba type_color(int type) { return type == 1 ? from_hex("#0072B2") : from_hex("#D55E00"); }
 
 Rgba cluster_color(int slot) {
+  // No blue and no orange (the type colours' hues), ordered so that neighbouring slots
+  // differ strongly in every simulated vision (tests/unit/render_color_test.cpp).
   static const std::array<Rgba, kClusterColors> colors = {
-      from_hex("#E69F00"), from_hex("#56B4E9"), from_hex("#009E73"), from_hex("#CC79A7"),
-      from_hex("#0072B2"), from_hex("#D55E00"), from_hex("#882255"), from_hex("#117733"),
-      from_hex("#DDCC77"), from_hex("#332288"), from_hex("#44AA99"), from_hex("#AA4499")};
+      from_hex("#CC6677"), from_hex("#4B0092"), from_hex("#F0E442"), from_hex("#EE3377"),
+      from_hex("#AAAA00"), from_hex("#009E73"), from_hex("#999933"), from_hex("#AA4499"),
+      from_hex("#117733"), from_hex("#CC79A7"), from_hex("#666633"), from_hex("#DDCC77")};
   const int n = kClusterColors;
   return colors[static_cast<std::size_t>(((slot % n) + n) % n)];
 }

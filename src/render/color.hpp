@@ -27,7 +27,10 @@ namespace palette {
 // Okabe & Ito's colour-blind-safe pair for the two dipole types: blue and vermillion.
 Rgba type_color(int type);
 // Clusters of two or more grains, by slot (clusters sorted by size: slot 0 = largest).
-// Twelve distinct colours (Okabe-Ito and Tol's "muted" families), repeating after that.
+// Twelve colours from Okabe-Ito's and Tol's families with no blue and no orange, so that no
+// cluster reads as a dipole type; neighbouring slots at least Delta E 30 apart and every
+// slot at least 15 from the monomer grey, in normal vision and under simulated protanopia,
+// deuteranopia and tritanopia; repeating after twelve.
 Rgba cluster_color(int slot);
 inline constexpr int kClusterColors = 12;
 // Monomers in cluster mode: a quiet neutral grey.

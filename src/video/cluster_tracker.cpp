@@ -13,7 +13,7 @@ std::vector<int> ClusterTracker::update(const std::vector<int>& cluster_of_grain
   const int n = static_cast<int>(cluster_of_grain.size());
   int n_clusters = 0;
   for (int c : cluster_of_grain) n_clusters = std::max(n_clusters, c + 1);
-  if (static_cast<int>(grain_identity_.size()) != n) grain_identity_.assign(n, -1);
+  if (static_cast<int>(grain_identity_.size()) != n) grain_identity_.assign(n, -1);  // a new start: no parents
 
   // overlap[c][identity] = grains of cluster c that carried `identity` last frame.
   std::vector<std::map<int, int>> overlap(n_clusters);
@@ -37,8 +37,19 @@ std::vector<int> ClusterTracker::update(const std::vector<int>& cluster_of_grain
     identity_of[k.cluster] = k.identity;
     taken[k.identity] = 1;
   }
-  for (int c = 0; c < n_clusters; ++c)
-    if (identity_of[c] < 0) identity_of[c] = next_identity_++;
+  ++frame_;
+  for (int c = 0; c < n_clusters; ++c) {
+    if (identity_of[c] >= 0) continue;
+    // A new identity; its parent is the identity most of its grains carried (taken by a
+    // larger fragment: a split), none for grains seen for the first time.
+    int parent = -1, most = 0;
+    for (const auto& [identity, count] : overlap[c])
+      if (count > most) parent = identity, most = count;
+    identity_of[c] = next_identity_++;
+    parent_of_identity_.push_back(parent);
+    born_of_identity_.push_back(frame_);
+    last_multi_of_identity_.push_back(-1);
+  }
 
   for (int g = 0; g < n; ++g) grain_identity_[g] = identity_of[cluster_of_grain[g]];
   cluster_identity_ = identity_of;
@@ -61,9 +72,15 @@ std::vector<int> ClusterTracker::color_slots(int n_slots, const std::vector<std:
   }
   // New clusters in order of identity (older first), so the choice does not depend on
   // the cluster numbering of the analysis.
+  // A fragment split off a coloured cluster gets no slot of its own during its grace.
+  const auto borrowing = [&](int c) {
+    const auto id = static_cast<std::size_t>(cluster_identity_[c]);
+    const int parent = parent_of_identity_[id];
+    return parent >= 0 && slot_of_identity_[parent] >= 0 && frame_ - born_of_identity_[id] < kSplitGraceFrames;
+  };
   std::vector<int> fresh;
   for (int c = 0; c < n_clusters; ++c)
-    if (cluster_size_[c] >= 2 && slot_of_identity_[cluster_identity_[c]] < 0) fresh.push_back(c);
+    if (cluster_size_[c] >= 2 && slot_of_identity_[cluster_identity_[c]] < 0 && !borrowing(c)) fresh.push_back(c);
   std::sort(fresh.begin(), fresh.end(),
             [&](int a, int b) { return cluster_identity_[a] < cluster_identity_[b]; });
   for (int c : fresh) {
@@ -75,12 +92,26 @@ std::vector<int> ClusterTracker::color_slots(int n_slots, const std::vector<std:
     slot_of_identity_[cluster_identity_[c]] = slot;
     ++use[slot];
   }
-  // Monomers are grey, even when their identity once had a slot (a fragment split off).
-  std::vector<int> size_of_identity(next_identity_, 0);
-  for (int c = 0; c < n_clusters; ++c) size_of_identity[cluster_identity_[c]] = cluster_size_[c];
+  // What each cluster shows: its own slot when it has two grains or more; within the grace
+  // after a split, its parent's slot (a fragment not yet given one of its own) or, fallen
+  // to one grain, its former slot; otherwise a monomer's grey (-1).
+  const auto in_grace = [&](long long since) { return since >= 0 && frame_ - since < kSplitGraceFrames; };
+  std::vector<int> shown(n_clusters, -1);
+  for (int c = 0; c < n_clusters; ++c) {
+    const int id = cluster_identity_[c];
+    const int parent = parent_of_identity_[static_cast<std::size_t>(id)];
+    const bool young = in_grace(born_of_identity_[static_cast<std::size_t>(id)]);
+    if (cluster_size_[c] >= 2) last_multi_of_identity_[static_cast<std::size_t>(id)] = frame_;
+    if (cluster_size_[c] >= 2 && slot_of_identity_[id] >= 0) shown[c] = slot_of_identity_[id];
+    else if (const long long last = last_multi_of_identity_[static_cast<std::size_t>(id)];
+             cluster_size_[c] < 2 && slot_of_identity_[id] >= 0 && last >= 0 && in_grace(last + 1))
+      shown[c] = slot_of_identity_[id];
+    else if (parent >= 0 && young && slot_of_identity_[parent] >= 0) shown[c] = slot_of_identity_[parent];
+  }
+  std::vector<int> shown_of_identity(next_identity_, -1);
+  for (int c = 0; c < n_clusters; ++c) shown_of_identity[cluster_identity_[c]] = shown[c];
   std::vector<int> per_grain(grain_identity_.size(), -1);
-  for (std::size_t g = 0; g < grain_identity_.size(); ++g)
-    if (size_of_identity[grain_identity_[g]] >= 2) per_grain[g] = slot_of_identity_[grain_identity_[g]];
+  for (std::size_t g = 0; g < grain_identity_.size(); ++g) per_grain[g] = shown_of_identity[grain_identity_[g]];
   return per_grain;
 }
 

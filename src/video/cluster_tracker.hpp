@@ -9,12 +9,21 @@
 //  - when a cluster splits, its largest fragment keeps the identity, the others get new ones.
 // Conflicts are settled greedily by overlap (largest first), then older identity, then
 // lower cluster index: the result depends only on the inputs. Pure C++, no GL.
+//
+// Colours through short openings (color_slots): a contact that opens for fewer than
+// kSplitGraceFrames frames changes no colour. A fragment split off a coloured cluster is
+// drawn in that cluster's colour for its first kSplitGraceFrames frames, and a cluster
+// that falls to one grain keeps its colour as long; only a fragment still apart after that
+// gets a colour of its own (or, a single grain, the monomer grey).
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace mg::video {
+
+// Frames a split-off fragment (or a cluster fallen to one grain) keeps its former colour.
+inline constexpr int kSplitGraceFrames = 3;
 
 class ClusterTracker {
  public:
@@ -41,6 +50,10 @@ class ClusterTracker {
   std::vector<int> slot_of_identity_;                  // -1 = none yet
   int slots_palette_ = 0;                              // n_slots the slots were chosen for
   int next_identity_ = 0;
+  long long frame_ = 0;                                // updates so far
+  std::vector<int> parent_of_identity_;                // the identity it split from; -1: none
+  std::vector<long long> born_of_identity_;            // the frame it was issued in
+  std::vector<long long> last_multi_of_identity_;      // the last frame its cluster had 2+ grains
 };
 
 // A colour per identity: hues spread by the golden angle so that consecutive identities

@@ -1,6 +1,7 @@
 // GL-free tests of the colour modes: palettes, the perceptual map, colour-blind safety.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -55,6 +56,50 @@ TEST(RenderColor, ClusterPaletteHasTwelveDistinctColoursAndMonomerGreyIsNotOne) 
     for (int j = 0; j < i; ++j) EXPECT_NE(palette::cluster_color(i), palette::cluster_color(j)) << i << " " << j;
   }
   EXPECT_EQ(palette::cluster_color(palette::kClusterColors), palette::cluster_color(0));  // repeats
+}
+
+// The HSV hue (degrees, 0..360) and saturation of a colour.
+double hsv_hue_deg(const Rgba& c) {
+  const float mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b}), d = mx - mn;
+  if (d <= 0) return 0;
+  const double h = mx == c.r ? std::fmod((c.g - c.b) / d + 6, 6.0) : mx == c.g ? (c.b - c.r) / d + 2 : (c.r - c.g) / d + 4;
+  return 60 * h;
+}
+double hsv_saturation(const Rgba& c) {
+  const float mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b});
+  return mx > 0 ? (mx - mn) / mx : 0;
+}
+
+// CIE 1976 Delta E of two colours under one vision (nullptr: normal).
+double delta_e_under(const Rgba& a, const Rgba& b, const mg::testing::Matrix* vision) {
+  using mg::testing::simulate;
+  return vision ? mg::testing::delta_e(simulate(linear(a), *vision), simulate(linear(b), *vision))
+                : mg::testing::delta_e(linear(a), linear(b));
+}
+
+// The cluster palette (Machado et al. 2009 full-severity simulations, CIE 1976 Delta E):
+// - no cluster wears a type colour: every slot at least Delta E 20 from blue #0072B2 and
+//   vermillion #D55E00 in normal vision, and none of a blue hue (HSV 180 to 255 degrees);
+// - neighbouring slots (k, k + 1, cyclically: the order clusters take them) at least 30
+//   apart in normal vision and under protanopia, deuteranopia and tritanopia;
+// - every slot at least 15 from the monomer grey in all four;
+// - no near-twins anywhere: every two slots at least 15 apart in normal vision.
+TEST(RenderColor, ClusterPaletteAvoidsTypeColoursAndStaysApartUnderSimulatedDeficiencies) {
+  const mg::testing::Matrix* visions[] = {nullptr, &mg::testing::kProtanopia, &mg::testing::kDeuteranopia,
+                                          &mg::testing::kTritanopia};
+  const int n = palette::kClusterColors;
+  for (int i = 0; i < n; ++i) {
+    const Rgba c = palette::cluster_color(i);
+    for (int type : {1, 2})
+      EXPECT_GE(delta_e_under(c, palette::type_color(type), nullptr), 20) << "slot " << i << " against type " << type;
+    EXPECT_FALSE(hsv_hue_deg(c) >= 180 && hsv_hue_deg(c) <= 255 && hsv_saturation(c) > 0.25)
+        << "slot " << i << ": a blue (hue " << hsv_hue_deg(c) << " degrees)";
+    for (const auto* v : visions) {
+      EXPECT_GE(delta_e_under(c, palette::cluster_color((i + 1) % n), v), 30) << "slots " << i << ", " << i + 1;
+      EXPECT_GE(delta_e_under(c, palette::monomer_color(), v), 15) << "slot " << i << " against the monomer grey";
+    }
+    for (int j = 0; j < i; ++j) EXPECT_GE(delta_e_under(c, palette::cluster_color(j), nullptr), 15) << i << " " << j;
+  }
 }
 
 TEST(RenderColor, UnknownColourModeIsAnInputErrorNamingIt) {

@@ -103,3 +103,42 @@ TEST(VideoClusterTracker, ColourSlotsStableThroughGrowthAndMergeMonomersGrey) {
   for (int g = 0; g < 6; ++g) EXPECT_EQ(s3[g], s1[0]) << g;
   EXPECT_EQ(s3[6], s2[6]);
 }
+
+// Colours through short openings (kSplitGraceFrames = 3): a cluster of 4 whose contact opens
+// for one frame (a 3 + 1 and then a 2 + 2 split) is drawn in one colour in every frame,
+// the grain alone included; a fragment apart for 3 frames still borrows it and gets a colour
+// of its own in its 4th; a grain alone for 3 frames keeps its colour, grey in the 4th.
+TEST(VideoClusterTracker, AContactOpenForFewerThanThreeFramesChangesNoColour) {
+  ClusterTracker t;
+  t.update({0, 0, 0, 0, 1});  // cluster {0..3}, monomer 4
+  const auto s0 = t.color_slots(12);
+  ASSERT_GE(s0[0], 0);
+  EXPECT_EQ(s0[4], -1);
+  for (const std::vector<int>& frame : {std::vector<int>{0, 0, 0, 1, 2}, std::vector<int>{0, 0, 0, 0, 1},
+                                        std::vector<int>{0, 0, 1, 1, 2}, std::vector<int>{0, 0, 0, 0, 1}}) {
+    t.update(frame);
+    const auto s = t.color_slots(12);
+    for (int g = 0; g < 4; ++g) EXPECT_EQ(s[g], s0[0]) << "grain " << g;
+    EXPECT_EQ(s[4], -1);
+  }
+  // A lasting split into {0, 1} and {2, 3}: frames 1 to 3 apart still borrow the colour,
+  // frame 4 apart gives {2, 3} a slot of its own; {0, 1} keeps the original one.
+  std::vector<int> seen;
+  for (int k = 1; k <= 4; ++k) {
+    t.update({0, 0, 1, 1, 2});
+    const auto s = t.color_slots(12);
+    EXPECT_EQ(s[0], s0[0]);
+    seen.push_back(s[2]);
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(seen[k], s0[0]) << "frame " << k + 1 << " apart";
+  EXPECT_NE(seen[3], s0[0]);
+  EXPECT_GE(seen[3], 0);
+  // Grain 3 leaves {2, 3} for good: grain 2 keeps the colour for 3 frames, then grey.
+  std::vector<int> alone;
+  for (int k = 1; k <= 4; ++k) {
+    t.update({0, 0, 1, 2, 3});
+    alone.push_back(t.color_slots(12)[2]);
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(alone[k], seen[3]) << "frame " << k + 1 << " alone";
+  EXPECT_EQ(alone[3], -1);
+}
