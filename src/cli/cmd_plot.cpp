@@ -3,6 +3,7 @@
 //               sweep points over time, mean over seeds.
 // magrains plot AGGREGATE.csv [--out FILE.png|.pdf|.svg] [--band sd|se] [--spread band|bars|none]
 //               [--clusters FILE.png|.pdf|.svg] [--sizes CLUSTER_SIZES.csv] [--heading TEXT] [--ymax Y]
+//               [--width column|page|LENGTH]
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -25,7 +26,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     std::string aggregate, out = "fig3.png", band = "se", spread = "band", clusters, heading;
     double ymax = 0;
     bool no_clusters = false;
-    std::string style_sheet, sizes;
+    std::string style_sheet, sizes, width = "page";
     bool out_given = false;
   };
   auto a = std::make_shared<Args>();
@@ -53,6 +54,10 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--sizes", a->sizes,
                   "The cluster-size table to draw (default: cluster_sizes.csv beside AGGREGATE)")
       ->check(non_empty_path());
+  cmd->add_option("--width", a->width,
+                  "Printed width: column (8.5 cm), page (17.5 cm) or a length such as 12cm or 3.35in; text is "
+                  "at least 7 pt at that width, PDF and SVG carry it, PNG is it at 300 dpi")
+      ->capture_default_str();
   cmd->add_option("--style-sheet", a->style_sheet,
                   "Draw the style sheet instead (.png, .pdf, .svg): every mark of the plots (docs/figures.md)")
       ->check(non_empty_path());
@@ -66,11 +71,12 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       ->check(finite_range(0.5, 100));
   cmd->callback([a, &exit_code] {
     namespace fs = std::filesystem;
+    const double width_cm = sweep::parse_print_width_cm(a->width);
     if (!a->style_sheet.empty()) {
       if (!a->aggregate.empty()) throw InputError("--style-sheet: draws the style sheet alone; give no " + a->aggregate);
       const sweep::PlotFormat format = sweep::plot_format(a->style_sheet, "--style-sheet");
       sweep::render_with_gnuplot(a->style_sheet, format, [&](const std::string& data, const std::string& name) {
-        return sweep::style_sheet_figure(format, data, name);
+        return sweep::style_sheet_figure(format, data, name, width_cm);
       });
       std::fprintf(stderr, "magrains: wrote %s\n", a->style_sheet.c_str());
       exit_code = 0;
@@ -79,6 +85,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     if (a->aggregate.empty()) throw InputError("plot: give an aggregate.csv, series_aggregate.csv or series.csv");
     sweep::Figure3Options options;
     options.format = sweep::plot_format(a->out);
+    options.width_cm = width_cm;
     const sweep::CsvTable table = sweep::load_csv(a->aggregate);
     if (sweep::is_series_table(table)) {  // a run's series.csv: the time-series figure
       const fs::path out = a->out_given ? fs::path(a->out)
@@ -86,7 +93,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       const sweep::PlotFormat format = sweep::plot_format(out.string());
       const std::string title = fs::path(a->aggregate).parent_path().filename().string() + ": measured over time";
       sweep::render_with_gnuplot(out, format, [&](const std::string& data, const std::string& name) {
-        return sweep::series_figure(table, title, format, data, name);
+        return sweep::series_figure(table, title, format, data, name, width_cm);
       });
       std::fprintf(stderr, "magrains: wrote %s\n", out.string().c_str());
       exit_code = 0;
@@ -130,7 +137,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                                  : fs::path(a->clusters);
         const sweep::CsvTable table = sweep::load_csv(sizes.string());
         sweep::render_with_gnuplot(png, cluster_format, [&](const std::string& data, const std::string& name) {
-          return sweep::cluster_size_figure(table, cluster_format, data, name, a->heading);
+          return sweep::cluster_size_figure(table, cluster_format, data, name, a->heading, width_cm);
         });
         std::fprintf(stderr, "magrains: wrote %s\n", png.string().c_str());
       }

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "scene/config.hpp"
+#include "sweep/figure_layout.hpp"
 #include "sweep/plot_style.hpp"
 
 namespace mg::sweep {
@@ -128,16 +129,25 @@ std::string terminal_name(PlotFormat format) {
   }
 }
 
-std::string terminal_line(PlotFormat format, int w_px, int h_px, int font_pt) {
-  const std::string font = " enhanced font 'DejaVu Sans," + std::to_string(font_pt) + "'";
-  char size[64];
-  if (format == PlotFormat::Pdf)
-    std::snprintf(size, sizeof size, "%.3gin,%.3gin", w_px / 72.0, h_px / 72.0);
-  else
-    std::snprintf(size, sizeof size, "%d,%d", w_px, h_px);
-  std::string line = "set terminal " + terminal_name(format) + " size " + size;
-  if (format == PlotFormat::Svg) line += " dynamic";
-  return line + font + "\n";
+std::string terminal_line(PlotFormat format, const PrintPage& page, double font_pt) {
+  char line[256];
+  switch (format) {
+    case PlotFormat::Pdf:
+      std::snprintf(line, sizeof line, "set terminal pdfcairo size %.4gcm,%.4gcm enhanced font 'DejaVu Sans,%g'\n",
+                    page.width_cm, page.height_cm, font_pt);
+      break;
+    case PlotFormat::Svg:  // one user unit a point: the page size in cm is set on the file
+      std::snprintf(line, sizeof line, "set terminal svg size %ld,%ld enhanced font 'DejaVu Sans,%g'\n",
+                    std::lround(page.width_cm / 2.54 * 72), std::lround(page.height_cm / 2.54 * 72), font_pt);
+      break;
+    default:
+      std::snprintf(line, sizeof line,
+                    "set terminal pngcairo size %d,%d enhanced font 'DejaVu Sans,%g' fontscale %.4g linewidth %.4g "
+                    "pointscale %.4g\n",
+                    png_pixels(page.width_cm), png_pixels(page.height_cm), font_pt, kPngCairoScale, kPngCairoScale,
+                    kPngCairoScale);
+  }
+  return line;
 }
 
 GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const std::string& data_name,
@@ -188,10 +198,12 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
        << "\n# columns: mu_1/mu_2  k1_mean  band_low  band_high  k1_sd  k1_se  n\n";
   int block = 0;
   std::vector<std::string> panels;
-  std::set<std::string> keyed;  // curve titles already in a key: a panel repeats none
+  std::vector<KeyEntry> key;     // one entry per curve title, in paper order
+  std::set<std::string> keyed;
+  const std::string with = "linespoints lw 1.5 ps 0.55";
   for (std::size_t p = 0; p < phis.size(); ++p) {
     std::ostringstream cmds;
-    bool first = true, new_titles = false;
+    bool first = true;
     double panel_max = 0;  // the panel's highest band: its own y range (axis ranges follow the data)
     for (std::size_t k = 0; k < curve_keys.size(); ++k) {
       const Curve& cv = curves[curve_keys[k]];
@@ -226,20 +238,19 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
              << " notitle, \\\n     ";
       if (options.spread == Spread::Bars)
         cmds << gp_quote(data_name) << " index " << block << " using 1:2:3:4 with yerrorbars " << color
-             << " pt " << style.point_type << " ps 0.8 lw 1.5 notitle, \\\n     ";
-      cmds << gp_quote(data_name) << " index " << block << " using 1:2 with linespoints lw 2 ps 1.1 "
-           << gnuplot_style(style) << " title " << gp_quote(title);
-      new_titles = keyed.insert(title).second || new_titles;
+             << " pt " << style.point_type << " ps 0.4 lw 1 notitle, \\\n     ";
+      cmds << gp_quote(data_name) << " index " << block << " using 1:2 with " << with << " " << gnuplot_style(style)
+           << " title " << gp_quote(title);
+      if (keyed.insert(title).second) key.push_back({gp_quote(title), style, with});
       first = false;
       ++block;
     }
     char title[128];
     std::snprintf(title, sizeof title, "(%c) φ_1/φ_2 = %s", char('a' + p), phi_text(phis[p]).c_str());
-    // Head room above the curves: a third of the height where the key is drawn, else a tenth.
-    const double room = new_titles ? 1.5 : 1.15;
-    const double top = options.ymax > 0 ? options.ymax : std::ceil(std::max(panel_max, 1.0) * room * 2) / 2;
-    panels.push_back(std::string("set title ") + gp_quote(title) + "\n" + (new_titles ? "set key on\n" : "set key off\n") +
-                     "set yrange [0:" + num(top) + "]\n" + cmds.str() + "\n");
+    // Head room above the curves: a tenth of the height (the key is below the panels).
+    const double top = options.ymax > 0 ? options.ymax : std::ceil(std::max(panel_max, 1.0) * 1.1 * 2) / 2;
+    panels.push_back(std::string("set title ") + gp_quote(title) + "\nset yrange [0:" + num(top) + "]\n" +
+                     ytics_for(top) + cmds.str() + "\n");
   }
   const std::string spread_text = options.spread == Spread::None ? "means only"
                                   : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
@@ -247,23 +258,26 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
   const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
   std::string key_title = "type 1 + type 2";
   if (colour_by_extra) key_title = literal(mixture_label(*mixtures_present.begin()));
+  // A panel per phi_1/phi_2, abreast on a page, two abreast in a column (figure_layout.hpp).
+  const FigureLayout layout(
+      options.width_cm, static_cast<int>(phis.size()), static_cast<int>(phis.size()), 0.85,
+      headed(options.heading, "⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + spread_text + ")"),
+      static_cast<int>(key.size()), true);
   std::ostringstream s;
   s << "# magrains plot: Figure 3 (regenerate the figure with `gnuplot " << "<this file>`)\n"
-    << terminal_line(options.format, 520 * static_cast<int>(phis.size()) + 60, 560, 12)
+    << terminal_line(options.format, layout.page())
     << "set output " << gp_quote(out_name) << "\n"
-    << "set multiplot layout 1," << phis.size() << " title "
-    << gp_quote(headed(options.heading, "⟨k_1⟩ against μ_1/μ_2 (" + seeds + " seeds per point; " + spread_text + ")"))
-    << "\n"
-    << "set xlabel 'μ_1/μ_2'\nset ylabel '⟨k_1⟩'\nset xrange [0.8:5.2]\nset xtics 1\n"
-    << "set grid\nset key top left font ',10' spacing 1.1 title " << gp_quote(key_title) << " left opaque\n"
+    << "set multiplot title " << layout.heading() << "\n"
+    << "set xrange [0.8:5.2]\nset xtics 1\nset grid\nset key off\n"
     << "set style fill transparent solid 0.15 noborder\n";
-  for (const auto& p : panels) s << p;
-  s << "unset multiplot\n";
-  return {data.str(), s.str()};
+  for (std::size_t p = 0; p < panels.size(); ++p)
+    s << layout.place(static_cast<int>(p), "'μ_1/μ_2'", "'⟨k_1⟩'") << panels[p];
+  s << layout.key(key, gp_quote(key_title)) << "unset multiplot\n";
+  return {data.str(), s.str(), layout.page()};
 }
 
 GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const std::string& data_name,
-                                  const std::string& out_name, const std::string& heading) {
+                                  const std::string& out_name, const std::string& heading, double width_cm) {
   const int c_mix = t.column("mixture"), c_mu = t.column("dipole_ratio"), c_phi = t.column("mix_ratio");
   const int c_size = t.column("size"), c_frac = t.column("grain_fraction"), c_n = t.column("n");
   const auto extras = extra_columns(t);
@@ -284,27 +298,33 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
   for (std::size_t r = 0; r < t.rows.size(); ++r)
     if (std::find(series.begin(), series.end(), series_key(r)) == series.end()) series.push_back(series_key(r));
   std::stable_sort(series.begin(), series.end(), natural_less);
+  // A row per phi_1/phi_2 and a column per mixture where the width allows, else the panels
+  // in that order over fewer columns; one key for all (figure_layout.hpp).
+  const std::string with = "linespoints lw 1.2 ps 0.35";
+  const FigureLayout layout(
+      width_cm, static_cast<int>(phis.size() * mixtures.size()), static_cast<int>(mixtures.size()), 0.8,
+      headed(heading, "Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2"),
+      static_cast<int>(series.size()), false);
+  std::vector<KeyEntry> key;
+  for (std::size_t k = 0; k < series.size(); ++k)
+    key.push_back({gp_quote(series[k]), level_style(static_cast<int>(k), static_cast<int>(series.size())), with});
   std::ostringstream data, s;
   data << "# magrains cluster-size data: fraction of grains in clusters of s grains (mean over seeds)\n"
        << "# columns: s  grain_fraction  clusters_per_run  n\n";
   s << "# magrains plot: cluster-size distribution\n"
-    << terminal_line(format, 380 * static_cast<int>(mixtures.size()) + 60, 300 * static_cast<int>(phis.size()) + 60, 10)
+    << terminal_line(format, layout.page())
     << "set output " << gp_quote(out_name) << "\n"
-    << "set multiplot layout " << phis.size() << "," << mixtures.size()
-    << " title "
-    << gp_quote(headed(heading, "Fraction of grains in clusters of size s (mean over seeds), one curve per μ_1/μ_2"))
-    << "\n"
-    << "set logscale x\nset xrange [0.8:300]\nset grid\n"
-    << "set xlabel 'cluster size s (grains)'\nset ylabel 'grain fraction'\n";
-  int block = 0;
-  bool key_drawn = false;
+    << "set multiplot title " << layout.heading() << "\n"
+    << "set logscale x\nset xrange [0.8:300]\nset grid\nset key off\n";
+  int block = 0, panel = 0;
   for (double phi : phis) {
     // The row's y range: its largest fraction, rounded up to a tenth.
     double row_max = 0;
     for (std::size_t r = 0; r < t.rows.size(); ++r)
       if (std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phi) < 1e-9 && !std::isnan(t.number(r, c_frac)))
         row_max = std::max(row_max, t.number(r, c_frac));
-    s << "set yrange [0:" << num(std::min(1.0, std::max(0.1, std::ceil(row_max * 1.08 * 10) / 10))) << "]\n";
+    const double top = std::min(1.0, std::max(0.1, std::ceil(row_max * 1.08 * 10) / 10));
+    s << "set yrange [0:" << num(top) << "]\n" << ytics_for(top);
     for (const auto& mix : mixtures) {
       std::ostringstream cmds;
       bool first = true;
@@ -312,42 +332,37 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
       std::map<std::string, std::vector<std::size_t>> rows_of;
       for (std::size_t r = 0; r < t.rows.size(); ++r) {
         if (t.rows[r][c_mix] != mix || std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phi) > 1e-9) continue;
-        const std::string key = series_key(r);
-        if (!rows_of.count(key)) keys.push_back(key);
-        rows_of[key].push_back(r);
+        const std::string key_of_row = series_key(r);
+        if (!rows_of.count(key_of_row)) keys.push_back(key_of_row);
+        rows_of[key_of_row].push_back(r);
       }
-      for (const auto& key : keys) {
-        const auto& rows = rows_of[key];
-        const int k = static_cast<int>(std::find(series.begin(), series.end(), key) - series.begin());
-        data << "# " << mix << ", phi_1/phi_2 = " << phi_text(phi) << ", " << key << "\n";
+      for (const auto& series_name : keys) {
+        const auto& rows = rows_of[series_name];
+        const int k = static_cast<int>(std::find(series.begin(), series.end(), series_name) - series.begin());
+        data << "# " << mix << ", phi_1/phi_2 = " << phi_text(phi) << ", " << series_name << "\n";
         for (std::size_t r : rows)
           data << num(t.number(r, c_size)) << " " << num(t.number(r, c_frac)) << " "
                << num(t.number(r, t.column("clusters_per_run"))) << " " << num(t.number(r, c_n)) << "\n";
         data << "\n\n";
-        cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
-             << " using 1:2 with linespoints ps 0.6 lw 1.5 "
-             << gnuplot_style(level_style(k, static_cast<int>(series.size()))) << " title "
-             << gp_quote(key);
+        cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block << " using 1:2 with "
+             << with << " " << gnuplot_style(level_style(k, static_cast<int>(series.size()))) << " title "
+             << gp_quote(series_name);
         first = false;
         ++block;
       }
-      s << "set title " << gp_quote(mixture_label(mix) + ", φ_1/φ_2 = " + phi_text(phi)) << "\n";
-      // One key for the whole figure, in the first panel that has curves.
-      if (!first && !key_drawn) {
-        s << "set key top right font ',9' opaque\n";
-        key_drawn = true;
-      } else {
-        s << "set key off\n";
-      }
+      s << layout.place(panel++, "'cluster size s (grains)'", "'grain fraction'")
+        << "set title " << gp_quote(mix + " · φ_1/φ_2 = " + phi_text(phi)) << "\n";
       if (first) s << "set label 1 'no data' at graph 0.4,0.5\nplot NaN notitle\nunset label 1\n";
       else s << cmds.str() << "\n";
     }
   }
-  s << "unset multiplot\n";
-  return {data.str(), s.str()};
+  s << layout.key(key) << "unset multiplot\n";
+  return {data.str(), s.str(), layout.page()};
 }
 
-GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name, const std::string& out_name) {
+GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name, const std::string& out_name,
+                                 double width_cm) {
+  const PrintPage page = print_page(width_cm, width_cm >= 12 ? 380.0 / 900.0 : 1.0);
   std::ostringstream data, s, cmds, labels;
   data << "# magrains style sheet: one short line per style\n# columns: x y\n";
   int block = 0;
@@ -356,25 +371,29 @@ GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name
     for (int i = 0; i <= 3; ++i) data << num(x0 + 0.5 * i) << " " << num(y) << "\n";
     data << "\n\n";
     cmds << (block == 0 ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block
-         << " using 1:2 with linespoints lw 2 ps 1.2 " << gnuplot_style(style) << " notitle";
+         << " using 1:2 with linespoints lw 1.5 ps 0.7 " << gnuplot_style(style) << " notitle";
     labels << "set label " << block + 1 << " " << gp_quote(name + "   " + style.color) << " at " << num(x0 + 1.8) << ","
-           << num(y) << " left font ',11'\n";
+           << num(y) << " left\n";
     ++block;
   };
+  // Two blocks abreast on a page; below each other in a narrower figure.
+  const bool abreast = width_cm >= 12;
+  const double rows = abreast ? kDistinctLevels : kDistinctLevels + static_cast<double>(kMixtures.size()) + 1;
   for (std::size_t m = 0; m < kMixtures.size(); ++m) {
     const std::string mix(kMixtures[m]);
-    line(static_cast<double>(kDistinctLevels - m), mixture_style(mix), mixture_label(mix), 0);
+    line(rows - static_cast<double>(m), mixture_style(mix), mixture_label(mix), 0);
   }
   for (int k = 0; k < kDistinctLevels; ++k)
     line(static_cast<double>(kDistinctLevels - k), level_style(k, kDistinctLevels),
-         "level " + std::to_string(k + 1) + " of " + std::to_string(kDistinctLevels), 5.2);
+         "level " + std::to_string(k + 1) + " of " + std::to_string(kDistinctLevels), abreast ? 5.2 : 0);
   s << "# magrains plot --style-sheet: every mark of the plots (regenerate with `gnuplot <this file>`)\n"
-    << terminal_line(format, 900, 380, 12) << "set output " << gp_quote(out_name) << "\n"
-    << "set title " << gp_quote("Mixtures: colour, filled marker, dash (left). A second variable: levels (right)")
-    << "\nunset xtics\nunset ytics\nunset border\nunset key\nset xrange [-0.3:9.6]\nset yrange [0.4:"
-    << kDistinctLevels + 0.6 << "]\n"
+    << terminal_line(format, page) << "set output " << gp_quote(out_name) << "\n"
+    << "set title " << gp_quote(abreast ? "Mixtures: colour, filled marker, dash (left). A second variable: levels (right)"
+                                        : "Mixtures (top) and the levels of a second variable")
+    << "\nunset xtics\nunset ytics\nunset border\nunset key\nset xrange [-0.3:" << (abreast ? 9.6 : 5.0)
+    << "]\nset yrange [0.4:" << rows + 0.6 << "]\n"
     << labels.str() << cmds.str() << "\n";
-  return {data.str(), s.str()};
+  return {data.str(), s.str(), page};
 }
 
 }  // namespace mg::sweep

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sweep/csv_table.hpp"
+#include "sweep/print_size.hpp"
 
 namespace mg::sweep {
 
@@ -22,9 +23,10 @@ enum class PlotFormat { Png, Pdf, Svg };
 // From the extension of `out` (.png, .pdf, .svg, any case); InputError naming `option` and
 // the file otherwise.
 PlotFormat plot_format(const std::string& out, const std::string& option = "--out");
-// "set terminal ..." for a figure of w x h pixels (PDF: at 72 points per inch) with text of
-// `font_pt` points: the same layout in every format.
-std::string terminal_line(PlotFormat format, int w_px, int h_px, int font_pt);
+// "set terminal ..." for a figure printed at `page` with text of `font_pt` points at that
+// size, the same layout in every format: PDF of that page size; SVG of 1 user unit a point
+// (render_with_gnuplot gives it the page size in cm); PNG of that size at kPngDpi.
+std::string terminal_line(PlotFormat format, const PrintPage& page, double font_pt = kFigureTextPt);
 // gnuplot's name of the terminal: pngcairo, pdfcairo or svg.
 std::string terminal_name(PlotFormat format);
 
@@ -39,11 +41,14 @@ struct Figure3Options {
   // head room (a third of the height in the panel with the key, else a tenth), rounded up to
   // a half. Give the same to two figures that are to be compared by eye.
   double ymax = 0;
+  // The printed width (print_size.hpp); the height follows the figure's layout.
+  double width_cm = kPageWidth_cm;
 };
 
 struct GnuplotFigure {
   std::string data;    // the plotted numbers, blocks separated by two blank lines
   std::string script;  // gnuplot script reading `data_name` and writing `out_name`
+  PrintPage page{};    // its printed size
 };
 
 // From aggregate.csv. Throws InputError when a column is missing or no row is usable.
@@ -67,9 +72,11 @@ std::string phi_text(double phi);
 // Figure3Options (words before the figure's own heading; empty: none).
 // The style sheet of docs/figures.md: every mark of the plots, each mixture's style and six
 // levels of a second variable, drawn by the style code itself (sweep/plot_style.hpp).
-GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name, const std::string& out_name);
+GnuplotFigure style_sheet_figure(PlotFormat format, const std::string& data_name, const std::string& out_name,
+                                 double width_cm = kPageWidth_cm);
 
 GnuplotFigure cluster_size_figure(const CsvTable& sizes, PlotFormat format, const std::string& data_name,
-                                  const std::string& out_name, const std::string& heading = "");
+                                  const std::string& out_name, const std::string& heading = "",
+                                  double width_cm = kPageWidth_cm);
 
 }  // namespace mg::sweep

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace mg::sweep {
 namespace fs = std::filesystem;
@@ -35,6 +36,29 @@ std::string first_line(const std::string& s) {
     } else line += c;
   }
   return line;
+}
+
+// gnuplot's SVG gives its root element a width and height in user units (one a point here,
+// terminal_line): they become the printed size in cm, the viewBox left as it is, so that a
+// reader prints it at that size and its text at its size in points.
+void set_svg_page_size(const fs::path& svg, const PrintPage& page) {
+  std::string text = read_text_file(svg.string(), "the SVG gnuplot wrote", 64 << 20);
+  const auto root = text.find("<svg");
+  const auto close = root == std::string::npos ? root : text.find('>', root);
+  if (close == std::string::npos) throw RuntimeFailure(svg.string() + ": gnuplot wrote no <svg> element");
+  std::string head = text.substr(root, close - root);
+  char width[48], height[48];
+  std::snprintf(width, sizeof width, "width=\"%.4gcm\"", page.width_cm);
+  std::snprintf(height, sizeof height, "height=\"%.4gcm\"", page.height_cm);
+  for (const auto& [key, value] : {std::pair{std::string("width=\""), std::string(width)},
+                                   std::pair{std::string("height=\""), std::string(height)}}) {
+    const auto at = head.find(" " + key);
+    if (at == std::string::npos) throw RuntimeFailure(svg.string() + ": gnuplot's <svg> has no " + key + "...\"");
+    const auto end = head.find('"', at + 1 + key.size());
+    head.replace(at + 1, end + 1 - (at + 1), value);
+  }
+  text.replace(root, close - root, head);
+  write_file_atomically(svg, text);
 }
 
 }  // namespace
@@ -68,6 +92,7 @@ void render_with_gnuplot(const fs::path& png, PlotFormat format,
     fs::remove(run_script, ec);
     if (status != 0 || !fs::exists(tmp))
       throw RuntimeFailure("gnuplot failed on " + script.string() + ": " + first_line(log));
+    if (format == PlotFormat::Svg && run.page.width_cm > 0) set_svg_page_size(tmp, run.page);
   });
 }
 

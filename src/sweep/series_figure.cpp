@@ -14,12 +14,13 @@ namespace {
 
 std::string quoted(const std::string& s) { return gnuplot_string(s); }
 
+
 }  // namespace
 
 bool is_series_table(const CsvTable& t) { return !t.header.empty() && t.header.front() == "t_s"; }
 
 GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFormat format,
-                            const std::string& data_name, const std::string& out_name) {
+                            const std::string& data_name, const std::string& out_name, double width_cm) {
   const int c_t = t.column("t_s"), c_e = t.column("kinetic_energy_J"), c_k1 = t.column("k1_mean"),
             c_k = t.column("k_mean"), c_cl = t.column("clusters"), c_mo = t.column("monomers"),
             c_big = t.column("largest_cluster");
@@ -36,14 +37,15 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
   }
   const std::string d = quoted(data_name);
   auto line = [&](int column, int series, const std::string& key) {
-    return d + " using 1:" + std::to_string(column) + " with linespoints lw 2 ps 0.6 " +
+    return d + " using 1:" + std::to_string(column) + " with linespoints lw 1.5 ps 0.35 " +
            gnuplot_style(level_style(series, 2)) + " title " + quoted(key);
   };
+  const PanelGrid grid = panel_grid(width_cm, 4, 2, 0.7);
   std::ostringstream s;
   s << "# magrains plot: time series of one run (regenerate the figure with `gnuplot <this file>`)\n"
-    << terminal_line(format, 1100, 760, 11) << "set output " << quoted(out_name) << "\n"
-    << "set multiplot layout 2,2 title " << quoted(title) << "\n"
-    << "set grid\nset xlabel 't (s)'\nset key bottom right font ',10' opaque\n"
+    << terminal_line(format, grid.page) << "set output " << quoted(out_name) << "\n"
+    << "set multiplot layout " << grid.rows << "," << grid.columns << " title " << quoted(title) << "\n"
+    << "set grid\nset xlabel 't (s)'\nset key bottom right opaque\n"
     << "set title 'Mean contacts per grain'\nset ylabel 'contacts'\n"
     << "plot " << line(2, 0, "⟨k_1⟩") << ", \\\n     " << line(3, 1, "⟨k⟩") << "\n"
     << "set title 'Clusters of two or more, and monomers'\nset ylabel 'count'\nset key top right\n"
@@ -53,7 +55,7 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
     << "set title 'Kinetic energy'\nset ylabel 'E_{kin} (J)'\nset logscale y\nset format y '10^{%L}'\n"
     << "plot " << line(7, 0, "kinetic energy") << "\n"
     << "unset multiplot\n";
-  return {data.str(), s.str()};
+  return {data.str(), s.str(), grid.page};
 }
 
 bool is_series_aggregate_table(const CsvTable& t) { return t.has_column("point") && t.has_column("t_s"); }
@@ -131,15 +133,16 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
                                   : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
                                         (options.band == Band::Sd ? ": ± 1 sd over seeds" : ": ± 1 standard error of the mean");
   const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
+  const PanelGrid grid = panel_grid(options.width_cm, 4, 2, 0.7);
   std::ostringstream s;
   s << "# magrains plot: time series of sweep points over their seeds (regenerate with `gnuplot <this file>`)\n"
-    << terminal_line(options.format, 1200, 860, 11) << "set output " << quoted(out_name) << "\n"
-    << "set multiplot layout 2,2 title "
+    << terminal_line(options.format, grid.page) << "set output " << quoted(out_name) << "\n"
+    << "set multiplot layout " << grid.rows << "," << grid.columns << " title "
     << quoted("Measured over time: mean of " + seeds + " seeds per point (" + spread_text + ")") << "\n"
     << "set grid\nset xlabel 't (s)'\nset style fill transparent solid 0.15 noborder\n";
   for (std::size_t p = 0; p < cols.size(); ++p) {
     s << "set title " << quoted(panels[p].title) << "\nset ylabel " << quoted(panels[p].ylabel) << "\n"
-      << (p == 0 ? "set key bottom right font ',9' opaque\n" : "set key off\n");
+      << (p == 0 ? "set key bottom right opaque\n" : "set key off\n");
     if (panels[p].log) s << "set logscale y\nset format y '10^{%L}'\n";
     const int m = 2 + 3 * static_cast<int>(p);
     for (std::size_t k = 0; k < curves.size(); ++k) {
@@ -153,14 +156,14 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
         s << block << " using 1:" << m + 1 << ":" << m + 2 << " with filledcurves " << color << " notitle, \\\n     ";
       if (options.spread == Spread::Bars)
         s << block << " using 1:" << m << ":" << m + 1 << ":" << m + 2 << " with yerrorbars " << color
-          << " pt " << style.point_type << " ps 0.5 lw 1 notitle, \\\n     ";
-      s << block << " using 1:" << m << " with linespoints pointinterval 20 ps 0.7 lw 2 " << gnuplot_style(style) << " title "
+          << " pt " << style.point_type << " ps 0.3 lw 1 notitle, \\\n     ";
+      s << block << " using 1:" << m << " with linespoints pointinterval 20 ps 0.4 lw 1.5 " << gnuplot_style(style) << " title "
         << quoted(titles[k]);
     }
     s << "\n";
   }
   s << "unset multiplot\n";
-  return {data.str(), s.str()};
+  return {data.str(), s.str(), grid.page};
 }
 
 }  // namespace mg::sweep

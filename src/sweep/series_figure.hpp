@@ -14,7 +14,8 @@ namespace mg::sweep {
 // `title` heads the figure (e.g. the run folder). InputError when a column is missing or
 // there is no row.
 GnuplotFigure series_figure(const CsvTable& series, const std::string& title, PlotFormat format,
-                            const std::string& data_name, const std::string& out_name);
+                            const std::string& data_name, const std::string& out_name,
+                            double width_cm = kPageWidth_cm);
 
 // True when `t` has the columns of a series.csv (its first is t_s).
 bool is_series_table(const CsvTable& t);

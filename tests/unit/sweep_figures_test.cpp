@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "core/error.hpp"
 #include "sweep/csv_table.hpp"
 #include "sweep/figures.hpp"
@@ -18,7 +20,10 @@ const char* kAggregate =
 TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
   const CsvTable t = parse_csv(kAggregate, "agg.csv");
   const GnuplotFigure sd = figure3(t, {Band::Sd}, "f.dat", "f.png");
-  EXPECT_NE(sd.script.find("set multiplot layout 1,2"), std::string::npos);
+  // Two panels abreast on a page, placed by hand, and one key below them (figure_layout.hpp).
+  EXPECT_NE(sd.script.find("set origin 0,"), std::string::npos);
+  EXPECT_NE(sd.script.find("set origin 0.5,"), std::string::npos);
+  EXPECT_NE(sd.script.find("set key center center horizontal"), std::string::npos);
   EXPECT_NE(sd.script.find("(a) φ_1/φ_2 = 0.053"), std::string::npos);
   EXPECT_NE(sd.script.find("(b) φ_1/φ_2 = 1.00"), std::string::npos);
   EXPECT_NE(sd.script.find("4 seeds per point; shaded: mean ± 1 sd over seeds"), std::string::npos);
@@ -32,24 +37,25 @@ TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
 // Two figures to be compared: a heading names the model before the figure's own heading,
 // underscores kept literal, and a control character (a newline would end the gnuplot
 // command) is refused before gnuplot runs; each panel's y axis follows its own data (its
-// highest band times 1.5 in the panel that draws the key, 1.15 in the others, up to a half)
-// unless a top is given for all; the default band is the standard error of the mean (the
-// paper's caption).
+// highest band times 1.1, up to a half; the key is below the panels) unless a top is given
+// for all; the default band is the standard error of the mean (the paper's caption).
 TEST(SweepFigures, HeadingAndYAxisTopForFiguresSetSideBySide) {
   const CsvTable t = parse_csv(kAggregate, "agg.csv");
   Figure3Options options;
   options.heading = "authors_lean model";
   const GnuplotFigure f = figure3(t, options, "f.dat", "f.png");
-  EXPECT_NE(f.script.find("title 'authors\\_lean model: ⟨k_1⟩ against μ_1/μ_2 (4 seeds per point;"), std::string::npos)
+  // The heading, its lines joined again (it is broken at spaces to fit the printed width).
+  const std::string joined = std::regex_replace(f.script, std::regex("'\\.\"\\\\n\"\\.'"), " ");
+  EXPECT_NE(joined.find("title 'authors\\_lean model: ⟨k_1⟩ against μ_1/μ_2 (4 seeds per point;"), std::string::npos)
       << f.script;
   EXPECT_EQ(figure3(t, {Band::Sd}, "f.dat", "f.png").script.find(": ⟨k_1⟩ against"), std::string::npos);
-  EXPECT_NE(f.script.find("shaded: mean ± 1 standard error of the mean"), std::string::npos) << "the default band";
+  EXPECT_NE(joined.find("shaded: mean ± 1 standard error of the mean"), std::string::npos) << "the default band";
   const auto a = f.script.find("(a) φ_1/φ_2 = 0.053"), b = f.script.find("(b) φ_1/φ_2 = 1.00");
   ASSERT_LT(a, b);
-  EXPECT_EQ(f.script.find("set yrange [0:7]\n", a), f.script.find("set yrange", a))
-      << "panel (a), with the key: 1.5 x (4.5 + 0.1) = 6.9, up to a half";
-  EXPECT_EQ(f.script.find("set yrange [0:3]\n", b), f.script.find("set yrange", b))
-      << "panel (b), whose TD is keyed there: 1.5 x (1.5 + 0.3) = 2.7, up to a half";
+  EXPECT_EQ(f.script.find("set yrange [0:5.5]\n", a), f.script.find("set yrange", a))
+      << "panel (a): 1.1 x (4.5 + 0.1) = 5.06, up to a half";
+  EXPECT_EQ(f.script.find("set yrange [0:2]\n", b), f.script.find("set yrange", b))
+      << "panel (b): 1.1 x (1.5 + 0.3) = 1.98, up to a half";
   options.ymax = 9;
   EXPECT_NE(figure3(t, options, "f.dat", "f.png").script.find("set yrange [0:9]\n"), std::string::npos);
   options.heading = "two\nlines";
