@@ -135,7 +135,9 @@ std::vector<FigureRow> compare_figures(const Figures& a, const Figures& g, const
   std::vector<FigureRow> rows;
   rows.push_back(real_row("<k_1>", a.k1, g.k1, t.k1_abs));
   rows.push_back(real_row("<k_2>", a.k2, g.k2, t.k2_abs));
-  rows.push_back(int_row("clusters", a.cluster_count, g.cluster_count, t.cluster_count_abs));
+  // Every connected component, monomers included (panels and movies count clusters of two or
+  // more and monomers apart, and say so).
+  rows.push_back(int_row("clusters incl. monomers", a.cluster_count, g.cluster_count, t.cluster_count_abs));
   rows.push_back(int_row("largest cluster", a.largest_cluster, g.largest_cluster, t.largest_cluster_abs));
   for (int i = 0; i < 5; ++i)
     rows.push_back(int_row("shape: " + analysis::shape_class_name(kShapes[i]), a.shape_counts[i],

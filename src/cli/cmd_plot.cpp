@@ -34,7 +34,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "aggregate.csv or series_aggregate.csv written by `magrains sweep` or `collect`, or a run's "
                   "series.csv");
   cmd->add_option("--out", a->out,
-                  "Figure 3 as .png, .pdf or .svg (its .dat and .gp beside it); for a series.csv default "
+                  "Figure 3 as .png, .pdf or .svg (its .dat and its script, e.g. fig3.png.gp, beside it); for a series.csv default "
                   "series.png beside it, for a series_aggregate.csv series-aggregate.png beside it")
       ->capture_default_str()
       ->check(non_empty_path())

@@ -142,7 +142,7 @@ std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed) {
 
 std::string time_caption(const State& s) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "t = %.0f s", s.time_s);
+  std::snprintf(buf, sizeof buf, "t = %.2f s", s.time_s);  // as the movie and the frame captions give it
   return buf;
 }
 

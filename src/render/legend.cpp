@@ -71,8 +71,8 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
         int disks = 0, triangles = 0;
         for (const Grain& g : s.grains)
           if (g.type == type) (g.shape == Shape::Disk ? disks : triangles)++;
-        // Without counts (a panel's shared key) the type may be either shape: both are shown.
-        if (!with_counts) disks = triangles = 1;
+        // Without counts (a panel's shared key, given a grain of each type and shape present)
+        // the shapes are shown, not numbered.
         if (disks + triangles == 0) continue;
         std::vector<Shape> shapes;
         if (disks) shapes.push_back(Shape::Disk);

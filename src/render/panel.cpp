@@ -48,9 +48,17 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
   const float top = std::round(pad + title_h + col_h);
   const float legend_text = 0.85f * label_px;
   RenderOptions key = spec.cell_options;
-  const State* any = nullptr;
+  // The shared key shows each type in the shapes it has in some cell: a grain of each
+  // (type, shape) that occurs, from all cells (a disks-only panel shows no triangles).
+  State shapes_present;
   for (const auto& c : cells)
-    if (c.state) any = c.state;
+    if (c.state)
+      for (const Grain& g : c.state->grains) {
+        const bool seen = std::any_of(shapes_present.grains.begin(), shapes_present.grains.end(),
+                                      [&](const Grain& h) { return h.type == g.type && h.shape == g.shape; });
+        if (!seen) shapes_present.grains.push_back(g);
+      }
+  const State* any = shapes_present.grains.empty() ? nullptr : &shapes_present;
   const State none;
   const BoxSize legend = add_legend(nullptr, fonts, any ? *any : none, nullptr, key, 0, 0, legend_text, false);
   const float bottom = std::round(pad + std::max(legend.h, 2.2f * legend_text) + pad);

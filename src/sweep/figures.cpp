@@ -107,8 +107,10 @@ bool natural_less(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string phi_text(double phi) {
+  // The one number format of a ratio in every figure and picture: its shortest form, as
+  // the panels' axis labels give it ("1", "0.053", "0.333").
   char buf[32];
-  std::snprintf(buf, sizeof buf, phi == 1.0 ? "%.2f" : "%.3g", phi);
+  std::snprintf(buf, sizeof buf, "%.3g", phi);
   return buf;
 }
 

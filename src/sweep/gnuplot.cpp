@@ -77,7 +77,9 @@ void render_with_gnuplot(const fs::path& png, PlotFormat format,
   const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
   ensure_directory(dir);
   const std::string stem = png.stem().string();
-  const fs::path data = dir / (stem + ".dat"), script = dir / (stem + ".gp");
+  // The data is the same in every format; the script names its format ("fig3.png.gp"), so
+  // that a PDF drawn beside a PNG keeps the PNG's script.
+  const fs::path data = dir / (stem + ".dat"), script = dir / (png.filename().string() + ".gp");
   // The saved script names its neighbours by file name (run it from that folder).
   const GnuplotFigure saved = make(data.filename().string(), png.filename().string());
   write_file_atomically(data, saved.data);

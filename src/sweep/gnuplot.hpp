@@ -10,7 +10,7 @@
 
 namespace mg::sweep {
 
-// `make(data_name, out_name)` builds the figure. Writes <stem>.dat and <stem>.gp beside
+// `make(data_name, out_name)` builds the figure. Writes <stem>.dat and <name>.gp (fig3.png.gp) beside
 // `out` and then `out` itself, in `format`. Throws RuntimeFailure when gnuplot is missing,
 // lacks the format's terminal, or fails (its first error line included).
 void render_with_gnuplot(const std::filesystem::path& out, PlotFormat format,

@@ -76,7 +76,7 @@ TEST(CheckFigures, OneClusterMoreFailsWithToleranceZeroAndPassesWithOne) {
   Tolerances t;
   auto rows = compare_figures(a, g, t);
   EXPECT_FALSE(figures_agree(rows));
-  EXPECT_EQ(failing_figures_line(rows), "clusters 30 -> 31 (+-0)");
+  EXPECT_EQ(failing_figures_line(rows), "clusters incl. monomers 30 -> 31 (+-0)");
   t.cluster_count_abs = 1;
   EXPECT_TRUE(figures_agree(compare_figures(a, g, t)));
 }

@@ -161,3 +161,28 @@ TEST(RenderLayout, TenByTenPanelIsOnePassWithLabelsThatFitTheirCells) {
 
 }  // namespace
 }  // namespace mg::render
+
+namespace mg::render {
+namespace {
+
+// A panel's shared key shows each type in the shapes its cells hold: a disks-only panel has
+// no triangle anywhere in its draw list (the key showed one per type), a panel with a
+// triangle of type 1 in one cell has exactly one key triangle beside its grain.
+TEST(RenderLayout, APanelKeyShowsOnlyTheShapesItsCellsHold) {
+  State disks;
+  disks.arena = Arena{40, 5};
+  disks.grains = {make(0, 0, Shape::Disk), make(1, 0, Shape::Disk)};
+  disks.grains[0].type = 1, disks.grains[1].type = 2;
+  PanelSpec spec;
+  spec.row_labels = {"DD"};
+  spec.column_labels = {"a", "b"};
+  std::vector<PanelCell> cells(2, PanelCell{&disks, nullptr, ""});
+  EXPECT_EQ(layout_panel(fonts(), spec, cells).list.triangles().size(), 0u);
+  State mixed = disks;
+  mixed.grains[0].shape = Shape::Triangle;  // a type-1 triangle in the second cell
+  cells[1].state = &mixed;
+  EXPECT_EQ(layout_panel(fonts(), spec, cells).list.triangles().size(), 2u) << "the grain and its key swatch";
+}
+
+}  // namespace
+}  // namespace mg::render

@@ -15,7 +15,7 @@ const char* kAggregate =
     "b,DD,5,0.053,h2,4,4.5,0.2,0.1\n"
     "c,TD,1,1,h3,4,1.5,0.6,0.3\n";
 
-// Figure 3 layout: one panel per phi_1/phi_2 (a = 0.053, b = 1.00), one curve per
+// Figure 3 layout: one panel per phi_1/phi_2 (a = 0.053, b = 1), one curve per
 // mixture; the band is mean -+ sd (or se) exactly as in the table.
 TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
   const CsvTable t = parse_csv(kAggregate, "agg.csv");
@@ -25,7 +25,7 @@ TEST(SweepFigures, Figure3PanelsCurvesAndBandValues) {
   EXPECT_NE(sd.script.find("set origin 0.5,"), std::string::npos);
   EXPECT_NE(sd.script.find("set key center center horizontal"), std::string::npos);
   EXPECT_NE(sd.script.find("(a) φ_1/φ_2 = 0.053"), std::string::npos);
-  EXPECT_NE(sd.script.find("(b) φ_1/φ_2 = 1.00"), std::string::npos);
+  EXPECT_NE(sd.script.find("(b) φ_1/φ_2 = 1"), std::string::npos);
   EXPECT_NE(sd.script.find("4 seeds per point; shaded: mean ± 1 sd over seeds"), std::string::npos);
   EXPECT_NE(sd.data.find("\n1 3 2.6 3.4 0.4 0.2 4\n5 4.5 4.3 4.7 0.2 0.1 4\n"), std::string::npos) << sd.data;
   EXPECT_NE(sd.data.find("\n1 1.5 0.9 2.1 0.6 0.3 4\n"), std::string::npos) << sd.data;
@@ -50,7 +50,7 @@ TEST(SweepFigures, HeadingAndYAxisTopForFiguresSetSideBySide) {
       << f.script;
   EXPECT_EQ(figure3(t, {Band::Sd}, "f.dat", "f.png").script.find(": ⟨k_1⟩ against"), std::string::npos);
   EXPECT_NE(joined.find("shaded: mean ± 1 standard error of the mean"), std::string::npos) << "the default band";
-  const auto a = f.script.find("(a) φ_1/φ_2 = 0.053"), b = f.script.find("(b) φ_1/φ_2 = 1.00");
+  const auto a = f.script.find("(a) φ_1/φ_2 = 0.053"), b = f.script.find("(b) φ_1/φ_2 = 1");
   ASSERT_LT(a, b);
   EXPECT_EQ(f.script.find("set yrange [0:5.5]\n", a), f.script.find("set yrange", a))
       << "panel (a): 1.1 x (4.5 + 0.1) = 5.06, up to a half";

@@ -96,7 +96,7 @@ set origin 0,0.088647
 set size 0.25,0.27216
 set xlabel 'cluster size s (grains)'
 set ylabel 'grain fraction'
-set title 'DD · φ_1/φ_2 = 1.00'
+set title 'DD · φ_1/φ_2 = 1'
 plot 'cluster-sizes.dat' index 40 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#262626' pt 6 dt 1 title 'μ_1/μ_2 = 1', \
      'cluster-sizes.dat' index 41 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#444444' pt 4 dt (10,5) title 'μ_1/μ_2 = 2', \
      'cluster-sizes.dat' index 42 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#646464' pt 8 dt (2,4) title 'μ_1/μ_2 = 3', \
@@ -106,7 +106,7 @@ set origin 0.25,0.088647
 set size 0.25,0.27216
 set xlabel 'cluster size s (grains)'
 unset ylabel
-set title 'TT · φ_1/φ_2 = 1.00'
+set title 'TT · φ_1/φ_2 = 1'
 plot 'cluster-sizes.dat' index 45 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#262626' pt 6 dt 1 title 'μ_1/μ_2 = 1', \
      'cluster-sizes.dat' index 46 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#444444' pt 4 dt (10,5) title 'μ_1/μ_2 = 2', \
      'cluster-sizes.dat' index 47 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#646464' pt 8 dt (2,4) title 'μ_1/μ_2 = 3', \
@@ -116,7 +116,7 @@ set origin 0.5,0.088647
 set size 0.25,0.27216
 set xlabel 'cluster size s (grains)'
 unset ylabel
-set title 'DT · φ_1/φ_2 = 1.00'
+set title 'DT · φ_1/φ_2 = 1'
 plot 'cluster-sizes.dat' index 50 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#262626' pt 6 dt 1 title 'μ_1/μ_2 = 1', \
      'cluster-sizes.dat' index 51 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#444444' pt 4 dt (10,5) title 'μ_1/μ_2 = 2', \
      'cluster-sizes.dat' index 52 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#646464' pt 8 dt (2,4) title 'μ_1/μ_2 = 3', \
@@ -126,7 +126,7 @@ set origin 0.75,0.088647
 set size 0.25,0.27216
 set xlabel 'cluster size s (grains)'
 unset ylabel
-set title 'TD · φ_1/φ_2 = 1.00'
+set title 'TD · φ_1/φ_2 = 1'
 plot 'cluster-sizes.dat' index 55 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#262626' pt 6 dt 1 title 'μ_1/μ_2 = 1', \
      'cluster-sizes.dat' index 56 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#444444' pt 4 dt (10,5) title 'μ_1/μ_2 = 2', \
      'cluster-sizes.dat' index 57 using 1:2 with linespoints lw 1.2 ps 0.35 lc rgb '#646464' pt 8 dt (2,4) title 'μ_1/μ_2 = 3', \

@@ -41,7 +41,7 @@ set origin 0.66667,0.20159
 set size 0.33333,0.64075
 set xlabel 'μ_1/μ_2'
 unset ylabel
-set title '(c) φ_1/φ_2 = 1.00'
+set title '(c) φ_1/φ_2 = 1'
 set yrange [0:2]
 set ytics 0.5
 plot 'fig3-authors.dat' index 8 using 1:3:4 with filledcurves lc rgb '#000000' notitle, \
