@@ -69,10 +69,12 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       sources.push_back({&loaded[i].state, &analyses[i], label});
     }
     const auto picks = render::pick_gallery_clusters(sources);
-    if (picks.empty()) throw InputError("gallery: no cluster of 3 or more grains in the given states");
+    if (std::none_of(picks.begin(), picks.end(), [](const render::GalleryPick& p) { return p.cluster >= 0; }))
+      throw InputError("gallery: no cluster of 3 or more grains in the given states");
     std::vector<render::GalleryItem> items;
     for (const auto& p : picks) {
-      items.push_back({sources[p.source].state, sources[p.source].analysis, p.cluster, p.category, p.detail});
+      if (p.cluster >= 0) items.push_back({sources[p.source].state, sources[p.source].analysis, p.cluster, p.category, p.detail});
+      else items.push_back({nullptr, nullptr, -1, p.category, p.detail});
       std::string one_line = p.detail;
       std::replace(one_line.begin(), one_line.end(), '\n', ' ');
       std::fprintf(stderr, "gallery: %-24s %s\n", p.category.c_str(), one_line.c_str());
@@ -85,8 +87,9 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
     } catch (const RuntimeFailure& e) {
       throw InputError(std::string("--out: ") + e.what());
     }
-    std::fprintf(stderr, "magrains: wrote %s (%dx%d, %zu clusters)\n", out->c_str(), canvas.width, canvas.height,
-                 items.size());
+    const auto shown = std::count_if(items.begin(), items.end(), [](const render::GalleryItem& i) { return i.cluster >= 0; });
+    std::fprintf(stderr, "magrains: wrote %s (%dx%d, %ld clusters, %ld categories none found)\n", out->c_str(),
+                 canvas.width, canvas.height, static_cast<long>(shown), static_cast<long>(items.size()) - static_cast<long>(shown));
     exit_code = 0;
   });
 }

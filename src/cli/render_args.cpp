@@ -115,13 +115,10 @@ std::pair<int, int> parse_size(const std::string& text) {
 }
 
 std::string ratio_text(double r) {
+  // The one number format of a ratio in every picture and figure (docs/figures.md): its
+  // shortest form to 3 significant digits, "1", "0.333", "0.053", "2.5".
   char buf[32];
-  if (std::abs(r - std::round(r)) < 1e-9 && r >= 2)
-    std::snprintf(buf, sizeof buf, "%.0f", r);
-  else if (std::abs(r * 100 - std::round(r * 100)) < 1e-9)
-    std::snprintf(buf, sizeof buf, "%.2f", r);
-  else
-    std::snprintf(buf, sizeof buf, "%.3g", r);
+  std::snprintf(buf, sizeof buf, "%.3g", r);
   return buf;
 }
 

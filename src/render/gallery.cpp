@@ -64,31 +64,46 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
     return lines;
   };
   std::size_t detail_lines = 0;
-  double half_extent_d = 0;  // one scale for every cell: the largest cluster's window
+  // The key beneath the grid shows each type in the shapes the clusters drawn have.
+  State shapes_drawn;
   for (const GalleryItem& it : items) {
     detail_lines = std::max(detail_lines, lines_of(it.detail).size());
-    if (it.state && it.analysis && it.cluster >= 0 && static_cast<std::size_t>(it.cluster) < it.analysis->clusters.size())
-      half_extent_d = std::max(half_extent_d,
-                               cluster_window(*it.state, it.analysis->clusters[static_cast<std::size_t>(it.cluster)]).half_extent_d);
+    if (!it.state || !it.analysis || it.cluster < 0) continue;
+    if (static_cast<std::size_t>(it.cluster) >= it.analysis->clusters.size())
+      throw InputError("gallery: an item names cluster " + std::to_string(it.cluster) + " of " +
+                       std::to_string(it.analysis->clusters.size()));
+    for (int i : it.analysis->clusters[static_cast<std::size_t>(it.cluster)].members) {
+      const Grain& g = it.state->grains[static_cast<std::size_t>(i)];
+      if (std::none_of(shapes_drawn.grains.begin(), shapes_drawn.grains.end(),
+                       [&](const Grain& h) { return h.type == g.type && h.shape == g.shape; }))
+        shapes_drawn.grains.push_back(g);
+    }
   }
+  if (shapes_drawn.grains.empty()) throw InputError("gallery: no clusters to show");
   const float title_h = spec.title.empty() ? 0.0f : std::round(fonts.line_height(title) + pad);
   const float caption_h = std::round(fonts.line_height(caption) +
                                      static_cast<float>(detail_lines) * fonts.line_height(detail) + 0.5f * pad);
   const float pitch_x = cell + pad, pitch_y = cell + caption_h + pad;
+  RenderOptions key = spec.cell_options;
+  const float key_text = detail.size_px;
+  const BoxSize legend = add_legend(nullptr, fonts, shapes_drawn, nullptr, key, 0, 0, key_text, false);
   Canvas canvas;
   canvas.width = static_cast<int>(pad + cols * pitch_x);
-  canvas.height = static_cast<int>(pad + title_h + rows * pitch_y);
+  canvas.height = static_cast<int>(pad + title_h + rows * pitch_y + legend.h + pad);
   DrawList& out = canvas.list;
   if (!spec.title.empty()) fonts.add_text(out, spec.title, 0.5f * canvas.width, pad + fonts.cap_height(title), title);
 
   for (std::size_t k = 0; k < items.size(); ++k) {
     const GalleryItem& it = items[k];
-    if (!it.state || !it.analysis || it.cluster < 0 ||
-        static_cast<std::size_t>(it.cluster) >= it.analysis->clusters.size())
-      throw InputError("gallery: item " + std::to_string(k) + " names no cluster");
     const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
     const Rect box{pad + c * pitch_x, pad + title_h + r * pitch_y, cell, cell};
     out.add_rect(box, palette::arena_floor());
+    const float base = box.bottom() + 0.4f * pad + fonts.cap_height(caption);
+    fonts.add_text(out, it.caption, box.x + 0.5f * cell, base, caption);
+    if (!it.state || !it.analysis || it.cluster < 0) {  // none found: the cell says so
+      fonts.add_text(out, it.detail, box.x + 0.5f * cell, box.y + 0.5f * cell, detail);
+      continue;
+    }
     const analysis::Cluster& cl = it.analysis->clusters[static_cast<std::size_t>(it.cluster)];
     RenderOptions o = spec.cell_options;
     o.legend = false;
@@ -97,15 +112,13 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
     o.caption.clear();
     o.scale_bar = true;
     o.subset = cl.members;
-    o.window = cluster_window(*it.state, cl);
-    o.window->half_extent_d = half_extent_d;
+    o.window = cluster_window(*it.state, cl);  // each cluster zoomed to its cell
     add_scene(out, fonts, *it.state, it.analysis, o, box);
-    const float base = box.bottom() + 0.4f * pad + fonts.cap_height(caption);
-    fonts.add_text(out, it.caption, box.x + 0.5f * cell, base, caption);
     float y = base;
     for (const std::string& line : lines_of(it.detail))
       fonts.add_text(out, line, box.x + 0.5f * cell, y += fonts.line_height(detail), detail);
   }
+  add_legend(&out, fonts, shapes_drawn, nullptr, key, pad, pad + title_h + rows * pitch_y, key_text, false);
   return canvas;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// Structure galleries, like the paper's Fig. 4: chosen clusters, each drawn zoomed in its
-// own cell (members only, with their contact network) over a caption, in a grid.
+// Structure galleries, like the paper's Fig. 4: chosen clusters, each drawn zoomed to fill
+// its own cell, with its own scale bar (members only, with their contact network), over a
+// caption, in a grid, with a key of the types and shapes drawn beneath; a category with no
+// cluster gets a cell that says so.
 
 #include <string>
 #include <vector>
@@ -14,7 +16,7 @@ namespace mg::render {
 struct GalleryItem {
   const State* state = nullptr;
   const analysis::Analysis* analysis = nullptr;
-  int cluster = 0;        // index into analysis->clusters
+  int cluster = 0;        // index into analysis->clusters; -1: none found (the cell says `detail`)
   std::string caption;    // first line, bold: e.g. "branched"
   std::string detail;     // lines beneath ('\n' between): e.g. "DT · μ₁/μ₂ = 5\n23 grains · 4 branch points"
 };
@@ -27,8 +29,9 @@ struct GallerySpec {
 };
 
 // The smallest square window (half side, in d) about the cluster's centroid that holds all
-// its members with a margin of one grain diameter. A gallery shows every cluster at the
-// scale of the largest such window, so that sizes compare across its cells.
+// its members with a margin of one grain diameter. A gallery shows each cluster in its own
+// window (its scale bar gives the scale), so that a cluster of 7 grains is as legible as
+// one of 40.
 ViewWindow cluster_window(const State& s, const analysis::Cluster& c);
 
 Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vector<GalleryItem>& items);

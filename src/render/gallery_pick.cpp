@@ -57,7 +57,9 @@ bool clear_example(const analysis::Cluster& c) {
   const double n = static_cast<double>(c.members.size());
   switch (c.shape) {
     case analysis::ShapeClass::Globular:
-      return thick(c) && c.asphericity < analysis::kElongatedAsphericity;
+      return thick(c) && c.asphericity < analysis::kElongatedAsphericity &&
+             c.backbone_grains < analysis::kChainBackboneFraction * n - 1e-9 &&
+             c.radius_of_gyration_d <= kCompactGyrationPerSqrtN * std::sqrt(n);
     case analysis::ShapeClass::Linear:
       return c.backbone_grains >= analysis::kChainBackboneFraction * n - 1e-9;
     case analysis::ShapeClass::Branched:
@@ -74,7 +76,10 @@ std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>&
   std::vector<GalleryPick> picks;
   auto add = [&](const std::optional<Candidate>& c, const std::string& category,
                  const std::function<std::string(const Cluster&)>& extra) {
-    if (!c) return;
+    if (!c) {
+      picks.push_back({0, -1, category, "none found in these states"});
+      return;
+    }
     const Cluster& cl = sources[c->source].analysis->clusters[static_cast<std::size_t>(c->cluster)];
     picks.push_back({c->source, c->cluster, category, format_detail(sources[c->source], cl, extra(cl))});
   };
@@ -110,17 +115,20 @@ std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>&
   add(best(sources, lattice(false)), "triangular arrangement",
       [](const Cluster& c) { return fixed2("ψ₆", c.psi6); });
 
+  // The paper's TD structure: disks around one triangle, each touching it, none another disk.
   add(best(sources,
            [](const State& s, const Analysis& a, const Cluster& c) -> std::optional<double> {
-             int triangles = 0, disks = 0, tri = -1;
-             for (int i : c.members) {
+             int triangles = 0, tri = -1;
+             for (int i : c.members)
                if (s.grains[static_cast<std::size_t>(i)].shape == Shape::Triangle) ++triangles, tri = i;
-               else ++disks;
-             }
-             if (triangles != 1 || disks < 3 || a.degree[static_cast<std::size_t>(tri)] < 3) return std::nullopt;
-             return -std::abs(static_cast<double>(c.members.size()) - 10.0);
+             const int disks = static_cast<int>(c.members.size()) - triangles;
+             if (triangles != 1 || disks < 3) return std::nullopt;
+             // Connected with no disk-disk contact: every disk touches the triangle.
+             for (const auto& [i, j] : a.graph.edges)
+               if (a.cluster[static_cast<std::size_t>(i)] == c.id && i != tri && j != tri) return std::nullopt;
+             return static_cast<double>(disks);
            }),
-      "TD triangle", [](const Cluster& c) { return std::to_string(c.members.size() - 1) + " disks"; });
+      "TD triangle", [](const Cluster& c) { return std::to_string(c.members.size() - 1) + " disks, none touching"; });
   return picks;
 }
 

@@ -9,9 +9,10 @@
 //                           thick, psi_4 >= 0.6, largest psi_4 - psi_6 (a chain has
 //                           psi_4 = psi_6 = 1 and is excluded, a zig-zag by being thin);
 //   triangular arrangement: the same with psi_6 and psi_4 exchanged;
-//   TD triangle:            one triangle and >= 3 disks, the triangle touching >= 3 of them,
-//                           size nearest 10 (a triangle with three disks along each side).
-// A category with no candidate is left out.
+//   TD triangle:            the paper's structure: one triangle and >= 3 disks, every disk
+//                           touching the triangle and no two disks touching each other; the
+//                           most disks (up to three along each side).
+// A category with no candidate is listed with no cluster (the gallery says "none found").
 
 #include <string>
 #include <vector>
@@ -25,9 +26,13 @@ namespace mg::render {
 // patch, not a chain or a tree.
 bool thick(const analysis::Cluster& c);
 // A cluster a reader would name by its class at a glance: globular and thick and not
-// elongated (A < 0.64); linear with a chain backbone of at least 2/3 of its grains (not
-// only by the 2 sqrt(N) allowance or the elongation, which also admit ribbons and chains
-// carrying many single side grains); branched as classified (a third arm).
+// elongated (A < 0.64) and compact: no chain backbone (under 2/3 of its grains on it) and a
+// radius of gyration of at most kCompactGyrationPerSqrtN d sqrt(N) (1.5 times a square
+// patch's, 0.399 d sqrt(N); a 17-grain chain with a lobe at each end, R_g 2.83 d, backbone
+// 12, was shown as "globular"); linear with a chain backbone of at least 2/3 of its grains
+// (not only by the 2 sqrt(N) allowance or the elongation, which also admit ribbons and
+// chains carrying many single side grains); branched as classified (a third arm).
+inline constexpr double kCompactGyrationPerSqrtN = 0.6;
 bool clear_example(const analysis::Cluster& c);
 
 struct GallerySource {
@@ -38,12 +43,13 @@ struct GallerySource {
 
 struct GalleryPick {
   std::size_t source = 0;  // index into the sources
-  int cluster = 0;
+  int cluster = 0;         // -1: none found for the category
   std::string category;    // "globular", "square arrangement", ...
   std::string detail;      // "DT · μ₁/μ₂ = 5 · φ₁/φ₂ = 0.333\n23 grains · ψ₆ = 0.91" (source label, then figures:
                            // backbone grains, arms, R_g or psi_n by category)
 };
 
+// One pick per category, in the order above; a category without a candidate has cluster -1.
 std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>& sources);
 
 }  // namespace mg::render

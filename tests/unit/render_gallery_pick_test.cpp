@@ -50,6 +50,10 @@ TEST(RenderGalleryPick, EveryPickMeetsTheCriteriaOfItsLabel) {
   const auto picks = pick_gallery_clusters({{&s, &a, "test"}});
   std::set<std::string> categories;
   for (const GalleryPick& p : picks) {
+    if (p.cluster < 0) {  // a category with no candidate says so
+      EXPECT_EQ(p.detail, "none found in these states") << p.category;
+      continue;
+    }
     const analysis::Cluster& c = a.clusters[static_cast<std::size_t>(p.cluster)];
     const double n = static_cast<double>(c.members.size());
     categories.insert(p.category);
@@ -82,6 +86,74 @@ TEST(RenderGalleryPick, EveryPickMeetsTheCriteriaOfItsLabel) {
     }
   }
   EXPECT_EQ(categories, (std::set<std::string>{"linear", "branched", "globular", "square arrangement"}));
+  // Every category has its entry, in the gallery's order, found or not.
+  std::vector<std::string> order;
+  for (const GalleryPick& p : picks) order.push_back(p.category);
+  EXPECT_EQ(order, (std::vector<std::string>{"globular", "linear", "branched", "square arrangement",
+                                             "triangular arrangement", "TD triangle"}));
+}
+
+// A globular pick is compact. The failing cluster of a mu_1/mu_2 = 5 default run (seed 1),
+// 17 grains: a chain with a small lobe at each end, 21 contacts (thick: 5 cycles), A = 0.631
+// (under 0.64), backbone 12 of 17, R_g = 2.83 d: classified globular, and shown as the
+// gallery's "globular" example. With 12 of 17 grains on one path and R_g above 0.6 d sqrt(17)
+// = 2.47 d it is no clear example; a hexagonal patch of 19 (R_g 1.58 d, backbone 5) is.
+TEST(RenderGalleryPick, AChainWithALobeAtEachEndIsNoGlobularExample) {
+  analysis::Cluster dumbbell;
+  dumbbell.shape = analysis::ShapeClass::Globular;
+  dumbbell.members.resize(17);
+  dumbbell.n_contacts = 21;
+  dumbbell.asphericity = 0.631;
+  dumbbell.backbone_grains = 12;
+  dumbbell.radius_of_gyration_d = 2.83;
+  EXPECT_TRUE(thick(dumbbell));
+  EXPECT_FALSE(clear_example(dumbbell));
+  analysis::Cluster patch;  // 1 + 6 + 12 disks in hexagonal order
+  patch.shape = analysis::ShapeClass::Globular;
+  patch.members.resize(19);
+  patch.n_contacts = 42;
+  patch.asphericity = 0.0;
+  patch.backbone_grains = 5;
+  patch.radius_of_gyration_d = 1.58;
+  EXPECT_TRUE(clear_example(patch));
+  dumbbell.backbone_grains = 10;  // off the backbone rule, still not compact
+  EXPECT_FALSE(clear_example(dumbbell));
+}
+
+// The paper's TD structure: disks around a triangle, each touching it, none touching
+// another disk. Three disks on three sides of a triangle are picked; with a fourth disk
+// touching one of them the cluster is not, and the category says none was found.
+TEST(RenderGalleryPick, TheTdTriangleHasNoTwoDisksTouching) {
+  auto flower = [](bool extra) {
+    State s;
+    Grain t;
+    t.shape = Shape::Triangle, t.type = 1, t.x_d = 0, t.y_d = 0, t.angle_rad = 0;
+    s.grains.push_back(t);
+    // The inradius of the unit-area triangle is 0.389 d: disks centred 0.389 + 0.5 d out
+    // along the three side normals (at 60, 180 and 300 degrees for vertex 0 along +x).
+    for (double deg : {60.0, 180.0, 300.0}) {
+      const double a = deg * units::kPi / 180, r = 0.3888 + 0.5;
+      Grain d = disk(r * std::cos(a), r * std::sin(a));
+      d.type = 2;
+      s.grains.push_back(d);
+    }
+    if (extra) {
+      Grain d = disk(-0.8888 - 1.0, 0);  // touching the disk at 180 degrees
+      d.type = 2;
+      s.grains.push_back(d);
+    }
+    return s;
+  };
+  const State ok = flower(false), crowded = flower(true);
+  const analysis::Analysis a = analysis::analyse(ok), b = analysis::analyse(crowded);
+  ASSERT_EQ(a.clusters.size(), 1u) << "the three disks touch the triangle";
+  auto td = [](const std::vector<GalleryPick>& picks) { return picks.back(); };
+  const GalleryPick p = td(pick_gallery_clusters({{&ok, &a, "ok"}}));
+  EXPECT_EQ(p.category, "TD triangle");
+  EXPECT_EQ(p.cluster, 0);
+  EXPECT_NE(p.detail.find("3 disks, none touching"), std::string::npos) << p.detail;
+  ASSERT_EQ(b.clusters.size(), 1u);
+  EXPECT_EQ(td(pick_gallery_clusters({{&crowded, &b, "crowded"}})).cluster, -1);
 }
 
 // The ribbon is linear to the classifier (aspect ratio above 3) but not a clear example

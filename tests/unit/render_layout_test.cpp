@@ -186,3 +186,47 @@ TEST(RenderLayout, APanelKeyShowsOnlyTheShapesItsCellsHold) {
 
 }  // namespace
 }  // namespace mg::render
+
+#include "analysis/analysis.hpp"
+#include "render/gallery.hpp"
+
+namespace mg::render {
+namespace {
+
+// A gallery draws each cluster zoomed to its own cell: a dimer's disks come out larger than
+// those of a 12-grain chain beside it (one scale for all made a 7-grain cluster fill 5% of
+// its cell); a category with no cluster gets a cell saying so; the key beneath names the
+// types in the shapes drawn (disks only here: no triangle anywhere).
+TEST(RenderLayout, AGalleryZoomsEachClusterToItsCellAndSaysWhatItDidNotFind) {
+  State s;
+  s.arena = Arena{40, 22.5};
+  for (int k = 0; k < 12; ++k) s.grains.push_back(make(-10 + k, -10, Shape::Disk));
+  s.grains.push_back(make(10, 10, Shape::Disk));
+  s.grains.push_back(make(11, 10, Shape::Disk));
+  for (std::size_t k = 0; k < s.grains.size(); ++k) s.grains[k].type = k % 2 ? 2 : 1;
+  const analysis::Analysis a = analysis::analyse(s);
+  ASSERT_EQ(a.clusters.size(), 2u);
+  GallerySpec spec;
+  const std::vector<GalleryItem> items = {{&s, &a, 0, "linear", "12 grains"},
+                                          {&s, &a, 1, "dimer", "2 grains"},
+                                          {nullptr, nullptr, -1, "square arrangement", "none found in these states"}};
+  const Canvas c = layout_gallery(fonts(), spec, items);
+  ASSERT_EQ(c.list.disks().size(), 14u + 2u) << "the grains, and a disk swatch per type in the key";
+  float chain_px = 0, dimer_px = 0;
+  for (const GrainInstance& g : c.list.disks()) {
+    if (g.x_px < spec.cell_px + 20) chain_px = std::max(chain_px, g.size_px);              // first cell
+    else if (g.x_px < 2 * spec.cell_px + 40) dimer_px = std::max(dimer_px, g.size_px);   // second cell
+  }
+  EXPECT_GT(dimer_px, 2 * chain_px) << "each cluster zoomed to its own cell";
+  EXPECT_EQ(c.list.triangles().size(), 0u);
+  bool said = false, keyed = false;
+  for (const TextRun& t : c.list.texts()) {
+    said = said || t.utf8 == "none found in these states";
+    keyed = keyed || t.utf8.rfind("type 1", 0) == 0;
+  }
+  EXPECT_TRUE(said);
+  EXPECT_TRUE(keyed);
+}
+
+}  // namespace
+}  // namespace mg::render
