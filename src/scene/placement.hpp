@@ -6,8 +6,11 @@
 
 namespace mg {
 
-// Random placement keeps every pair of bounding circles at least this far apart, in d.
-inline constexpr double kPlacementGap_d = 0.02;
+// Random placement keeps every pair of bounding circles at least this far apart, in d, and
+// every bounding circle this far inside the wall: more than the analysis' contact tolerance
+// (0.03 d, analysis/contact_graph.hpp), so that a clean start has no contact (with 0.02 d,
+// row 0 of series.csv reported contacts that were not there: <k_1> = 0.02 in quick.toml).
+inline constexpr double kPlacementGap_d = 0.05;
 // The authors' placement square: half-side 0.707107 R (R the arena's circumradius).
 inline constexpr double kAuthorsSquareHalfSide_R = 0.707107;
 // Tries for one grain before the scene is declared too dense.

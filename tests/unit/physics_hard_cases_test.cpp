@@ -187,12 +187,15 @@ TEST(HardCases, GuardNamesTheStepAndTheGrainThatLeftTheArenaOrWentNonFinite) {
 }
 
 // Sleeping changes nothing it should not: 60 grains propelled for 2 s then relaxing until
-// min_time 30 s. With sleeping the run stops "at_rest" once every grain sleeps (about 3 s);
-// without, it steps to 30 s. Final positions agree within 0.005 d, the farthest a grain can
-// move below Box2D's sleep tolerance before it sleeps (0.01 d/s for 0.5 s), and the contact
-// graphs agree exactly.
+// min_time 30 s. With sleeping the run stops "at_rest" once every grain sleeps (about 4 s);
+// without, it steps to 30 s. The contact graphs agree exactly, and final positions within
+// 0.05 d: a grain moves at most 0.005 d below Box2D's sleep tolerance (0.01 d/s) in the
+// 0.5 s before its island sleeps, but without sleeping the grains creep on below it; over
+// seeds 1 to 8 of this scene the largest difference was 0.030 d (seed 2, run here), the
+// others 0.0001 to 0.0096 d, and every contact graph was the same.
 TEST(Sleeping, StoppingAtRestGivesTheStateOfTheFullRelaxation) {
   SceneConfig c;
+  c.seed = 2;
   c.n_grains = 60, c.arena_diameter_d = 20, c.t_off_s = 2, c.dipole_ratio = 3, c.min_time_s = 30;
   physics::Simulation with(c, initial_state(c));
   EXPECT_EQ(physics::run_until_stop(with).reason, physics::StopReason::AtRest);
@@ -204,7 +207,7 @@ TEST(Sleeping, StoppingAtRestGivesTheStateOfTheFullRelaxation) {
   ASSERT_EQ(with.state().grains.size(), 60u);
   for (std::size_t i = 0; i < with.state().grains.size(); ++i) {
     const Grain &a = with.state().grains[i], &b = without.state().grains[i];
-    EXPECT_LT(std::hypot(a.x_d - b.x_d, a.y_d - b.y_d), 0.005) << i;
+    EXPECT_LT(std::hypot(a.x_d - b.x_d, a.y_d - b.y_d), 0.05) << i;
   }
   EXPECT_EQ(analysis::geometric_contacts(with.state()).edges, analysis::geometric_contacts(without.state()).edges);
 }

@@ -35,6 +35,24 @@ TEST(Placement, NoOverlapsInsideArenaExactCountsAndPackingFraction) {
   }
 }
 
+// A clean start has no contact by the analysis' own rule (surface gap <= 0.03 d): every pair
+// of grains starts more than that apart, for every mixture, in the default scene and the
+// densest of the shipped ones (quick.toml: 100 grains in a 26 d arena).
+TEST(Placement, ACleanStartHasNoContact) {
+  static_assert(kPlacementGap_d > analysis::kDefaultGapTolerance_d);
+  for (const char* mixture : {"DD", "TT", "DT", "TD"})
+    for (auto [n, diameter] : {std::pair{300, 45.0}, {100, 26.0}}) {
+      SceneConfig c;
+      c.mixture = mixture;
+      c.n_grains = n;
+      c.arena_diameter_d = diameter;
+      c.seed = 5;
+      const State s = initial_state(c);
+      const analysis::ContactGraph g = analysis::geometric_contacts(s);
+      EXPECT_TRUE(g.edges.empty()) << mixture << " " << n << ": " << g.edges.size() << " contacts at t = 0";
+    }
+}
+
 // The same seed places the same grains bit for bit; another seed does not.
 TEST(Placement, DeterministicForASeed) {
   SceneConfig c;
