@@ -73,3 +73,10 @@ add_test(NAME paper_claims_script
 # scripts/slurm-sweep.sbatch exits with the sweep's own status, also when signals interrupt its wait.
 add_test(NAME slurm_sbatch_status
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sbatch_status_test.sh ${CMAKE_SOURCE_DIR})
+# media/ is what the current build makes (scripts/remake-media.py; docs/figures.md).
+add_executable(image_diff ${CMAKE_CURRENT_SOURCE_DIR}/media/image_diff.cpp)
+target_link_libraries(image_diff PRIVATE magrains_lib)
+add_test(NAME media_fresh
+         COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/media/media_fresh_test.py
+                 $<TARGET_FILE:magrains> $<TARGET_FILE:image_diff> ${CMAKE_SOURCE_DIR})
+set_tests_properties(media_fresh PROPERTIES LABELS media TIMEOUT 900)
