@@ -596,6 +596,24 @@ try 2 "--fix mix_ratio: expected KEY=VALUE" "panel --from-sweep: --fix without a
 try 2 "--from-sweep: give --rows KEY and --cols KEY" "panel --from-sweep without --cols" panel --from-sweep p_sweep.toml --rows mixture --out p.png
 try 2 "no_sweep.toml: cannot open sweep file" "panel --from-sweep: missing sweep file" panel --from-sweep no_sweep.toml --rows mixture --cols dipole_ratio --out p.png
 
+heading "Deep TOML keys (were SIGSEGV): refused before parsing, naming the line"
+deep_key=$(printf 'a.%.0s' $(seq 59999))a
+printf '[scene]\n%s = 1\n' "$deep_key" > deep_key.toml
+try 2 "deep_key.toml:2: a key of more than 100 dotted parts" "run: one key of 60000 dotted parts (120 kB, under the 4 MiB cap)" run deep_key.toml
+printf '# a scene\n[%s]\nx = 1\n' "$deep_key" > deep_table.toml
+try 2 "deep_table.toml:2: a key of more than 100 dotted parts" "run: a table header of 60000 parts" run deep_table.toml
+printf '[[%s]]\nx = 1\n' "$deep_key" > deep_array_table.toml
+try 2 "deep_array_table.toml:1: a key of more than 100 dotted parts" "run: an array-of-tables header of 60000 parts" run deep_array_table.toml
+printf 'x = %s1%s\n' "$(printf '[%.0s' $(seq 60000))" "$(printf ']%.0s' $(seq 60000))" > deep_nest.toml
+try 2 "deep_nest.toml:1:" "run: an array nested 60000 deep" run deep_nest.toml
+printf '[sweep]\nmixture = ["DD"]\n%s = 1\n' "$deep_key" > sw_deep.toml
+try 2 "sw_deep.toml:3: a key of more than 100 dotted parts" "sweep: a key of 60000 parts" sweep sw_deep.toml --dry-run
+printf "${grid}"'%s = 1\n' "$deep_key" > p_deep.toml
+try 2 "p_deep.toml:4: a key of more than 100 dotted parts" "panel: a key of 60000 parts" panel p_deep.toml --out p.png
+mkdir -p ck_deep; cp ck_key/a.toml ck_deep/; printf '%s = 1\n' "$deep_key" > ck_deep/check.toml
+try 2 "ck_deep/check.toml:1: a key of more than 100 dotted parts" "check.toml: a key of 60000 parts" check ck_deep
+try 2 "--set scene.n_grains" "--set: an inline table with a key of 60000 parts" run --set "scene.n_grains={$deep_key=1}"
+
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2

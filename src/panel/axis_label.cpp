@@ -5,6 +5,7 @@
 #include <array>
 
 #include "core/number_text.hpp"
+#include "core/toml_file.hpp"
 
 namespace mg::panel {
 namespace {
@@ -47,12 +48,9 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 9> kUnitSuff
 }  // namespace
 
 std::string value_text(std::string_view toml_value) {
-  toml::table t;
-  try {
-    t = toml::parse("v = " + std::string(toml_value));
-  } catch (const toml::parse_error&) {
-    return std::string(toml_value);
-  }
+  const auto parsed = try_parse_toml("v = " + std::string(toml_value));
+  if (!parsed) return std::string(toml_value);
+  const toml::table& t = *parsed;
   const toml::node& v = *t.get("v");
   if (auto s = v.value_exact<std::string>()) return *s;
   if (auto i = v.value_exact<std::int64_t>()) return std::to_string(*i);

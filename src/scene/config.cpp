@@ -308,12 +308,8 @@ void apply_override(toml::table& root, const Override& ov, std::map<std::string,
   // "v = 1\nx = 2" would parse as two keys and drop the second silently.
   if (value.find_first_of("\n\r") != std::string::npos)
     throw InputError(one_line(origin + ": " + excerpt(key) + ": the value holds a line break (one value per --set)"));
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", value}};  // a bare word is a string: --set scene.mixture=TT
-  }
+  // A bare word is a string: --set scene.mixture=TT
+  toml::table parsed = try_parse_toml("v = " + value).value_or(toml::table{{"v", value}});
   const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
   if (!root.contains(section)) {
     root.insert(section, toml::table{});
