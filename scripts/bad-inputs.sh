@@ -51,19 +51,40 @@ heading() { rows+=("" "### $1" "" "| Bad input | Command | Exit | What magrains 
 # The state of the scratch folder: every file with its content hash, every folder.
 snapshot() { { find . -mindepth 1 -type d | sort; find . -type f -print0 | sort -z | xargs -0 -r md5sum; } 2>/dev/null; }
 expect_files=same  # "same": the scratch folder must be unchanged; "any": the case checks itself
+# in_shard: counts a case; true when it is this shard's.
+in_shard() {
+  case_index=$((case_index + 1))
+  if [ "$follows" -eq 1 ]; then follows=0; else shard_slot=$((shard_slot + 1)); fi
+  [ $(( (shard_slot - 1) % shard_n )) -eq $((shard_i - 1)) ]
+}
+# What was said on stderr, progress lines (redrawn with \r, or "<label> [###...]" / "<label>
+# done in ...") left out: they are not messages.
+messages() { printf '%s\n' "$1" | tr '\r' '\n' | grep -Ev '^[A-Za-z0-9_ -]* \[[#.]*\]|^[A-Za-z0-9_ -]* done in |^$' || true; }
+# record MARK WHAT RC SAID ARGS...: the row of a case (and its failure, from problems[]).
+record() {
+  local mark=$1 what=$2 rc=$3 said=$4; shift 4
+  cases=$((cases + 1))
+  if [ "${#problems[@]}" -gt 0 ]; then
+    failed=$((failed + 1))
+    mark=" **FAILED: $(IFS=';'; echo "${problems[*]}")**"
+    failures+=("$what: ${problems[*]}")
+  fi
+  local cmd="magrains"
+  for a in "$@"; do
+    case $a in *[[:space:]]*|"") cmd+=" '$(md_cell "$a")'" ;; *) cmd+=" $(md_cell "$a")" ;; esac
+  done
+  rows+=("| $(md_cell "$what") | \`$cmd\` | $rc$mark | $(md_cell "${said:-(nothing)}") |")
+}
 # try RC CULPRIT DESCRIPTION ARGS...: runs magrains ARGS... and asserts the exit status RC,
 # one line naming CULPRIT (a fixed string), and the files left.
 try() {
   local want=$1 culprit=$2 what=$3; shift 3
-  case_index=$((case_index + 1))
-  if [ "$follows" -eq 1 ]; then follows=0; else shard_slot=$((shard_slot + 1)); fi
-  [ $(( (shard_slot - 1) % shard_n )) -eq $((shard_i - 1)) ] || return 0  # another shard's case
-  local before after rc=0 err problems=()
+  in_shard || return 0  # another shard's case
+  local before after rc=0 err said lines
+  problems=()
   [ "$expect_files" = same ] && before=$(snapshot)
   err=$(timeout 120 "$bin" "$@" 2>&1 >/dev/null) || rc=$?
-  # Progress lines (redrawn with \r, or "<label> [###...]" / "<label> done in ...") are not messages.
-  local said lines
-  said=$(printf '%s\n' "$err" | tr '\r' '\n' | grep -Ev '^[A-Za-z0-9_ -]* \[[#.]*\]|^[A-Za-z0-9_ -]* done in |^$' || true)
+  said=$(messages "$err")
   lines=$(printf '%s' "$said" | grep -c '' || true)
   [ "$rc" -eq 124 ] && problems+=("hung (killed after 120 s)")
   [ "$rc" -ne "$want" ] && problems+=("exit $rc, expected $want")
@@ -79,19 +100,28 @@ try() {
     after=$(snapshot)
     [ "$before" = "$after" ] || problems+=("files changed: $( (diff <(printf '%s\n' "$before") <(printf '%s\n' "$after") || true) | grep '^[<>]' | head -3 | tr '\n' ' ')")
   fi
-  cases=$((cases + 1))
   local mark=""
   [ "$want" -eq 0 ] && mark=" (warned)"
-  if [ "${#problems[@]}" -gt 0 ]; then
-    failed=$((failed + 1))
-    mark=" **FAILED: $(IFS=';'; echo "${problems[*]}")**"
-    failures+=("$what: ${problems[*]}")
-  fi
-  local cmd="magrains"
-  for a in "$@"; do
-    case $a in *[[:space:]]*|"") cmd+=" '$(md_cell "$a")'" ;; *) cmd+=" $(md_cell "$a")" ;; esac
-  done
-  rows+=("| $(md_cell "$what") | \`$cmd\` | $rc$mark | $(md_cell "${said:-(nothing)}") |")
+  record "$mark" "$what" "$rc" "$said" "$@"
+}
+# holds RC CHECK DESCRIPTION ARGS...: a hostile case magrains must get through: exit RC in
+# time (no hang, no signal), and CHECK (shell code run afterwards in the scratch folder; $out
+# holds what magrains printed on stdout) true, e.g. no file written through a planted symlink.
+# The files are the case's own (CHECK looks at them). The last column is the last line said on
+# stderr. A row marked (held).
+holds() {
+  local want=$1 check=$2 what=$3; shift 3
+  in_shard || return 0
+  local rc=0 said errf
+  problems=()
+  errf=$(mktemp)
+  out=$(timeout 120 "$bin" "$@" 2>"$errf") || rc=$?
+  said=$(messages "$(cat "$errf")" | tail -n 1)
+  rm -f "$errf"
+  [ "$rc" -eq 124 ] && problems+=("hung (killed after 120 s)")
+  [ "$rc" -ne "$want" ] && problems+=("exit $rc, expected $want")
+  (eval "$check") || problems+=("did not hold: $check")
+  record " (held)" "$what" "$rc" "$said" "$@"
 }
 # file NAME TEXT: writes an input file (printf format, so \n is a newline).
 file() { printf "$2" > "$1"; }
@@ -596,6 +626,105 @@ try 2 "--fix mix_ratio: expected KEY=VALUE" "panel --from-sweep: --fix without a
 try 2 "--from-sweep: give --rows KEY and --cols KEY" "panel --from-sweep without --cols" panel --from-sweep p_sweep.toml --rows mixture --out p.png
 try 2 "no_sweep.toml: cannot open sweep file" "panel --from-sweep: missing sweep file" panel --from-sweep no_sweep.toml --rows mixture --cols dipole_ratio --out p.png
 
+# The hostile pass (issue 28): planted symlinks, FIFOs, deep keys, injection, other scenes.
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > sw_fast.toml
+point=DD_mu1_phi1_seed01  # the one folder of sw_fast.toml
+"$bin" sweep sw_fast.toml --out sw_done 2>/dev/null
+printf 'precious\n' > victim.txt
+mkdir -p decoy
+# plant [-t] DIR NAME...: DIR made; a symlink to victim.txt at each DIR/NAME (not with -t:
+# where the file must not be there before); and, for the next 300 process ids P, dangling
+# symlinks DIR/.NAME.tmp.P and DIR/.probe.tmp.P into decoy/: the names every writer opened,
+# following links, before temporary names became random. A write through any of them creates
+# a file in decoy/ or changes victim.txt. One ln for all, so that planting uses up no process
+# ids.
+plant() {
+  local at_names=1 dir n p i links=()
+  [ "$1" = -t ] && { at_names=0; shift; }
+  dir=$1; shift
+  mkdir -p "$dir"
+  p=$(sh -c 'echo $$')
+  for n in "$@" probe; do for ((i = p; i < p + 300; i++)); do links+=("$tmp/decoy/.$n.tmp.$i"); done; done
+  ln -s "${links[@]}" "$dir/"
+  if [ "$at_names" -eq 1 ]; then for n in "$@"; do ln -s "$tmp/victim.txt" "$dir/$n"; done; fi
+}
+# untouched DIR NAME...: nothing was written through a planted link (decoy/ empty, victim.txt
+# as it was) and each DIR/NAME is now a regular file, not the link.
+untouched() {
+  local dir=$1 n; shift
+  [ -z "$(ls -A decoy)" ] && [ "$(cat victim.txt)" = precious ] || return 1
+  for n in "$@"; do [ -f "$dir/$n" ] && [ ! -L "$dir/$n" ] || return 1; done
+}
+
+heading "Planted symlinks: no write through them (temporary names random, created exclusively)"
+plant s_png x.png
+holds 0 'untouched s_png x.png' "render PNG: symlinks at the output and at its old temporary names .x.png.tmp.PID" render run1 --out s_png/x.png
+plant s_svg x.svg
+holds 0 'untouched s_svg x.svg' "render SVG into a folder of planted symlinks" render run1 --out s_svg/x.svg
+plant s_pdf x.pdf
+holds 0 'untouched s_pdf x.pdf' "render PDF (Cairo opens the temporary path itself)" render run1 --out s_pdf/x.pdf
+plant s_mov m.mp4 p.png
+holds 0 'untouched s_mov m.mp4 p.png' "movie and its poster (libavformat opens the temporary path itself)" movie "${fast[@]}" --size 64x48 --out s_mov/m.mp4 --poster s_mov/p.png
+plant s_run config.toml final.xyz summary.json trajectory.xyz series.csv
+holds 0 'untouched s_run config.toml final.xyz summary.json trajectory.xyz' "run: config.toml, trajectory.xyz and the rest of the run folder" run "${fast[@]}" --set output.trajectory_every_steps=10 --out s_run
+plant s_col results.csv aggregate.csv cluster_sizes.csv series_aggregate.csv
+holds 0 'untouched s_col results.csv aggregate.csv cluster_sizes.csv series_aggregate.csv' "collect: the four tables" collect sw_done --out s_col
+if command -v gnuplot >/dev/null; then
+  plant s_plot f.png f.dat f.gp
+  holds 0 'untouched s_plot f.png f.dat f.gp' "plot: the figure, its data and script (gnuplot writes the temporary path)" plot sw_done/aggregate.csv --out s_plot/f.png
+fi
+mkdir -p ck_sym; printf '[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > ck_sym/a.toml
+plant ck_sym/check-out report.html
+plant -t ck_sym a.golden.png a.golden.json
+holds 0 'untouched ck_sym/check-out report.html && untouched ck_sym a.golden.png a.golden.json' "check --update: the report and the goldens" check ck_sym --update
+plant s_bench
+links=()
+p=$(sh -c 'echo $$')
+for ((i = p; i < p + 300; i++)); do
+  links+=("$tmp/decoy/.magrains_bench_${i}_encode.mp4.tmp.$i" "$tmp/decoy/.magrains_bench_${i}_pipeline.mp4.tmp.$i")
+done
+ln -s "${links[@]}" s_bench/
+TMPDIR=$tmp/s_bench
+export TMPDIR
+holds 0 'untouched s_bench && [ -z "$(find s_bench -type f)" ]' "bench-video with TMPDIR full of planted symlinks (its movies in TMPDIR)" bench-video --quick --frames 10
+unset TMPDIR
+plant s_dry
+holds 0 'untouched s_dry && [ -z "$(find s_dry -type f)" ]' "sweep --dry-run: the writability probe .probe.tmp.PID (truncated the link's target)" sweep sw_fast.toml --out s_dry --dry-run
+mkdir -p sw_link other_folder; printf 'kept\n' > other_folder/summary.json; ln -s ../other_folder "sw_link/$point"
+try 1 "sw_link/$point: is a symlink, not a run folder of its own" "sweep: a run folder that is a symlink to another folder (had that folder's files replaced)" sweep sw_fast.toml --out sw_link
+
+heading "FIFOs and devices where a file is expected: refused at once, never waited on"
+cp -r run1 f_sum; rm f_sum/summary.json; mkfifo f_sum/summary.json
+try 2 "f_sum: not a finished run folder (summary.json is not a regular file)" "render: summary.json a FIFO (hung)" render f_sum --out x.png
+try 2 "f_sum: not a finished run folder (summary.json is not a regular file)" "analyse: summary.json a FIFO (hung)" analyse f_sum
+try 2 "f_sum: not a finished run folder (summary.json is not a regular file)" "render --time: summary.json a FIFO" render f_sum --time 0 --out x.png
+cp -r run1 f_cfg; rm f_cfg/config.toml; mkfifo f_cfg/config.toml
+try 2 "f_cfg: not a finished run folder (config.toml is not a regular file)" "render: config.toml a FIFO (hung)" render f_cfg --out x.png
+cp -r run1 f_xyz; rm f_xyz/final.xyz; mkfifo f_xyz/final.xyz
+try 2 "f_xyz: not a finished run folder (final.xyz is not a regular file" "render: final.xyz a FIFO" render f_xyz --out x.png
+cp -r run1 f_zero; rm f_zero/summary.json; ln -s /dev/zero f_zero/summary.json
+try 2 "f_zero: not a finished run folder (summary.json is not a regular file)" "analyse: summary.json is /dev/zero (read until memory ran out)" analyse f_zero
+cp -r run1 f_big; truncate -s 17M f_big/summary.json
+try 2 "f_big: not a finished run folder (summary.json is larger than 16 MiB)" "analyse: a 17 MB summary.json (size cap)" analyse f_big
+cp -r sw_done sw_hfifo; rm "sw_hfifo/$point/config.hash"; mkfifo "sw_hfifo/$point/config.hash"
+try 2 "sw_hfifo: no finished sweep runs found" "collect: config.hash a FIFO (hung)" collect sw_hfifo
+cp -r sw_done sw_sfifo; rm "sw_sfifo/$point/summary.json"; mkfifo "sw_sfifo/$point/summary.json"
+holds 0 "[ -f sw_sfifo/$point/summary.json ] && [ ! -p sw_sfifo/$point/summary.json ]" "sweep resume: summary.json a FIFO (hung, and ignored SIGTERM): the run is redone" sweep sw_fast.toml --out sw_sfifo
+mkdir -p p_fifo_runs/old; mkfifo p_fifo_runs/old/config.toml
+printf 'rows = { key = "scene.mixture", values = ["DD"] }\ncolumns = { key = "scene.mix_ratio", values = [1.0] }\nruns = "p_fifo_runs"\nreuse = ["p_fifo_runs"]\nfix = { "scene.n_grains" = 20, "stop.t_max_s" = 0.3, "propulsion.t_off_s" = 0.2 }\n' > p_fifo.toml
+holds 0 '[ -f p_fifo.png ] && [ -p p_fifo_runs/old/config.toml ]' "panel --reuse: a FIFO config.toml among the runs searched (hung)" panel p_fifo.toml --out p_fifo.png
+mkdir -p ck_fifo; cp ck_sym/a.toml ck_fifo/; "$bin" check ck_fifo --update >/dev/null 2>&1
+rm ck_fifo/a.golden.png; mkfifo ck_fifo/a.golden.png
+holds 2 'grep -q "ck_fifo/a.golden.png: not a regular file" <<<"$out"' "check: the golden PNG a FIFO (hung)" check ck_fifo
+mkdir -p ck_jfifo; cp ck_sym/a.toml ck_jfifo/; "$bin" check ck_jfifo --update >/dev/null 2>&1
+rm ck_jfifo/a.golden.json; mkfifo ck_jfifo/a.golden.json
+holds 2 'grep -q "ck_jfifo/a.golden.json: not a regular file" <<<"$out"' "check: the golden JSON a FIFO (hung)" check ck_jfifo
+mkdir -p font_fifos; for f in DejaVuSans.ttf DejaVuSans-Bold.ttf DejaVuSans-Oblique.ttf; do mkfifo "font_fifos/$f"; done
+export MAGRAINS_FONT_DIR=$tmp/font_fifos
+try 1 "font_fifos/DejaVuSans-Bold.ttf: not a regular file" "render: the fonts in MAGRAINS_FONT_DIR FIFOs (hung)" render run1 --out x.png
+try 1 "font_fifos/DejaVuSans-Bold.ttf: not a regular file" "render PDF: the fonts FIFOs (Cairo's faces)" render run1 --out x.pdf
+unset MAGRAINS_FONT_DIR
+
 heading "Deep TOML keys (were SIGSEGV): refused before parsing, naming the line"
 deep_key=$(printf 'a.%.0s' $(seq 59999))a
 printf '[scene]\n%s = 1\n' "$deep_key" > deep_key.toml
@@ -614,6 +743,21 @@ mkdir -p ck_deep; cp ck_key/a.toml ck_deep/; printf '%s = 1\n' "$deep_key" > ck_
 try 2 "ck_deep/check.toml:1: a key of more than 100 dotted parts" "check.toml: a key of 60000 parts" check ck_deep
 try 2 "--set scene.n_grains" "--set: an inline table with a key of 60000 parts" run --set "scene.n_grains={$deep_key=1}"
 
+heading "Tables replaced as one set"
+printf '[sweep]\nmixture = ["TT"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n[output]\nseries_every_steps = 10\n' > sw_series.toml
+"$bin" sweep sw_series.toml --out sw_series 2>/dev/null
+mkdir -p full_tables
+if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs full_tables 2>/dev/null; then
+  mounts+=("$tmp/full_tables")
+  # The old tables of one folder, then a disk with one free page: the new results.csv,
+  # aggregate.csv and cluster_sizes.csv would each fit (one page, freed again by the rename),
+  # the new series_aggregate.csv (two pages) would not.
+  "$bin" collect sw_done --out full_tables/t 2>/dev/null
+  cat /dev/zero > full_tables/filler 2>/dev/null || true
+  truncate -s -4096 full_tables/filler
+  try 1 "No space left on device" "collect: the disk fills while the four tables are replaced (left three new beside an old series_aggregate.csv)" collect sw_series --out full_tables/t
+fi
+
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2
@@ -630,7 +774,9 @@ if [ "$check_only" -eq 0 ]; then
     echo "line or flag at fault, and the files left: the scratch folder byte for byte as before the"
     echo "case, unless the row says otherwise. Progress lines are left out of the last column; ⏎"
     echo "marks a line break. A row marked (warned) was accepted on purpose, with a warning as its"
-    echo "first line; a row marked **FAILED** says what did not hold."
+    echo "first line; a row marked (held) is a hostile case magrains must get through with a check"
+    echo "of its own (no file written through a planted symlink, no wait on a FIFO, ...); a row"
+    echo "marked **FAILED** says what did not hold."
     echo
     echo "Cases: $cases. Failed: $failed."
     printf '%s\n' "${rows[@]}"

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace mg::check {
 namespace {
@@ -124,11 +124,7 @@ Figures parse_golden_json(std::string_view text, const std::string& source) {
 }
 
 Figures read_golden_json(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read golden figures file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_golden_json(text.str(), path.string());
+  return parse_golden_json(read_text_file(path, "golden figures file", kMaxRunRecordBytes), path.string());
 }
 
 std::vector<FigureRow> compare_figures(const Figures& a, const Figures& g, const Tolerances& t) {

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
+#include "run/batch.hpp"
 #include "sweep/results_table.hpp"
 #include "sweep/run_record.hpp"
 #include "sweep/sweep_points.hpp"
@@ -17,6 +18,15 @@
 #include "sweep/sweep_spec.hpp"
 
 namespace mg::cli {
+
+namespace {
+
+// Found before the sweep starts: a point's folder that is a symlink is refused.
+void check_point_folders(const std::vector<sweep::SweepPoint>& points, const std::string& out) {
+  for (const auto& p : points) run::refuse_symlinked_run_folder(std::filesystem::path(out) / p.name);
+}
+
+}  // namespace
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("sweep", "Run every point of a sweep file in parallel; resumable and shardable");
@@ -45,6 +55,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     // Every point that cannot run is found now, in a dry run too, not halfway through.
     sweep::check_placement(points, a->file);
     check_directory_writable(a->out);
+    check_point_folders(points, a->out);
     if (a->dry_run) {
       for (const auto& p : points) std::printf("%s\n", p.name.c_str());
       exit_code = 0;

@@ -21,7 +21,7 @@ RunIndex::RunIndex(const std::vector<fs::path>& roots, int max_depth) {
     while (!todo.empty()) {
       auto [dir, depth] = todo.back();
       todo.pop_back();
-      if (const auto config = read_whole_file(dir / "config.toml")) {
+      if (const auto config = read_whole_file(dir / "config.toml", kMaxRunRecordBytes)) {
         by_hash_.emplace(fnv1a_hex(*config), dir);
         ++candidates_;
         continue;
@@ -44,7 +44,7 @@ std::optional<fs::path> RunIndex::find(const std::string& config_hash) const {
 }
 
 RunFigures read_run_figures(const fs::path& dir) {
-  const auto text = read_whole_file(dir / run::kSummaryFile);
+  const auto text = read_whole_file(dir / run::kSummaryFile, kMaxRunRecordBytes);
   try {
     if (!text) throw std::runtime_error("no summary.json");
     const auto j = nlohmann::json::parse(*text);

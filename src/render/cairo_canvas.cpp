@@ -26,12 +26,15 @@ cairo_font_face_t* cairo_face(const FontAtlas& fonts, FontFace f) {
   static std::mutex mutex;
   static FT_Library library = nullptr;
   static std::map<std::string, cairo_font_face_t*> faces;
+  static std::map<std::string, std::string> bytes;  // the font files FreeType reads from
   std::lock_guard lock(mutex);
   const std::string path = fonts.font_file(f).string();
   if (auto it = faces.find(path); it != faces.end()) return it->second;
   if (!library && FT_Init_FreeType(&library)) throw RuntimeFailure("FreeType: cannot initialise the library");
+  const std::string& data = bytes[path] = read_font_file(path);
   FT_Face ft = nullptr;
-  if (FT_New_Face(library, path.c_str(), 0, &ft)) throw RuntimeFailure("cannot load font " + path);
+  if (FT_New_Memory_Face(library, reinterpret_cast<const FT_Byte*>(data.data()), static_cast<FT_Long>(data.size()), 0, &ft))
+    throw RuntimeFailure("cannot load font " + path);
   return faces[path] = cairo_ft_font_face_create_for_ft_face(ft, 0);
 }
 
@@ -138,19 +141,34 @@ std::string draw_reporting(cairo_t* cr, const DrawList& list, int width, int hei
 void write_pdf(const std::filesystem::path& path, const DrawList& list, int width, int height,
                const Rgba& background, const FontAtlas& fonts, double dpi) {
   const double pt_per_px = dpi > 0 ? 72.0 / dpi : 1.0;
-  produce_file_atomically(path, [&](const std::filesystem::path& tmp) {
-    cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), width * pt_per_px, height * pt_per_px);
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "magrains");
-    cairo_t* cr = cairo_create(surface);
-    cairo_scale(cr, pt_per_px, pt_per_px);
-    std::string error = draw_reporting(cr, list, width, height, background, fonts);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    const cairo_status_t status = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    if (error.empty() && status != CAIRO_STATUS_SUCCESS) error = cairo_status_to_string(status);
-    if (!error.empty()) throw RuntimeFailure(path.string() + ": cannot write the PDF (" + error + ")");
-  });
+  // Cairo writes through our descriptor of the temporary file (never opening a path itself).
+  struct Sink {
+    TemporaryFile file;
+    std::string error;
+  } sink{TemporaryFile(path), ""};
+  auto write = [](void* closure, const unsigned char* data, unsigned int length) -> cairo_status_t {
+    auto* s = static_cast<Sink*>(closure);
+    try {
+      s->file.write(std::string_view(reinterpret_cast<const char*>(data), length));
+    } catch (const std::exception& e) {
+      if (s->error.empty()) s->error = e.what();
+      return CAIRO_STATUS_WRITE_ERROR;
+    }
+    return CAIRO_STATUS_SUCCESS;
+  };
+  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(write, &sink, width * pt_per_px, height * pt_per_px);
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "magrains");
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, pt_per_px, pt_per_px);
+  std::string error = draw_reporting(cr, list, width, height, background, fonts);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (!sink.error.empty()) throw RuntimeFailure(sink.error);  // "cannot write PATH: No space left on device"
+  if (error.empty() && status != CAIRO_STATUS_SUCCESS) error = cairo_status_to_string(status);
+  if (!error.empty()) throw RuntimeFailure(path.string() + ": cannot write the PDF (" + error + ")");
+  sink.file.commit(/*sync=*/true);
 }
 
 Image rasterise_with_cairo(const DrawList& list, int width, int height, const Rgba& background,

@@ -9,10 +9,12 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace mg::render {
 
 struct FontAtlas::Face {
+  std::string bytes;  // the font file, which FreeType reads from while the face lives
   FT_Face ft = nullptr;
   int size_px = 0;
   ~Face() {
@@ -77,6 +79,14 @@ std::vector<char32_t> decode_utf8(std::string_view s) {
   return out;
 }
 
+std::string read_font_file(const std::filesystem::path& path) {
+  try {
+    return read_text_file(path, "font file", std::size_t{64} << 20);
+  } catch (const InputError& e) {
+    throw RuntimeFailure("cannot load font " + std::string(e.what()) + " (install fonts-dejavu-core or set MAGRAINS_FONT_DIR)");
+  }
+}
+
 std::filesystem::path default_font_dir() {
   const char* env = std::getenv("MAGRAINS_FONT_DIR");
   return env && *env ? std::filesystem::path(env) : std::filesystem::path(MAGRAINS_DEFAULT_FONT_DIR);
@@ -101,7 +111,9 @@ FontAtlas::Face& FontAtlas::face(FontFace f, int size_px) {
   if (!slot) {
     slot = std::make_unique<Face>();
     const auto path = font_file(f);
-    if (FT_New_Face(static_cast<FT_Library>(library_), path.c_str(), 0, &slot->ft)) {
+    slot->bytes = read_font_file(path);
+    if (FT_New_Memory_Face(static_cast<FT_Library>(library_), reinterpret_cast<const FT_Byte*>(slot->bytes.data()),
+                           static_cast<FT_Long>(slot->bytes.size()), 0, &slot->ft)) {
       slot.reset();
       throw RuntimeFailure("cannot load font " + path.string() +
                            " (install fonts-dejavu-core or set MAGRAINS_FONT_DIR)");

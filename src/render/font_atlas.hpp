@@ -30,6 +30,11 @@ struct TextStyle {
 // of the build (default: Debian's /usr/share/fonts/truetype/dejavu).
 std::filesystem::path default_font_dir();
 
+// The bytes of a font file, for FT_New_Memory_Face (they must outlive the face). Read as a
+// regular file of at most 64 MiB: a FIFO or a device is refused, not waited on. Throws
+// RuntimeFailure "cannot load font PATH: WHY (install fonts-dejavu-core or set MAGRAINS_FONT_DIR)".
+std::string read_font_file(const std::filesystem::path& path);
+
 class FontAtlas {
  public:
   // Fonts from `font_dir` (DejaVuSans.ttf, -Bold, -Oblique). Throws RuntimeFailure naming a

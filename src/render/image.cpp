@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace mg::render {
 namespace {
@@ -70,9 +71,11 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
 }
 
 Image read_png(const std::filesystem::path& path) {
+  // Read through read_text_file: a FIFO, a device or a huge file is refused, not waited on.
+  const std::string bytes = read_text_file(path, "PNG image", std::size_t{256} << 20);
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+  if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size())) {
     std::string why = png.message;
     png_image_free(&png);
     throw InputError(path.string() + ": not a readable PNG (" + why + ")");

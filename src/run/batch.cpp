@@ -39,6 +39,11 @@ struct Ended {
 
 }  // namespace
 
+void refuse_symlinked_run_folder(const std::filesystem::path& dir) {
+  if (std::error_code ec; !dir.empty() && std::filesystem::is_symlink(dir, ec))
+    throw RuntimeFailure(dir.string() + ": is a symlink, not a run folder of its own (not written through)");
+}
+
 int default_jobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 bool job_finished(const BatchJob& job) {
@@ -68,6 +73,9 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
     wake.notify_one();
   };
 
+  // A run folder that is a symlink would have another folder's files replaced (or reused):
+  // refused before anything runs.
+  for (const BatchJob& job : jobs) refuse_symlinked_run_folder(job.dir);
   // A finished folder found now is reused without starting a worker for it.
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < jobs.size(); ++i) {

@@ -53,6 +53,11 @@ struct BatchOutcome {
   double run_cpu_s = 0;   // sum of their CPU seconds (the thread's CPU clock)
 };
 
+// Throws RuntimeFailure "DIR: is a symlink, not a run folder of its own" when `dir` is a
+// symlink: a run into it would replace (or reuse) another folder's files. run_batch refuses
+// such a job before anything runs; a command that prints first calls it earlier.
+void refuse_symlinked_run_folder(const std::filesystem::path& dir);
+
 // Runs the jobs. With stop_on_error, the first exception of a job is rethrown (its label
 // prefixed, InputError and RuntimeFailure keeping their kind) after every worker stopped.
 BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options);

@@ -20,6 +20,16 @@ const char* const kRequired[] = {"magrains_version", "mixture", "mix_ratio", "di
 const char* const kRequiredAnalysis[] = {"mean_degree", "mean_degree_type1", "mean_degree_type2", "edge_count",
                                          "cluster_count", "largest_cluster", "size_histogram", "shape_counts"};
 
+// The content of dir/name, or nullopt with `why` set: "no NAME" when it is missing, else
+// "NAME is not a regular file" (a FIFO, a device), "NAME is larger than N MiB", ...
+std::optional<std::string> read_run_file(const fs::path& dir, const std::string& name, std::size_t max_bytes,
+                                         std::string& why) {
+  std::string problem;
+  auto text = read_whole_file(dir / name, max_bytes, &problem);
+  if (!text) why = problem == "missing" ? "no " + name : name + " is " + problem;
+  return text;
+}
+
 }  // namespace
 
 void begin_run_folder(const fs::path& dir) {
@@ -49,8 +59,9 @@ void write_run_folder(const fs::path& dir, const RunResult& r,
 }
 
 std::optional<std::string> unfinished_reason(const fs::path& dir, const std::string& config_hash) {
-  const auto summary_text = read_whole_file(dir / kSummaryFile);
-  if (!summary_text) return "no " + std::string(kSummaryFile);
+  std::string why;
+  const auto summary_text = read_run_file(dir, kSummaryFile, kMaxRunRecordBytes, why);
+  if (!summary_text) return why;
   nlohmann::json s;
   try {
     s = nlohmann::json::parse(*summary_text);
@@ -63,8 +74,8 @@ std::optional<std::string> unfinished_reason(const fs::path& dir, const std::str
   if (!s["analysis"].is_object()) return std::string(kSummaryFile) + " lacks analysis";
   for (const char* k : kRequiredAnalysis)
     if (!s["analysis"].contains(k)) return std::string(kSummaryFile) + " lacks analysis." + k;
-  const auto config = read_whole_file(dir / "config.toml");
-  if (!config) return std::string("no config.toml");
+  const auto config = read_run_file(dir, "config.toml", kMaxRunRecordBytes, why);
+  if (!config) return why;
   if (!config_hash.empty() && fnv1a_hex(*config) != config_hash) return std::string("config.toml is of another scene");
   if (!s.contains("files")) {  // a summary of a version before the manifest
     if (!fs::exists(dir / "final.xyz")) return std::string("no final.xyz");
@@ -73,8 +84,8 @@ std::optional<std::string> unfinished_reason(const fs::path& dir, const std::str
   if (!s["files"].is_object()) return std::string(kSummaryFile) + ": files is not an object";
   for (const auto& [name, hash] : s["files"].items()) {
     if (!hash.is_string() || name.find('/') != std::string::npos) return std::string(kSummaryFile) + ": bad files entry";
-    const auto content = read_whole_file(dir / name);
-    if (!content) return "no " + name + " (summary.json names it)";
+    const auto content = read_run_file(dir, name, kMaxRunFileBytes, why);
+    if (!content) return why + " (summary.json names it)";
     if (fnv1a_hex(*content) != hash.get<std::string>()) return name + " does not match summary.json (another run's?)";
   }
   if (!s["files"].contains("config.toml") || !s["files"].contains("final.xyz"))

@@ -3,10 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "analysis/analysis_json.hpp"
@@ -19,52 +17,30 @@
 namespace mg::run {
 namespace {
 
-// Streams trajectory frames to a temporary file, renamed into place when the run ends. A
-// failed write (a full disk) stops the run at once with the system's reason, and the
-// temporary file is removed.
+// Streams trajectory frames to a temporary file (TemporaryFile: created exclusively), renamed
+// into place when the run ends. A failed write (a full disk) stops the run at once with the
+// system's reason, and the temporary file is removed.
 class TrajectoryWriter {
  public:
-  TrajectoryWriter(const std::filesystem::path& path, int every) : path_(path), every_(every) {
+  TrajectoryWriter(const std::filesystem::path& path, int every) : every_(every) {
     if (path.empty() || every <= 0) return;
     ensure_directory(path.parent_path().empty() ? "." : path.parent_path());
-    tmp_ = temporary_path_for(path);
-    out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_) fail(errno);
+    tmp_.emplace(path);
   }
   void maybe_write(const State& s) {
-    if (!out_.is_open() || s.step % every_ != 0) return;
-    io::write_xyz_frame(out_, s);
-    out_.flush();
-    if (!out_) fail(errno);
+    if (!tmp_ || s.step % every_ != 0) return;
+    std::ostringstream frame;
+    io::write_xyz_frame(frame, s);
+    tmp_->write(frame.str());
   }
   void close() {
-    if (!out_.is_open()) return;
-    out_.close();
-    if (!out_) fail(errno);
-    std::error_code ec;
-    std::filesystem::rename(tmp_, path_, ec);
-    if (ec) {
-      discard();
-      throw RuntimeFailure("cannot write " + path_.string() + ": " + ec.message());
-    }
+    if (tmp_) tmp_->commit();
+    tmp_.reset();
   }
-  ~TrajectoryWriter() { discard(); }
 
  private:
-  [[noreturn]] void fail(int err) {
-    discard();
-    throw RuntimeFailure("cannot write " + path_.string() + ": " + std::strerror(err ? err : EIO));
-  }
-  void discard() {
-    if (out_.is_open()) out_.close();
-    if (tmp_.empty()) return;
-    std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
-    tmp_.clear();
-  }
-  std::filesystem::path path_, tmp_;
   int every_;
-  std::ofstream out_;
+  std::optional<TemporaryFile> tmp_;
 };
 
 }  // namespace

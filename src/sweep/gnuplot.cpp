@@ -60,13 +60,13 @@ void render_with_gnuplot(const fs::path& png, PlotFormat format,
   write_file_atomically(script, saved.script);
   produce_file_atomically(png, [&](const fs::path& tmp) {
     const GnuplotFigure run = make(data.string(), tmp.string());
-    const fs::path run_script = temporary_path_for(dir / (stem + ".run.gp"));
-    write_file_atomically(run_script, run.script);
+    TemporaryFile run_script(dir / (stem + ".run.gp"));  // removed when it goes out of scope
+    run_script.write(run.script);
+    run_script.close();
     std::string log;
-    const int status = run_capture("gnuplot " + shell_quote(run_script.string()), log);
+    const int status = run_capture("gnuplot " + shell_quote(run_script.path().string()), log);
     std::error_code ec;
-    fs::remove(run_script, ec);
-    if (status != 0 || !fs::exists(tmp))
+    if (status != 0 || fs::file_size(tmp, ec) == 0 || ec)  // created empty: gnuplot wrote nothing
       throw RuntimeFailure("gnuplot failed on " + script.string() + ": " + first_line(log));
   });
 }

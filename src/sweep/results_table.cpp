@@ -196,10 +196,11 @@ std::vector<RunRecord> find_run_records(const std::vector<fs::path>& dirs, int* 
 void write_tables(const fs::path& out_dir, std::vector<RunRecord> records) {
   sort_records(records);
   ensure_directory(out_dir);
-  write_file_atomically(out_dir / "results.csv", results_csv(records));
-  write_file_atomically(out_dir / "aggregate.csv", aggregate_csv(records));
-  write_file_atomically(out_dir / "cluster_sizes.csv", cluster_sizes_csv(records));
-  write_file_atomically(out_dir / kSeriesAggregateFile, series_aggregate_csv(records));
+  // As one set: a full disk leaves the old four, never new ones beside an old one.
+  write_files_atomically({{out_dir / "results.csv", results_csv(records)},
+                          {out_dir / "aggregate.csv", aggregate_csv(records)},
+                          {out_dir / "cluster_sizes.csv", cluster_sizes_csv(records)},
+                          {out_dir / kSeriesAggregateFile, series_aggregate_csv(records)}});
 }
 
 }  // namespace mg::sweep

@@ -38,10 +38,10 @@ std::string point_json(const SweepPoint& p) {
 }
 
 std::optional<RunRecord> read_run_record(const fs::path& dir) {
-  const auto hash = read_whole_file(dir / kHashFile);
-  const auto config = read_whole_file(dir / "config.toml");
-  const auto point = read_whole_file(dir / kPointFile);
-  const auto summary = read_whole_file(dir / "summary.json");
+  const auto hash = read_whole_file(dir / kHashFile, kMaxRunRecordBytes);
+  const auto config = read_whole_file(dir / "config.toml", kMaxRunRecordBytes);
+  const auto point = read_whole_file(dir / kPointFile, kMaxRunRecordBytes);
+  const auto summary = read_whole_file(dir / "summary.json", kMaxRunRecordBytes);
   if (!hash || !config || !point || !summary || !run::run_folder_finished(dir)) return std::nullopt;
   if (trim(*hash) != fnv1a_hex(*config)) return std::nullopt;  // config.toml changed since the run
   RunRecord r;

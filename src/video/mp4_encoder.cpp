@@ -65,7 +65,6 @@ Mp4Encoder::Mp4Encoder(const fs::path& path, int width, int height, int fps, int
 Mp4Encoder::Mp4Encoder(const fs::path& path, int width, int height,
                        const EncoderSettings& settings)
     : path_(path),
-      tmp_path_(temporary_path_for(path)),
       width_(width),
       height_(height),
       settings_(settings),
@@ -91,7 +90,9 @@ Mp4Encoder::Mp4Encoder(const fs::path& path, int width, int height,
                      "' (ultrafast, superfast, veryfast, faster, fast, medium, slow, ...)");
 
   Impl& m = *impl_;
-  if (avformat_alloc_output_context2(&m.oc, nullptr, "mp4", tmp_path_.c_str()) < 0 || !m.oc)
+  tmp_ = std::make_unique<TemporaryFile>(path);
+  tmp_->close();  // libavformat opens it by name (and again for the faststart pass)
+  if (avformat_alloc_output_context2(&m.oc, nullptr, "mp4", tmp_->path().c_str()) < 0 || !m.oc)
     throw RuntimeFailure("video: libavformat has no MP4 muxer");
   m.ctx = avcodec_alloc_context3(codec);
   m.frame = av_frame_alloc();
@@ -130,7 +131,7 @@ Mp4Encoder::Mp4Encoder(const fs::path& path, int width, int height,
   if (int r = avcodec_parameters_from_context(m.st->codecpar, c); r < 0)
     throw RuntimeFailure("video: " + av_error_text(r));
 
-  if (int r = avio_open(&m.oc->pb, tmp_path_.c_str(), AVIO_FLAG_WRITE); r < 0)
+  if (int r = avio_open(&m.oc->pb, tmp_->path().c_str(), AVIO_FLAG_WRITE); r < 0)
     throw RuntimeFailure("cannot write " + path.string() + ": " + av_error_text(r));
   AVDictionary* opts = nullptr;
   av_dict_set(&opts, "movflags", "+faststart", 0);
@@ -207,9 +208,7 @@ void Mp4Encoder::finish() {
       throw RuntimeFailure("cannot write " + path_.string() + ": " + av_error_text(r));
     if (int r = avio_closep(&impl_->oc->pb); r < 0)
       throw RuntimeFailure("cannot write " + path_.string() + ": " + av_error_text(r));
-    std::error_code ec;
-    fs::rename(tmp_path_, path_, ec);
-    if (ec) throw RuntimeFailure("cannot write " + path_.string() + ": " + ec.message());
+    tmp_->commit();
   } catch (...) {
     abort();
     throw;
@@ -221,8 +220,7 @@ void Mp4Encoder::abort() noexcept {
   if (finished_ || aborted_) return;
   aborted_ = true;
   if (impl_ && impl_->oc && impl_->oc->pb) avio_closep(&impl_->oc->pb);
-  std::error_code ec;
-  fs::remove(tmp_path_, ec);
+  if (tmp_) tmp_->discard();
 }
 
 }  // namespace mg::video

@@ -10,7 +10,8 @@
 //   time base; every packet lasts one frame, so the duration is frames/fps.
 // - The index (moov atom) is written before the media data (movflags=+faststart), so the
 //   file starts playing before it is fully downloaded.
-// - Atomic: the file is written under mg::temporary_path_for(path) and renamed to `path`
+// - Atomic: the file is written under a mg::TemporaryFile beside `path` (an unpredictable
+//   name, created exclusively: a planted symlink is never written through) and renamed to `path`
 //   by a successful finish(). abort(), an exception or destruction without finish()
 //   removes it: a failed run leaves no corrupt file.
 // - Zero frames: finish() throws InputError "...: no frames to encode" and writes nothing.
@@ -20,6 +21,7 @@
 #include <memory>
 #include <string>
 
+#include "core/atomic_file.hpp"
 #include "video/color_convert.hpp"
 
 namespace mg::video {
@@ -65,7 +67,8 @@ class Mp4Encoder {
  private:
   struct Impl;
   void encode(bool flush);
-  std::filesystem::path path_, tmp_path_;
+  std::filesystem::path path_;
+  std::unique_ptr<TemporaryFile> tmp_;  // before impl_: removed after libavformat closed it
   int width_, height_;
   EncoderSettings settings_;
   int frames_ = 0;

@@ -50,7 +50,7 @@ TEST(HardeningAtomic, MovieKilledAtRandomMomentsLeavesOnlyCompleteMovieAndPoster
   const int frames = mg::video::probe_mp4(full / "m.mp4").frame_count;
   ASSERT_GT(frames, 100);
 
-  static const std::regex tmp(R"(\.(m\.mp4|p\.png)\.tmp\.[0-9]+)");
+  static const std::regex tmp(R"(\.(m\.mp4|p\.png)\.tmp\.[0-9a-z]{10})");
   mg::Rng rng(8);
   int killed = 0, complete = 0, temporaries = 0;
   int k = 0;

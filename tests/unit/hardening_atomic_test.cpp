@@ -2,7 +2,7 @@
 // name, either nothing or a complete file (config.toml and trajectory.xyz parse, final.xyz
 // reads with read_xyz_file, summary.json is JSON with the run's figures, series.csv is a
 // series table with rows), and otherwise only
-// hidden temporary files ".NAME.tmp.PID". The kill moments are pseudo-random (mg::Rng, fixed
+// hidden temporary files ".NAME.tmp.XXXXXXXXXX". The kill moments are pseudo-random (mg::Rng, fixed
 // seed) over the whole length of an uninterrupted run, measured first, so they fall in the
 // simulation, the trajectory stream and the final writes. Runs alternate between a fresh folder
 // and one holding a finished run, where a rename must replace a complete file by a complete file.

@@ -111,7 +111,7 @@ class TmpfsMount {
   bool mounted_ = false;
 };
 
-// The names a run folder may hold, and its temporary names ".NAME.tmp.PID".
+// The names a run folder may hold, and its temporary names ".NAME.tmp.XXXXXXXXXX".
 inline const std::vector<std::string>& run_file_names() {
   static const std::vector<std::string> names = {"config.toml", "final.xyz", "summary.json", "trajectory.xyz",
                                                  "series.csv"};
@@ -125,7 +125,7 @@ inline bool another_kill(int attempts, int killed, int planned) {
 }
 
 inline bool is_temporary_name(const std::string& name) {
-  static const std::regex tmp(R"(\.(config\.toml|final\.xyz|summary\.json|trajectory\.xyz|series\.csv)\.tmp\.[0-9]+)");
+  static const std::regex tmp(R"(\.(config\.toml|final\.xyz|summary\.json|trajectory\.xyz|series\.csv)\.tmp\.[0-9a-z]{10})");
   return std::regex_match(name, tmp);
 }
 
