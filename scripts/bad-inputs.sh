@@ -743,6 +743,14 @@ mkdir -p ck_deep; cp ck_key/a.toml ck_deep/; printf '%s = 1\n' "$deep_key" > ck_
 try 2 "ck_deep/check.toml:1: a key of more than 100 dotted parts" "check.toml: a key of 60000 parts" check ck_deep
 try 2 "--set scene.n_grains" "--set: an inline table with a key of 60000 parts" run --set "scene.n_grains={$deep_key=1}"
 
+heading "Strings of summary.json into the tables: checked against the schema, every cell RFC 4180"
+cp -r sw_done sw_mix; sed -i 's/"mixture": "DD"/"mixture": "DD\\n=cmd|'"'"' \/C calc'"'"'!A0,x"/' "sw_mix/$point/summary.json"
+try 2 "sw_mix/$point/summary.json: mixture \"DD\\n=cmd" "collect: a mixture with a newline, a formula and a comma (was a formula line in results.csv)" collect sw_mix
+cp -r sw_done sw_stop; sed -i 's/"stop_reason": "[a-z_]*"/"stop_reason": "t_max,@SUM(1+1)"/' "sw_stop/$point/summary.json"
+try 2 "sw_stop/$point/summary.json: stop_reason \"t_max,@SUM(1+1)\" is not one of" "collect: a stop_reason with a comma and a formula (added a cell)" collect sw_stop
+cp run1/final.xyz '=cmd|calc.xyz'
+holds 0 'grep -q "^'"'"'=cmd|calc.xyz," <<<"$out" && ! grep -q "^=cmd" <<<"$out"' "analyse: a state file named =cmd|calc.xyz (started a CSV row on stdout with a formula)" analyse '=cmd|calc.xyz'
+
 heading "Tables replaced as one set"
 printf '[sweep]\nmixture = ["TT"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n[output]\nseries_every_steps = 10\n' > sw_series.toml
 "$bin" sweep sw_series.toml --out sw_series 2>/dev/null
@@ -757,6 +765,14 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs full_tables 2>/dev/n
   truncate -s -4096 full_tables/filler
   try 1 "No space left on device" "collect: the disk fills while the four tables are replaced (left three new beside an old series_aggregate.csv)" collect sw_series --out full_tables/t
 fi
+
+heading "Injection into reports"
+mkdir -p ck_js; printf '[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > 'ck_js/javascript:alert(document.domain).toml'
+holds 0 'grep -q "href=\"../javascript%3Aalert" ck_js/check-out/report.html && ! grep -q "href=\"javascript:" ck_js/check-out/report.html' "check: a scene file javascript:alert(document.domain).toml (a clickable javascript: link in report.html)" check ck_js --update
+mkdir -p ck_img; cp ck_sym/a.toml 'ck_img/<img src=x onerror=alert(1)>.toml'
+holds 0 '! grep -q "<img src=x" ck_img/r.md && grep -q "&lt;img src=x onerror=alert(1)&gt;" ck_img/r.md' "check --report .md: a scene named <img src=x onerror=alert(1)> (unescaped four times)" check ck_img --update --report ck_img/r.md
+file p_title.toml "${grid}"'title = "a\\u0001b\\u001b[31m"\n'
+try 2 'p_title.toml:4: title: string "a\x01b\x1b[31m" holds a control character' "panel: a title with control characters (an SVG that is not well-formed XML)" panel p_title.toml --out p.svg
 
 cd "$repo"
 if [ "$failed" -gt 0 ]; then

@@ -13,24 +13,31 @@ namespace {
 
 std::string escape_html(std::string_view s) { return escape_xml(s); }
 
-// Markdown table cells: pipes escaped, nothing else needed for our text.
+// Text from the inputs (scene names, messages, figures) in Markdown: HTML's & < > as
+// entities (Markdown passes raw HTML through) and the marks of links, code, emphasis and table
+// cells backslash-escaped, so a scene named "<img src=x onerror=alert(1)>" or
+// "[a](javascript:x)" is shown as typed.
 std::string escape_md(std::string_view s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (std::string_view("\\`*[]|").find(c) != std::string_view::npos) out += {'\\', c};
     else out += c;
   }
   return out;
 }
 
-// A link from the report's folder to `p`, with '/' separators (what browsers expect).
+// A link from the report's folder to `p`, with '/' separators (what browsers expect), as a URL
+// (url_of_path: "./" first, unsafe bytes percent-encoded).
 std::string link(const std::filesystem::path& p, const std::filesystem::path& report_dir) {
   std::error_code ec;
   const std::filesystem::path abs = std::filesystem::absolute(p, ec);
   const std::filesystem::path base = std::filesystem::absolute(report_dir.empty() ? "." : report_dir, ec);
   std::filesystem::path rel = abs.lexically_normal().lexically_relative(base.lexically_normal());
   if (rel.empty()) rel = abs;
-  return rel.generic_string();
+  return url_of_path(rel.generic_string());
 }
 
 bool is_bad(Verdict v) { return v == Verdict::Fail || v == Verdict::Missing || v == Verdict::Error; }
@@ -149,19 +156,19 @@ std::string report_html(const std::vector<CaseReport>& cases, const ReportContex
 std::string report_markdown(const std::vector<CaseReport>& cases, const ReportContext& ctx,
                             const std::filesystem::path& report_dir) {
   std::ostringstream os;
-  os << "# magrains check" << (ctx.update ? " --update" : "") << ": " << ctx.dir.string() << "\n\n"
+  os << "# magrains check" << (ctx.update ? " --update" : "") << ": " << escape_md(ctx.dir.string()) << "\n\n"
      << "**" << counts_line(cases) << "**\n\n"
-     << "Tolerances: " << tolerances_line(ctx.tolerances) << "  \nRenderer: " << ctx.renderer << "\n\n"
+     << "Tolerances: " << tolerances_line(ctx.tolerances) << "  \nRenderer: " << escape_md(ctx.renderer) << "\n\n"
      << "| scene | verdict | picture | messages |\n|---|---|---|---|\n";
   for (const CaseReport& c : cases) {
     std::string msgs;
     for (const std::string& m : c.messages) msgs += (msgs.empty() ? "" : "<br>") + escape_md(m);
-    os << "| [" << c.name << "](#" << c.name << ") | " << verdict_name(c.verdict) << " | "
+    os << "| [" << escape_md(c.name) << "](#" << percent_encode(c.name) << ") | " << verdict_name(c.verdict) << " | "
        << escape_md(c.image_summary) << " | " << msgs << " |\n";
   }
   for (const CaseReport& c : cases) {
-    os << "\n## " << c.name << "\n\n**" << verdict_name(c.verdict) << "**\n\n";
-    for (const std::string& m : c.messages) os << "- " << m << "\n";
+    os << "\n## " << escape_md(c.name) << "\n\n**" << verdict_name(c.verdict) << "**\n\n";
+    for (const std::string& m : c.messages) os << "- " << escape_md(m) << "\n";
     std::string pics;
     if (!c.golden_png.empty()) pics += "![golden](" + link(c.golden_png, report_dir) + ") ";
     if (!c.actual_png.empty()) pics += "![actual](" + link(c.actual_png, report_dir) + ") ";
@@ -170,8 +177,8 @@ std::string report_markdown(const std::vector<CaseReport>& cases, const ReportCo
     if (!c.figures.empty()) {
       os << "\n| figure | golden | actual | tolerance |\n|---|---|---|---|\n";
       for (const FigureRow& r : c.figures)
-        os << "| " << escape_md(r.name) << " | " << r.golden << " | " << (r.ok ? r.actual : "**" + r.actual + "**")
-           << " | " << r.tolerance << " |\n";
+        os << "| " << escape_md(r.name) << " | " << escape_md(r.golden) << " | "
+           << (r.ok ? escape_md(r.actual) : "**" + escape_md(r.actual) + "**") << " | " << escape_md(r.tolerance) << " |\n";
     }
   }
   return os.str();

@@ -16,4 +16,8 @@ std::string fnv1a_hex(std::string_view text) {
   return buf;
 }
 
+bool is_fnv1a_hex(std::string_view s) {
+  return s.size() == 16 && s.find_first_not_of("0123456789abcdef") == std::string_view::npos;
+}
+
 }  // namespace mg

@@ -80,6 +80,8 @@ GridSpec parse_grid_file(const fs::path& path) {
     if (const toml::node* n = t.get(key)) {
       if (!n->is_string()) bad(file, n, key, "expected a string");
       into = n->as_string()->get();
+      // A title goes into SVG and PDF text, where a control character is not well-formed XML.
+      if (has_control_character(into)) bad(file, n, key, "string " + toml_value_text(*n) + " holds a control character");
     }
   };
   str("title", g.title);

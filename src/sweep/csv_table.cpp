@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -41,10 +42,18 @@ std::string csv_number(double v) {
   return buf;
 }
 
+bool is_formula_cell(const std::string& s) {
+  if (s.empty() || std::string_view("=+-@\t\r").find(s[0]) == std::string_view::npos) return false;
+  char* end = nullptr;
+  (void)std::strtod(s.c_str(), &end);  // a number ("-0.5", "+1e3", "-inf") is not a formula
+  return end != s.c_str() + s.size();
+}
+
 std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  const std::string text = is_formula_cell(s) ? "'" + s : s;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
 

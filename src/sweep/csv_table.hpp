@@ -20,7 +20,12 @@ struct CsvTable {
 
 // A number as the sweep tables write it: "%.10g", "nan" for NaN.
 std::string csv_number(double v);
-// A CSV cell as written: quoted (quotes doubled) when it holds a comma, a quote or a newline.
+// Whether a text cell would be taken as a formula by a spreadsheet: it starts with = + - @, a
+// tab or a carriage return, and is not a number ("-0.5" is one, "-cmd" and "=1+2" are not).
+bool is_formula_cell(const std::string& s);
+// A text cell as written (RFC 4180): a formula cell neutralised by a leading ' (OWASP's
+// advice), then quoted (quotes doubled) when it holds a comma, a quote, a CR or an LF. The
+// one way every text cell of a table the tool writes is made.
 std::string csv_cell(const std::string& s);
 
 CsvTable parse_csv(std::string_view text, const std::string& source);

@@ -34,7 +34,7 @@ bool same_point(const RunRecord& a, const RunRecord& b) { return a.group_hash ==
 }  // namespace
 
 std::string point_cells(const RunRecord& r, const std::vector<std::string>& extras) {
-  std::string s = cell(r.group) + "," + r.mixture + "," + num(r.dipole_ratio) + "," + num(r.mix_ratio);
+  std::string s = cell(r.group) + "," + cell(r.mixture) + "," + num(r.dipole_ratio) + "," + num(r.mix_ratio);
   for (const auto& k : extras) s += "," + cell(axis_label(r, k));
   return s;
 }
@@ -87,7 +87,7 @@ std::string results_csv(const std::vector<RunRecord>& records) {
     for (int c = 0; c < 5; ++c) os << "," << r.shape_counts[c];
     os << "," << num(r.psi4) << "," << num(r.psi6) << "," << num(r.psi4_local) << "," << num(r.psi6_local) << ","
        << r.steps << "," << num(r.simulated_time_s) << ","
-       << r.stop_reason << "," << num(r.wall_seconds) << "," << num(r.cpu_seconds) << "," << cell(r.dir.filename().string()) << "\n";
+       << cell(r.stop_reason) << "," << num(r.wall_seconds) << "," << num(r.cpu_seconds) << "," << cell(r.dir.filename().string()) << "\n";
   }
   return os.str();
 }
@@ -123,7 +123,7 @@ std::string aggregate_csv(const std::vector<RunRecord>& records) {
     std::vector<const RunRecord*> ok;
     for (const RunRecord* r : g)
       if (r->stop_reason != "unstable") ok.push_back(r);
-    os << point_cells(*g.front(), extras) << "," << g.front()->group_hash << "," << ok.size() << ","
+    os << point_cells(*g.front(), extras) << "," << cell(g.front()->group_hash) << "," << ok.size() << ","
        << g.size() - ok.size();
     for (const auto& m : metrics) {
       std::vector<double> x;
@@ -157,7 +157,7 @@ std::string cluster_sizes_csv(const std::vector<RunRecord>& records) {
         grains += r->n_grains > 0 ? double(c) * s / r->n_grains : 0.0;
       }
       if (clusters == 0) continue;
-      os << point_cells(*g.front(), extras) << "," << g.front()->group_hash << "," << ok.size() << "," << s << ","
+      os << point_cells(*g.front(), extras) << "," << cell(g.front()->group_hash) << "," << ok.size() << "," << s << ","
          << num(clusters / ok.size()) << "," << num(grains / ok.size()) << "\n";
     }
   }

@@ -2,15 +2,27 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 
 #include "core/error.hpp"
+#include "core/fnv_hash.hpp"
 #include "core/text_file.hpp"
+#include "physics/simulation.hpp"
 #include "run/run_folder.hpp"
+#include "scene/config.hpp"
 #include "sweep/config_hash.hpp"
 
 namespace mg::sweep {
 namespace fs = std::filesystem;
 namespace {
+
+bool is_stop_reason_name(const std::string& s) {
+  using physics::StopReason;
+  for (StopReason x : {StopReason::None, StopReason::KineticEnergy, StopReason::AtRest, StopReason::TimeLimit,
+                       StopReason::Interrupted, StopReason::Unstable})
+    if (physics::stop_reason_name(x) == s) return true;
+  return false;
+}
 
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
@@ -84,6 +96,20 @@ std::optional<RunRecord> read_run_record(const fs::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError((dir / "summary.json").string() + ": unreadable run record (" + e.what() + ")");
   }
+  // The strings copied into the tables, checked against their schemas
+  // (docs/schemas/summary.schema.json, point.json as point_json() writes it).
+  auto refuse = [&](const char* file, const char* key, const std::string& value, const std::string& expected) {
+    throw InputError(one_line((dir / file).string() + ": " + key + " \"" + excerpt(value) + "\" is not " + expected));
+  };
+  if (std::find(kMixtures.begin(), kMixtures.end(), r.mixture) == kMixtures.end())
+    refuse("summary.json", "mixture", r.mixture, "one of DD, TT, DT, TD");
+  if (!is_stop_reason_name(r.stop_reason))
+    refuse("summary.json", "stop_reason", r.stop_reason, "one of none, kinetic_energy, at_rest, t_max, interrupted, unstable");
+  if (!is_fnv1a_hex(r.group_hash)) refuse(kPointFile, "point_hash", r.group_hash, "16 hexadecimal digits");
+  if (r.group.empty() || has_control_character(r.group)) refuse(kPointFile, "point", r.group, "a one-line name");
+  for (const auto& [key, label] : r.axes)
+    if (has_control_character(key) || has_control_character(label))
+      refuse(kPointFile, "axes", key + " = " + label, "a one-line key and label");
   return r;
 }
 

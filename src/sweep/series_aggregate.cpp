@@ -79,7 +79,7 @@ std::string series_aggregate_csv(const std::vector<RunRecord>& records) {
     for (const RunRecord* r : g)
       if (r->stop_reason != "unstable")
         if (auto s = read_run_series(r->dir)) runs.push_back(std::move(*s));
-    const std::string point = point_cells(*g.front(), extras) + "," + g.front()->group_hash + ",";
+    const std::string point = point_cells(*g.front(), extras) + "," + csv_cell(g.front()->group_hash) + ",";
     for (const SeriesPointRow& row : aggregate_series(runs)) {
       os << point << csv_number(row.t_s) << "," << row.n << "," << row.n_running;
       for (const SampleStats& s : row.stats)

@@ -1,5 +1,5 @@
 // The check report: every case listed with its verdict and messages, thumbnails linked
-// relative to the report's folder, HTML-escaped; the exit status 0/1/2.
+// relative to the report's folder ("./" first), HTML-escaped; the exit status 0/1/2.
 #include <gtest/gtest.h>
 
 #include "check/check_report.hpp"
@@ -45,8 +45,8 @@ TEST(CheckReport, HtmlListsCasesWithRelativeThumbnailsAndEscapes) {
   EXPECT_NE(html.find("2 scenes: 1 PASS, 1 FAIL"), std::string::npos);
   EXPECT_NE(html.find("tt&lt;seed&gt;"), std::string::npos);
   EXPECT_EQ(html.find("tt<seed>"), std::string::npos);
-  EXPECT_NE(html.find("src=\"tt.actual.png\""), std::string::npos);
-  EXPECT_NE(html.find("src=\"tt.diff.png\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"./tt.actual.png\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"./tt.diff.png\""), std::string::npos);
   EXPECT_NE(html.find("src=\"../scenes/dd_coulomb.golden.png\""), std::string::npos);
   EXPECT_NE(html.find("figures: clusters 30 -&gt; 31 (+-0)"), std::string::npos);
   EXPECT_NE(html.find("class=\"differs\""), std::string::npos);
@@ -61,7 +61,7 @@ TEST(CheckReport, MarkdownAndFileWrittenByExtension) {
   write_report(dir.path() / "out" / "r.md", cases, ctx);
   const std::string md = testing::read_text(dir.path() / "out" / "r.md");
   EXPECT_EQ(md.rfind("# magrains check --update", 0), 0u);
-  EXPECT_NE(md.find("![diff](tt.diff.png)"), std::string::npos);
+  EXPECT_NE(md.find("![diff](./tt.diff.png)"), std::string::npos);
   EXPECT_NE(md.find("| clusters | 30 | **31** | +-0 |"), std::string::npos);
   write_report(dir.path() / "r.html", cases, ctx);
   EXPECT_NE(testing::read_text(dir.path() / "r.html").find("<html>"), std::string::npos);
