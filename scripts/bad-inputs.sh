@@ -766,6 +766,18 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs full_tables 2>/dev/n
   try 1 "No space left on device" "collect: the disk fills while the four tables are replaced (left three new beside an old series_aggregate.csv)" collect sw_series --out full_tables/t
 fi
 
+heading "Runs of another scene: never taken as this one's"
+cp -r sw_done sw_other
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 21\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > sw_fast21.toml
+expect_files=any
+try 0 "sw_other: 1 finished runs of another scene are in the folders of this sweep's points (e.g. $point)" "sweep after a sweep of another scene into one --out (silently redid its finished runs)" sweep sw_fast21.toml --out sw_other
+expect_files=same
+cp -r run1 r_traj; "$bin" run "${fast[@]}" --set output.trajectory_every_steps=10 --out r_traj_other 2>/dev/null; cp r_traj_other/trajectory.xyz r_traj/
+try 2 "r_traj: trajectory.xyz is not in the manifest of summary.json" "render --time: a trajectory.xyz that is not the run's (drawn as its own)" render r_traj --time 0.1 --out x.png
+"$bin" run "${fast[@]}" --set output.trajectory_every_steps=10 --set scene.seed=7 --out r_traj_seed7 2>/dev/null
+cp -r r_traj_other r_traj_swapped; cp r_traj_seed7/trajectory.xyz r_traj_swapped/
+try 2 "r_traj_swapped: not a finished run folder (trajectory.xyz does not match summary.json" "render --time: the run's trajectory.xyz replaced" render r_traj_swapped --time 0.1 --out x.png
+
 heading "Injection into reports"
 mkdir -p ck_js; printf '[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > 'ck_js/javascript:alert(document.domain).toml'
 holds 0 'grep -q "href=\"../javascript%3Aalert" ck_js/check-out/report.html && ! grep -q "href=\"javascript:" ck_js/check-out/report.html' "check: a scene file javascript:alert(document.domain).toml (a clickable javascript: link in report.html)" check ck_js --update

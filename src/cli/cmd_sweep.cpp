@@ -21,9 +21,30 @@ namespace mg::cli {
 
 namespace {
 
-// Found before the sweep starts: a point's folder that is a symlink is refused.
+// Found before the sweep starts: a point's folder that is a symlink is refused, and a rerun
+// into folders holding another scene's finished runs redoes them: said, not silent.
 void check_point_folders(const std::vector<sweep::SweepPoint>& points, const std::string& out) {
   for (const auto& p : points) run::refuse_symlinked_run_folder(std::filesystem::path(out) / p.name);
+  const auto other = sweep::points_of_other_scenes(points, out);
+  if (other.empty()) return;
+  std::fprintf(stderr, "%s\n",
+               one_line("magrains: warning: " + out + ": " + std::to_string(other.size()) +
+                        " finished runs of another scene are in the folders of this sweep's points (e.g. " +
+                        other.front()->name + "); they are redone, replacing them (give another --out to keep them)")
+                   .c_str());
+}
+
+// Every run this sweep finished or found is in its folder at the end, unless another process
+// replaced it meanwhile (two sweeps of different scenes into one --out): then this sweep's
+// tables lack it, and that is an error, not exit 0.
+void refuse_replaced_runs(const std::vector<sweep::SweepPoint>& points, const std::string& out, std::size_t counted,
+                          const sweep::SweepOutcome& o) {
+  if (o.interrupted || o.abandoned > 0 || counted >= points.size()) return;
+  const auto other = sweep::points_of_other_scenes(points, out);
+  throw RuntimeFailure(one_line(
+      out + ": " + std::to_string(points.size() - counted) + " runs of this sweep were replaced meanwhile" +
+      (other.empty() ? std::string() : " by another scene's (e.g. " + other.front()->name + ")") +
+      ", left out of its tables: another sweep writes into the same folders; give each sweep its own --out"));
 }
 
 }  // namespace
@@ -81,13 +102,15 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     } else {
       std::vector<sweep::RunRecord> records;
       for (const auto& p : points)
-        if (auto r = sweep::read_run_record(std::filesystem::path(a->out) / p.name)) records.push_back(std::move(*r));
+        if (auto r = sweep::read_run_record(std::filesystem::path(a->out) / p.name); r && r->hash == p.hash)
+          records.push_back(std::move(*r));  // a folder of the point's name holding another scene's run is not counted
       const std::string tables = a->tables.empty() ? a->out : a->tables;
       sweep::write_tables(tables, records);
       std::fprintf(stderr,
                    "magrains: wrote %s/{results.csv,aggregate.csv,cluster_sizes.csv,series_aggregate.csv} "
                    "(%zu of %zu runs)\n",
                    tables.c_str(), records.size(), points.size());
+      refuse_replaced_runs(points, a->out, records.size(), o);
     }
     exit_code = o.interrupted ? kExitInterrupted : 0;
   });

@@ -47,6 +47,8 @@ TrajectoryMoment load_trajectory_moment(const std::filesystem::path& input, std:
   if (!std::filesystem::exists(xyz))
     throw InputError(folder ? input.string() + ": no trajectory.xyz (run with --set output.trajectory_every_steps=N)"
                             : input.string() + ": no such file");
+  if (folder)  // verified with the folder above when listed; one not listed is another run's
+    if (const auto why = run::unlisted_reason(input, run::kTrajectoryFile)) throw InputError(input.string() + ": " + *why);
   const std::vector<State> frames = io::read_xyz_frames(xyz);
   std::size_t k = 0;
   if (frame) {

@@ -5,15 +5,23 @@
 
 namespace mg {
 
-std::string fnv1a_hex(std::string_view text) {
-  std::uint64_t h = 14695981039346656037ull;
+void Fnv1a::update(std::string_view text) {
   for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
+    h_ ^= c;
+    h_ *= 1099511628211ull;
   }
+}
+
+std::string Fnv1a::hex() const {
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
   return buf;
+}
+
+std::string fnv1a_hex(std::string_view text) {
+  Fnv1a h;
+  h.update(text);
+  return h.hex();
 }
 
 bool is_fnv1a_hex(std::string_view s) {

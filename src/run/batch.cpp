@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "run/config_hash.hpp"
+#include "run/folder_lock.hpp"
 #include "run/run_folder.hpp"
 
 namespace mg::run {
@@ -94,11 +95,18 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
       const std::size_t i = todo[k];
       const BatchJob& job = jobs[i];
       try {
+        // Held while the job runs: another process sharing the folder waits, then finds it done.
+        std::optional<FolderLock> folder_lock;
+        if (!job.dir.empty()) folder_lock.emplace(job.dir, [&] { return abort_runs || interrupted(); });
+        if (abort_runs || interrupted()) break;
         if (options.reuse && job_finished(job)) {  // finished meanwhile by another process sharing it
           { std::lock_guard lock(mutex); ++outcome.reused; }
           hand_out({i, std::nullopt, ""});
           continue;
         }
+        if (!job.dir.empty() && !job.replace_other_scene && run_folder_finished(job.dir))
+          throw InputError(job.dir.string() + ": another process has just written a run of another scene here (two " +
+                           "sweeps of different scenes into one --out?); give each its own --out");
         if (!job.dir.empty()) begin_run_folder(job.dir);
         RunOptions ro;
         ro.progress = false;

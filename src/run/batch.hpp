@@ -23,6 +23,9 @@ struct BatchJob {
   std::vector<std::pair<std::string, std::string>> extra_files;  // (name, content) written with the run
   std::function<void(const physics::Simulation&)> on_step;       // after every step, in the worker
   bool record_series = false;  // keep the run's series (RunOptions::record_series): series.csv in its folder
+  // Whether a finished run of another scene in `dir` may be redone (replaced). false: one
+  // found there once this job's turn comes (another process wrote it meanwhile) is refused.
+  bool replace_other_scene = true;
 };
 
 struct BatchOptions {

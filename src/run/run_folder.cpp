@@ -53,9 +53,28 @@ void write_run_folder(const fs::path& dir, const RunResult& r,
     write_file_atomically(dir / name, content);
     manifest[name] = fnv1a_hex(content);
   }
+  // trajectory.xyz, streamed during the run, goes into the manifest with the hash taken as it
+  // was written; one this run did not write (an earlier run's) is removed, never left beside
+  // this run's files to be drawn as its own.
+  const fs::path trajectory = dir / kTrajectoryFile;
+  if (!r.trajectory_path.empty() && r.trajectory_path.lexically_normal() == trajectory.lexically_normal()) {
+    manifest[kTrajectoryFile] = r.trajectory_hash;
+  } else if (std::error_code ec; fs::remove(trajectory, ec), ec) {
+    throw RuntimeFailure("cannot remove " + trajectory.string() + " (an earlier run's): " + ec.message());
+  }
   auto summary = nlohmann::ordered_json::parse(summary_json(r));
   summary["files"] = manifest;
   write_file_atomically(dir / kSummaryFile, summary.dump(2) + "\n");  // last: the folder is finished
+}
+
+std::optional<std::string> unlisted_reason(const fs::path& dir, const std::string& name) {
+  const auto text = read_whole_file(dir / kSummaryFile, kMaxRunRecordBytes);
+  if (!text) return "no " + std::string(kSummaryFile);
+  const auto s = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  if (!s.is_object() || !s.contains("files")) return std::nullopt;  // a summary of a version before the manifest
+  if (!s["files"].is_object() || !s["files"].contains(name))
+    return name + " is not in the manifest of " + kSummaryFile + " (not this run's: an earlier run's, or put there)";
+  return std::nullopt;
 }
 
 std::optional<std::string> unfinished_reason(const fs::path& dir, const std::string& config_hash) {

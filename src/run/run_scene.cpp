@@ -10,6 +10,7 @@
 #include "analysis/analysis_json.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/fnv_hash.hpp"
 #include "core/progress.hpp"
 #include "io/xyz.hpp"
 #include "scene/placement.hpp"
@@ -32,15 +33,21 @@ class TrajectoryWriter {
     std::ostringstream frame;
     io::write_xyz_frame(frame, s);
     tmp_->write(frame.str());
+    hash_.update(frame.str());
   }
-  void close() {
-    if (tmp_) tmp_->commit();
+  // Renames the file into place; its path and content hash go into `r` (the manifest).
+  void close(RunResult& r) {
+    if (!tmp_) return;
+    tmp_->commit();
+    r.trajectory_path = tmp_->target();
+    r.trajectory_hash = hash_.hex();
     tmp_.reset();
   }
 
  private:
   int every_;
   std::optional<TemporaryFile> tmp_;
+  Fnv1a hash_;
 };
 
 }  // namespace
@@ -73,7 +80,7 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
         }
       },
       options.interrupt);
-  trajectory.close();
+  trajectory.close(r);
   r.final_state = sim.state();
   r.timings = sim.timings();
   r.final_kinetic_energy_J = sim.kinetic_energy_J();

@@ -37,6 +37,10 @@ struct RunResult {
   // from the initial to the final state (time_series.hpp); write_run_folder writes it as
   // series.csv. Empty otherwise.
   std::vector<SeriesRow> series;
+  // The trajectory this run streamed (RunOptions::trajectory_path) and the FNV-1a hash of
+  // its content, for the folder's manifest; empty when it wrote none.
+  std::filesystem::path trajectory_path;
+  std::string trajectory_hash;
 };
 
 RunResult run_scene(const SceneConfig& config, const RunOptions& options = {});

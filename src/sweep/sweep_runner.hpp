@@ -38,6 +38,12 @@ struct SweepOutcome {
 // (sweep/run_record.hpp). `magrains panel --from-sweep` runs a sweep's missing points with it.
 run::BatchJob sweep_job(const SweepPoint& p, const std::filesystem::path& out_dir);
 
+// The points whose folder under `out_dir` holds a finished run of another scene (the same
+// folder name, another config hash: an earlier sweep's, or one running now into the same
+// --out). A sweep redoes them, replacing that run; its tables never count it.
+std::vector<const SweepPoint*> points_of_other_scenes(const std::vector<SweepPoint>& points,
+                                                      const std::filesystem::path& out_dir);
+
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const std::filesystem::path& out_dir,
                        const SweepOptions& options);
 

@@ -14,9 +14,7 @@ using namespace mg;
 using namespace mg::sweep;
 namespace fs = std::filesystem;
 
-std::vector<SweepPoint> tiny_points(const std::string& extra = "") {
-  return expand_points(parse_sweep(std::string(test::kTinySweep) + extra, "tiny.toml", "."));
-}
+using test::tiny_points;
 
 // Resume law: a sweep interrupted after a few runs and run again ends with every run
 // finished exactly once (no run done twice, none skipped), with 2 worker threads.

@@ -7,6 +7,10 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
+
+#include "sweep/sweep_points.hpp"
+#include "sweep/sweep_spec.hpp"
 
 namespace mg::sweep::test {
 
@@ -39,6 +43,12 @@ arena_diameter_d = 8.0
 [propulsion]
 t_off_s = 0.05
 )";
+
+// The points of kTinySweep, with `extra` (TOML) appended: e.g. a changed base key, which gives
+// the same folder names with other config hashes.
+inline std::vector<SweepPoint> tiny_points(const std::string& extra = "") {
+  return expand_points(parse_sweep(std::string(kTinySweep) + extra, "tiny.toml", "."));
+}
 
 struct Exec {
   int status = -1;

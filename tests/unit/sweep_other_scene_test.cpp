@@ -1,0 +1,100 @@
+// Runs of another scene are never taken as this one's: a finished run of another config
+// in a point's folder is listed (points_of_other_scenes, warned of), redone only where it was
+// found at the start, and refused when it appears meanwhile (another process); a run folder
+// is locked while a run is done into it, so a second process waits for it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "core/error.hpp"
+#include "run/batch.hpp"
+#include "run/folder_lock.hpp"
+#include "sweep/run_record.hpp"
+#include "sweep/sweep_points.hpp"
+#include "sweep/sweep_runner.hpp"
+#include "sweep/sweep_spec.hpp"
+#include "sweep_support.hpp"
+
+namespace {
+using namespace mg;
+using namespace mg::sweep;
+namespace fs = std::filesystem;
+
+using test::tiny_points;
+
+SweepOptions quiet() {
+  SweepOptions opt;
+  opt.jobs = 2;
+  opt.progress = false;
+  return opt;
+}
+
+TEST(SweepOtherScene, FinishedRunsOfAnotherSceneAreListedAndRedoneWhenFoundAtTheStart) {
+  const fs::path out = test::fresh_dir("sweep-other");
+  const auto pts = tiny_points();
+  const auto other = tiny_points("[stop]\nmin_time_s = 0.06\n");  // same folder names, other hashes
+  ASSERT_EQ(run_sweep(pts, out, quiet()).ran, 12);
+  EXPECT_TRUE(points_of_other_scenes(pts, out).empty());
+  EXPECT_EQ(points_of_other_scenes(other, out).size(), 12u);
+  EXPECT_EQ(run_sweep(other, out, quiet()).ran, 12);
+  EXPECT_TRUE(points_of_other_scenes(other, out).empty());
+  fs::remove_all(out);
+}
+
+TEST(SweepOtherScene, RunOfAnotherSceneWrittenMeanwhileIsRefusedNotReplaced) {
+  const fs::path out = test::fresh_dir("sweep-meanwhile");
+  const auto pts = tiny_points();
+  const auto other = tiny_points("[stop]\nmin_time_s = 0.06\n");
+  ASSERT_EQ(run_sweep({other[0]}, out, quiet()).ran, 1);  // "the other sweep", done meanwhile
+  run::BatchJob job = sweep_job(pts[0], out);
+  job.replace_other_scene = false;  // not there when this sweep started
+  run::BatchOptions bo;
+  try {
+    run::run_batch({job}, bo);
+    ADD_FAILURE() << "another scene's run was replaced";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((out / pts[0].name).string() + ": another process has just written a run of another scene"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(run_finished(out / other[0].name, other[0].hash)) << "the other scene's run was touched";
+  fs::remove_all(out);
+}
+
+TEST(SweepOtherScene, RunFolderThatIsASymlinkIsRefusedBeforeAnythingRuns) {
+  const fs::path out = test::fresh_dir("sweep-symlink");
+  const auto pts = tiny_points();
+  fs::create_directories(out / "elsewhere");
+  fs::create_directory_symlink("elsewhere", out / pts[0].name);
+  EXPECT_THROW(run_sweep(pts, out, quiet()), RuntimeFailure);
+  EXPECT_TRUE(fs::is_empty(out / "elsewhere"));
+  EXPECT_FALSE(fs::exists(out / pts[1].name)) << "a run started before the refusal";
+  fs::remove_all(out);
+}
+
+TEST(SweepOtherScene, LockedRunFolderMakesASecondLockWaitUntilReleased) {
+  const fs::path dir = test::fresh_dir("folder-lock") / "run";
+  using Clock = std::chrono::steady_clock;
+  {
+    run::FolderLock first(dir, [] { return false; });
+    EXPECT_FALSE(first.waited());
+    std::atomic<bool> stop{false};
+    std::thread giver([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      stop = true;
+    });
+    const auto t0 = Clock::now();
+    run::FolderLock second(dir, [&] { return stop.load(); });  // gives up when `stop` is set
+    const double waited_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    giver.join();
+    EXPECT_TRUE(second.waited());
+    EXPECT_GE(waited_s, 0.25);
+  }
+  run::FolderLock third(dir, [] { return true; });  // the first is gone: no wait
+  EXPECT_FALSE(third.waited());
+  fs::remove_all(dir.parent_path());
+}
+
+}  // namespace
