@@ -391,8 +391,9 @@ try 2 "--crf: Value 99 not in range 0 to 51" "movie --crf 99" movie "${fast[@]}"
 try 2 "--every: Value 0 not in range" "movie --every 0" movie "${fast[@]}" --size 64x48 --every 0
 try 2 "--bench-frames: Value 0 not in range" "render --bench-frames 0 (printed nonsense)" render --bench --bench-frames 0
 try 2 "--bench-frames: Value -3 not in range" "render --bench-frames -3" render --bench --bench-frames -3
-try 2 "--time nan: expected a finite time" "render --time nan" render run1 --time nan --out x.png
-try 2 "--time -1: expected a finite time" "render --time negative" render run1 --time -1 --out x.png
+try 2 "--time: Value nan not a finite number" "render --time nan" render run1 --time nan --out x.png
+try 2 "--time: Value -1 not a finite number" "render --time negative" render run1 --time -1 --out x.png
+try 2 "--time: Value 1e400 not a finite number" "render --time 1e400 (was echoed as inf)" render run1 --time 1e400 --out x.png
 try 2 "--frame -1: expected a frame index" "render --frame -1" render run1/final.xyz --frame -1 --out x.png
 try 2 "--msaa 3: expected 1, 2, 4, 8 or 16" "render --msaa 3" render run1 --msaa 3 --out x.png
 try 2 "--size '0x0'" "render --size 0x0" render run1 --size 0x0 --out x.png
@@ -785,6 +786,12 @@ mkdir -p ck_img; cp ck_sym/a.toml 'ck_img/<img src=x onerror=alert(1)>.toml'
 holds 0 '! grep -q "<img src=x" ck_img/r.md && grep -q "&lt;img src=x onerror=alert(1)&gt;" ck_img/r.md' "check --report .md: a scene named <img src=x onerror=alert(1)> (unescaped four times)" check ck_img --update --report ck_img/r.md
 file p_title.toml "${grid}"'title = "a\\u0001b\\u001b[31m"\n'
 try 2 'p_title.toml:4: title: string "a\x01b\x1b[31m" holds a control character' "panel: a title with control characters (an SVG that is not well-formed XML)" panel p_title.toml --out p.svg
+
+heading "Weak cases: accepted as written, echoed as typed"
+sed 's/$/\r/' run1/final.xyz > crlf.xyz
+holds 0 '[ -f crlf.png ]' "render: a CRLF state file (a regression: \"arena_circumradius_d=22.5\\r is not a number\")" render crlf.xyz --out crlf.png
+gzip -c run1/final.xyz > gz.xyz
+try 2 'gz.xyz:1: expected the number of grains, got "\x1f\x8b' "render: a gzip file as a state (its bytes were echoed raw)" render gz.xyz --out x.png
 
 cd "$repo"
 if [ "$failed" -gt 0 ]; then

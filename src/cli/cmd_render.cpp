@@ -19,6 +19,7 @@
 #include "render/renderer.hpp"
 #include "render/scene_layout.hpp"
 #include "run/run_scene.hpp"
+#include "scene/limits.hpp"
 
 namespace mg::cli {
 namespace {
@@ -74,11 +75,6 @@ void run_render(const RenderArgs& a) {
   const std::filesystem::path input(a.input);
   const bool moment = a.time_s || a.frame;
   if (a.time_s && a.frame) throw InputError("render: give --time or --frame, not both");
-  if (a.time_s && !(std::isfinite(*a.time_s) && *a.time_s >= 0)) {
-    char given[32];
-    std::snprintf(given, sizeof given, "%g", *a.time_s);
-    throw InputError(std::string("--time ") + given + ": expected a finite time >= 0 s");
-  }
   if (a.frame && *a.frame < 0) throw InputError("--frame " + std::to_string(*a.frame) + ": expected a frame index >= 0");
   if (moment && !is_saved_state(input))
     throw InputError("--time/--frame: " + a.input + " is not a run folder or a trajectory .xyz");
@@ -141,7 +137,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--size", a->size, "Image size WxH in pixels")->capture_default_str();
   cmd->add_option("--out", a->out, "Output .png, .svg or .pdf (default: RUN_DIR/final.png, STATE.png, CONFIG.png)")->check(non_empty_path());
   cmd->add_option("--title", a->title, "Title (default: mixture and ratios from the config)");
-  cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)");
+  cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)")
+      ->check(finite_range(limits::kTime_s.lo, limits::kTime_s.hi));  // checked as typed: 1e400 is echoed, not inf
   cmd->add_option("--frame", a->frame, "Draw this trajectory frame (0 = the first)");
   add_dpi_option(cmd, a->dpi);
   cmd->add_option("--msaa", a->msaa, "Samples per pixel (1 = shader anti-aliasing only)")->capture_default_str();

@@ -18,6 +18,8 @@ CLI::Validator finite_range(double lo, double hi) {
           std::size_t used = 0;
           v = std::stod(text, &used);
           if (used != text.size()) return "Value " + text + " is not a number";
+        } catch (const std::out_of_range&) {  // 1e400: a number, beyond a double (echoed as typed, not as inf)
+          return "Value " + text + " not a finite number in range " + range;
         } catch (const std::exception&) {
           return "Value " + text + " is not a number";
         }

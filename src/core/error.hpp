@@ -22,8 +22,8 @@ class RuntimeFailure : public std::runtime_error {
 
 // A message is one line: control characters quoted from the input (a "\n" in a TOML string
 // or key, the raw character toml++ quotes in a syntax error) are shown escaped ("\n",
-// "\x1b"). A line above kMaxMessageBytes is cut there and says how much was left out.
-// Idempotent.
+// "\x1b"), and so are bytes that are not UTF-8 (binary input: "\x8b"). A line above
+// kMaxMessageBytes is cut there and says how much was left out. Idempotent.
 std::string one_line(std::string_view s);
 // Whether `s` holds a control character (below 0x20, or 0x7f): what one_line escapes, and what
 // a label, a CSV cell or a gnuplot string must not hold.

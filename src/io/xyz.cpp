@@ -153,6 +153,13 @@ void write_xyz_file(const std::filesystem::path& path, const State& s, const Gra
 }
 
 namespace {
+// std::getline with a CRLF line end read as LF (a file saved on Windows reads as written).
+bool read_line(std::istream& in, std::string& line) {
+  if (!std::getline(in, line)) return false;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return true;
+}
+
 // Calls on_frame(state, labels) for every frame of `text`, in order.
 template <class Fn>
 void for_each_frame(const std::string& text, const std::string& source, Fn&& on_frame) {
@@ -163,7 +170,7 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
     return InputError(source + ":" + std::to_string(line_no) + ": " + what);
   };
   bool any = false;
-  while (std::getline(in, line)) {
+  while (read_line(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::size_t n = 0;
@@ -178,7 +185,7 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
     if (static_cast<double>(n) > limits::kGrainCount.hi)
       throw bad(std::to_string(n) + " grains: at most " + std::to_string(static_cast<int>(limits::kGrainCount.hi)) +
                 " (as scene.n_grains)");
-    if (!std::getline(in, line)) throw bad("missing the comment line after the grain count");
+    if (!read_line(in, line)) throw bad("missing the comment line after the grain count");
     ++line_no;
     std::string layout_error;
     const auto columns = parse_properties(comment_value(line, "Properties"), &layout_error);
@@ -208,7 +215,7 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
     s.arena.sides = static_cast<int>(field("arena_sides", limits::kArenaSides, true));
     s.arena.circumradius_d = field("arena_circumradius_d", limits::kArenaCircumradius_d, false);
     for (std::size_t i = 0; i < n; ++i) {
-      if (!std::getline(in, line)) throw bad("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " grains");
+      if (!read_line(in, line)) throw bad("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " grains");
       ++line_no;
       std::istringstream ls(line);
       std::vector<std::string> col;
