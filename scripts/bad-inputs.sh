@@ -47,6 +47,15 @@ md_cell() {  # escapes a table cell: | and newlines; cuts what is too long to re
   [ "${#s}" -gt 300 ] && s="${s:0:300}… (${#1} bytes)"
   printf '%s' "$s"
 }
+md_text() {  # a cell of prose (not a code span): md_cell, and HTML's & < > as entities, so
+  # that a case quoting markup ("<img src=x onerror=...>") shows it, never runs it
+  local s
+  s=$(md_cell "$1")
+  s=${s//&/'&amp;'}
+  s=${s//</'&lt;'}
+  s=${s//>/'&gt;'}
+  printf '%s' "$s"
+}
 heading() { rows+=("" "### $1" "" "| Bad input | Command | Exit | What magrains says |" "|---|---|---|---|"); }
 # The state of the scratch folder: every file with its content hash, every folder.
 snapshot() { { find . -mindepth 1 -type d | sort; find . -type f -print0 | sort -z | xargs -0 -r md5sum; } 2>/dev/null; }
@@ -73,7 +82,7 @@ record() {
   for a in "$@"; do
     case $a in *[[:space:]]*|"") cmd+=" '$(md_cell "$a")'" ;; *) cmd+=" $(md_cell "$a")" ;; esac
   done
-  rows+=("| $(md_cell "$what") | \`$cmd\` | $rc$mark | $(md_cell "${said:-(nothing)}") |")
+  rows+=("| $(md_text "$what") | \`$cmd\` | $rc$mark | $(md_text "${said:-(nothing)}") |")
 }
 # try RC CULPRIT DESCRIPTION ARGS...: runs magrains ARGS... and asserts the exit status RC,
 # one line naming CULPRIT (a fixed string), and the files left.
@@ -793,6 +802,8 @@ holds 0 '[ -f crlf.png ]' "render: a CRLF state file (a regression: \"arena_circ
 gzip -c run1/final.xyz > gz.xyz
 try 2 'gz.xyz:1: expected the number of grains, got "\x1f\x8b' "render: a gzip file as a state (its bytes were echoed raw)" render gz.xyz --out x.png
 
+awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "inf" } { print }' sw_done/aggregate.csv > inf_agg.csv
+try 2 "inf_agg.csv:2: k1_mean: not a finite number (inf)" "plot: an inf in aggregate.csv (was drawn)" plot inf_agg.csv --out fig.png
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2

@@ -29,10 +29,15 @@ double CsvTable::number(std::size_t row, int col) const {
   try {
     std::size_t used = 0;
     const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::exception&) {
+    if (used == s.size() && !std::isinf(v)) return v;
+    if (used == s.size())  // never written by the tables: an inf would be drawn off the figure
+      throw InputError(one_line(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a finite number (" +
+                                excerpt(s, 40) + ")"));
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
   }
-  throw InputError(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" + s + ")");
+  throw InputError(one_line(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" +
+                            excerpt(s, 40) + ")"));
 }
 
 std::string csv_number(double v) {

@@ -14,7 +14,8 @@ struct CsvTable {
   // Index of column `name`; throws InputError "<source>: missing column <name>".
   int column(const std::string& name) const;
   bool has_column(const std::string& name) const;
-  // The cell as a number (NaN for "nan" or empty); throws InputError naming row and column.
+  // The cell as a number (NaN for "nan" or empty: what the tables write for an undefined
+  // spread); throws InputError naming the line and column for text or an infinite value.
   double number(std::size_t row, int col) const;
 };
 

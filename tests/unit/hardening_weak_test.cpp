@@ -1,12 +1,16 @@
-// Weak answers of the hostile pass: a CRLF state file reads as written (a regression), and a
-// message quoting binary input shows its bytes escaped ("\x8b"), never raw, keeping UTF-8.
+// Weak answers of the hostile pass: a CRLF state file reads as written (a regression), a
+// message quoting binary input shows its bytes escaped ("\x8b"), never raw, keeping UTF-8,
+// and an infinite number in a table is refused naming its line (nan, an undefined spread,
+// is what the tables write and stays accepted).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
 #include "core/error.hpp"
 #include "io/xyz.hpp"
+#include "sweep/csv_table.hpp"
 
 namespace {
 
@@ -47,6 +51,18 @@ TEST(HardeningWeak, BinaryBytesInAMessageAreEscapedAndUtf8IsKept) {
   EXPECT_EQ(mg::one_line("μ₁/μ₂ = 1 ⟨k₁⟩"), "μ₁/μ₂ = 1 ⟨k₁⟩");
   const std::string once = mg::one_line("\x8b\n\xe2\x82");
   EXPECT_EQ(mg::one_line(once), once);  // idempotent
+}
+
+TEST(HardeningWeak, InfiniteNumberInATableIsRefusedNamingItsLineNanIsNot) {
+  const auto t = mg::sweep::parse_csv("x,y\n1,nan\ninf,2\n-1e999,3\n", "agg.csv");
+  EXPECT_TRUE(std::isnan(t.number(0, 1)));
+  try {
+    (void)t.number(1, 0);
+    ADD_FAILURE() << "inf was taken";
+  } catch (const mg::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "agg.csv:3: x: not a finite number (inf)");
+  }
+  EXPECT_THROW((void)t.number(2, 0), mg::InputError);
 }
 
 }  // namespace
