@@ -66,6 +66,12 @@ in_shard() {
   if [ "$follows" -eq 1 ]; then follows=0; else shard_slot=$((shard_slot + 1)); fi
   [ $(( (shard_slot - 1) % shard_n )) -eq $((shard_i - 1)) ]
 }
+# next_in_shard: true when the next case will be this shard's (to skip a costly setup).
+next_in_shard() {
+  local slot=$shard_slot
+  [ "$follows" -eq 1 ] || slot=$((slot + 1))
+  [ $(( (slot - 1) % shard_n )) -eq $((shard_i - 1)) ]
+}
 # What was said on stderr, progress lines (redrawn with \r, or "<label> [###...]" / "<label>
 # done in ...") left out: they are not messages.
 messages() { printf '%s\n' "$1" | tr '\r' '\n' | grep -Ev '^[A-Za-z0-9_ -]* \[[#.]*\]|^[A-Za-z0-9_ -]* done in |^$' || true; }
@@ -781,6 +787,21 @@ cp -r sw_done sw_other
 printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 21\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > sw_fast21.toml
 expect_files=any
 try 0 "sw_other: 1 finished runs of another scene are in the folders of this sweep's points (e.g. $point)" "sweep after a sweep of another scene into one --out (silently redid its finished runs)" sweep sw_fast21.toml --out sw_other
+expect_files=same
+# Two sweeps of different scenes into one --out at once: the first holds the point's folder
+# (locked while its run of about 7 s is done); the second waits for it, then refuses the
+# other scene's run it finds there instead of replacing it (both exited 0, the folder ending
+# with the second scene).
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 200\n[stop]\nt_max_s = 50\n[propulsion]\nt_off_s = 50\n' > sw_slow.toml
+slow_pid=
+if next_in_shard; then
+  "$bin" sweep sw_slow.toml --out sw_conc >/dev/null 2>&1 &
+  slow_pid=$!
+  sleep 2
+fi
+expect_files=any
+holds 2 '[[ $said == *"sw_conc/$point: another process has just written a run of another scene here"* ]] && grep -q "^n_grains = 200" "sw_conc/$point/config.toml"' "two sweeps of different scenes into one --out at once (both exited 0, the folders ending with the second scene's)" sweep sw_fast21.toml --out sw_conc
+[ -z "$slow_pid" ] || wait "$slow_pid" 2>/dev/null || true
 expect_files=same
 cp -r run1 r_traj; "$bin" run "${fast[@]}" --set output.trajectory_every_steps=10 --out r_traj_other 2>/dev/null; cp r_traj_other/trajectory.xyz r_traj/
 try 2 "r_traj: trajectory.xyz is not in the manifest of summary.json" "render --time: a trajectory.xyz that is not the run's (drawn as its own)" render r_traj --time 0.1 --out x.png

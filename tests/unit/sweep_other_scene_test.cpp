@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "run/batch.hpp"
 #include "run/folder_lock.hpp"
+#include "run/run_folder.hpp"
 #include "sweep/run_record.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_runner.hpp"
@@ -94,6 +95,30 @@ TEST(SweepOtherScene, LockedRunFolderMakesASecondLockWaitUntilReleased) {
   }
   run::FolderLock third(dir, [] { return true; });  // the first is gone: no wait
   EXPECT_FALSE(third.waited());
+  fs::remove_all(dir.parent_path());
+}
+
+}  // namespace
+
+namespace {
+
+// trajectory.xyz is in the run folder's manifest when the run streamed it; a rerun into the
+// folder that streams none removes it, so an earlier run's trajectory is never drawn as this
+// one's (render --time refuses one the manifest does not list).
+TEST(SweepOtherScene, TrajectoryIsInTheManifestAndAnEarlierRunsIsRemoved) {
+  const fs::path dir = test::fresh_dir("trajectory-manifest") / "run";
+  const std::string fast = " --set scene.n_grains=12 --set stop.t_max_s=0.2 --set propulsion.t_off_s=0.1 --out '" +
+                           dir.string() + "'";
+  ASSERT_EQ(test::run_binary("run --set output.trajectory_every_steps=20" + fast).status, 0);
+  ASSERT_TRUE(fs::exists(dir / "trajectory.xyz"));
+  EXPECT_NE(test::read_text(dir / "summary.json").find("\"trajectory.xyz\": \""), std::string::npos);
+  EXPECT_FALSE(run::unlisted_reason(dir, run::kTrajectoryFile));
+  ASSERT_EQ(test::run_binary("run" + fast).status, 0);  // no trajectory this time
+  EXPECT_FALSE(fs::exists(dir / "trajectory.xyz")) << "the earlier run's trajectory was left beside this run's files";
+  test::write_text(dir / "trajectory.xyz", "put there\n");
+  const auto why = run::unlisted_reason(dir, run::kTrajectoryFile);
+  ASSERT_TRUE(why);
+  EXPECT_EQ(why->rfind("trajectory.xyz is not in the manifest of summary.json", 0), 0u) << *why;
   fs::remove_all(dir.parent_path());
 }
 
