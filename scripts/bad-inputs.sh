@@ -47,23 +47,59 @@ md_cell() {  # escapes a table cell: | and newlines; cuts what is too long to re
   [ "${#s}" -gt 300 ] && s="${s:0:300}… (${#1} bytes)"
   printf '%s' "$s"
 }
+md_text() {  # a cell of prose (not a code span): md_cell, and HTML's & < > as entities, so
+  # that a case quoting markup ("<img src=x onerror=...>") shows it, never runs it
+  local s
+  s=$(md_cell "$1")
+  s=${s//&/'&amp;'}
+  s=${s//</'&lt;'}
+  s=${s//>/'&gt;'}
+  printf '%s' "$s"
+}
 heading() { rows+=("" "### $1" "" "| Bad input | Command | Exit | What magrains says |" "|---|---|---|---|"); }
 # The state of the scratch folder: every file with its content hash, every folder.
 snapshot() { { find . -mindepth 1 -type d | sort; find . -type f -print0 | sort -z | xargs -0 -r md5sum; } 2>/dev/null; }
 expect_files=same  # "same": the scratch folder must be unchanged; "any": the case checks itself
+# in_shard: counts a case; true when it is this shard's.
+in_shard() {
+  case_index=$((case_index + 1))
+  if [ "$follows" -eq 1 ]; then follows=0; else shard_slot=$((shard_slot + 1)); fi
+  [ $(( (shard_slot - 1) % shard_n )) -eq $((shard_i - 1)) ]
+}
+# next_in_shard: true when the next case will be this shard's (to skip a costly setup).
+next_in_shard() {
+  local slot=$shard_slot
+  [ "$follows" -eq 1 ] || slot=$((slot + 1))
+  [ $(( (slot - 1) % shard_n )) -eq $((shard_i - 1)) ]
+}
+# What was said on stderr, progress lines (redrawn with \r, or "<label> [###...]" / "<label>
+# done in ...") left out: they are not messages.
+messages() { printf '%s\n' "$1" | tr '\r' '\n' | grep -Ev '^[A-Za-z0-9_ -]* \[[#.]*\]|^[A-Za-z0-9_ -]* done in |^$' || true; }
+# record MARK WHAT RC SAID ARGS...: the row of a case (and its failure, from problems[]).
+record() {
+  local mark=$1 what=$2 rc=$3 said=$4; shift 4
+  cases=$((cases + 1))
+  if [ "${#problems[@]}" -gt 0 ]; then
+    failed=$((failed + 1))
+    mark=" **FAILED: $(IFS=';'; echo "${problems[*]}")**"
+    failures+=("$what: ${problems[*]}")
+  fi
+  local cmd="magrains"
+  for a in "$@"; do
+    case $a in *[[:space:]]*|"") cmd+=" '$(md_cell "$a")'" ;; *) cmd+=" $(md_cell "$a")" ;; esac
+  done
+  rows+=("| $(md_text "$what") | \`$cmd\` | $rc$mark | $(md_text "${said:-(nothing)}") |")
+}
 # try RC CULPRIT DESCRIPTION ARGS...: runs magrains ARGS... and asserts the exit status RC,
 # one line naming CULPRIT (a fixed string), and the files left.
 try() {
   local want=$1 culprit=$2 what=$3; shift 3
-  case_index=$((case_index + 1))
-  if [ "$follows" -eq 1 ]; then follows=0; else shard_slot=$((shard_slot + 1)); fi
-  [ $(( (shard_slot - 1) % shard_n )) -eq $((shard_i - 1)) ] || return 0  # another shard's case
-  local before after rc=0 err problems=()
+  in_shard || return 0  # another shard's case
+  local before after rc=0 err said lines
+  problems=()
   [ "$expect_files" = same ] && before=$(snapshot)
   err=$(timeout 120 "$bin" "$@" 2>&1 >/dev/null) || rc=$?
-  # Progress lines (redrawn with \r, or "<label> [###...]" / "<label> done in ...") are not messages.
-  local said lines
-  said=$(printf '%s\n' "$err" | tr '\r' '\n' | grep -Ev '^[A-Za-z0-9_ -]* \[[#.]*\]|^[A-Za-z0-9_ -]* done in |^$' || true)
+  said=$(messages "$err")
   lines=$(printf '%s' "$said" | grep -c '' || true)
   [ "$rc" -eq 124 ] && problems+=("hung (killed after 120 s)")
   [ "$rc" -ne "$want" ] && problems+=("exit $rc, expected $want")
@@ -79,19 +115,28 @@ try() {
     after=$(snapshot)
     [ "$before" = "$after" ] || problems+=("files changed: $( (diff <(printf '%s\n' "$before") <(printf '%s\n' "$after") || true) | grep '^[<>]' | head -3 | tr '\n' ' ')")
   fi
-  cases=$((cases + 1))
   local mark=""
   [ "$want" -eq 0 ] && mark=" (warned)"
-  if [ "${#problems[@]}" -gt 0 ]; then
-    failed=$((failed + 1))
-    mark=" **FAILED: $(IFS=';'; echo "${problems[*]}")**"
-    failures+=("$what: ${problems[*]}")
-  fi
-  local cmd="magrains"
-  for a in "$@"; do
-    case $a in *[[:space:]]*|"") cmd+=" '$(md_cell "$a")'" ;; *) cmd+=" $(md_cell "$a")" ;; esac
-  done
-  rows+=("| $(md_cell "$what") | \`$cmd\` | $rc$mark | $(md_cell "${said:-(nothing)}") |")
+  record "$mark" "$what" "$rc" "$said" "$@"
+}
+# holds RC CHECK DESCRIPTION ARGS...: a hostile case magrains must get through: exit RC in
+# time (no hang, no signal), and CHECK (shell code run afterwards in the scratch folder; $out
+# holds what magrains printed on stdout) true, e.g. no file written through a planted symlink.
+# The files are the case's own (CHECK looks at them). The last column is the last line said on
+# stderr. A row marked (held).
+holds() {
+  local want=$1 check=$2 what=$3; shift 3
+  in_shard || return 0
+  local rc=0 said errf
+  problems=()
+  errf=$(mktemp)
+  out=$(timeout 120 "$bin" "$@" 2>"$errf") || rc=$?
+  said=$(messages "$(cat "$errf")" | tail -n 1)
+  rm -f "$errf"
+  [ "$rc" -eq 124 ] && problems+=("hung (killed after 120 s)")
+  [ "$rc" -ne "$want" ] && problems+=("exit $rc, expected $want")
+  (eval "$check") || problems+=("did not hold: $check")
+  record " (held)" "$what" "$rc" "$said" "$@"
 }
 # file NAME TEXT: writes an input file (printf format, so \n is a newline).
 file() { printf "$2" > "$1"; }
@@ -361,10 +406,12 @@ try 2 "--crf: Value 99 not in range 0 to 51" "movie --crf 99" movie "${fast[@]}"
 try 2 "--every: Value 0 not in range" "movie --every 0" movie "${fast[@]}" --size 64x48 --every 0
 try 2 "--bench-frames: Value 0 not in range" "render --bench-frames 0 (printed nonsense)" render --bench --bench-frames 0
 try 2 "--bench-frames: Value -3 not in range" "render --bench-frames -3" render --bench --bench-frames -3
-try 2 "--time nan: expected a finite time" "render --time nan" render run1 --time nan --out x.png
-try 2 "--time -1: expected a finite time" "render --time negative" render run1 --time -1 --out x.png
+try 2 "--time: Value nan not a finite number" "render --time nan" render run1 --time nan --out x.png
+try 2 "--time: Value -1 not a finite number" "render --time negative" render run1 --time -1 --out x.png
+try 2 "--time: Value 1e400 not a finite number" "render --time 1e400 (was echoed as inf)" render run1 --time 1e400 --out x.png
 try 2 "--frame -1: expected a frame index" "render --frame -1" render run1/final.xyz --frame -1 --out x.png
 try 2 "--msaa 3: expected 1, 2, 4, 8 or 16" "render --msaa 3" render run1 --msaa 3 --out x.png
+try 2 "--msaa 3: expected 1, 2, 4, 8 or 16" "render --bench --size --msaa 3 (one case alone)" render --bench --size 64x48 --msaa 3
 try 2 "--size '0x0'" "render --size 0x0" render run1 --size 0x0 --out x.png
 try 2 "--size '100000x100000'" "render --size huge" render run1 --size 100000x100000 --out x.png
 try 2 "--size 'nanxnan'" "render --size nanxnan" render run1 --size nanxnan --out x.png
@@ -486,6 +533,12 @@ try 2 "--out fig.jpg: the file name must end in .png, .pdf or .svg" "plot: --out
 try 2 "--spread: wide not in {band,bars,none}" "plot: --spread wide" plot bad_aggregate.csv --spread wide
 try 2 "--band: wide not in {sd,se}" "plot: --band wide" plot bad_aggregate.csv --band wide
 try 2 "--ymax: Value 0 not a finite number in range 0.5 to 100" "plot: --ymax 0" plot bad_aggregate.csv --ymax 0
+try 2 "plot: give an aggregate.csv, series_aggregate.csv or series.csv" "plot: no table named" plot
+try 2 "--width 12: give the unit" "plot: --width without a unit" plot bad_aggregate.csv --width 12 --out fig.png
+try 2 "--width wide: expected column, page or a width" "plot: --width not a width" plot bad_aggregate.csv --width wide --out fig.png
+try 2 "--width 0.5cm: must be between 1 and 50 cm" "plot: --width below 1 cm" plot bad_aggregate.csv --width 0.5cm --out fig.png
+try 2 "--style-sheet sheet.jpg: the file name must end in .png, .pdf or .svg" "plot: --style-sheet not a .png, .pdf or .svg" plot --style-sheet sheet.jpg
+try 2 "--style-sheet: draws the style sheet alone; give no bad_aggregate.csv" "plot: --style-sheet with a table" plot bad_aggregate.csv --style-sheet sheet.png
 try 2 "--heading: holds a control character" "plot: --heading with a newline (would end the gnuplot command)" plot bad_aggregate.csv --heading "$(printf 'one\nset output')"
 printf 'point,mixture,dipole_ratio,mix_ratio,n\n"p","DD\nset output '"'"'|touch injected'"'"'",1,1,1\n' > inject.csv
 try 2 "inject.csv:2: a cell holds a control character" "plot: a quoted cell with a newline and gnuplot commands (ran shell commands)" plot inject.csv --out fig.png
@@ -596,6 +649,189 @@ try 2 "--fix mix_ratio: expected KEY=VALUE" "panel --from-sweep: --fix without a
 try 2 "--from-sweep: give --rows KEY and --cols KEY" "panel --from-sweep without --cols" panel --from-sweep p_sweep.toml --rows mixture --out p.png
 try 2 "no_sweep.toml: cannot open sweep file" "panel --from-sweep: missing sweep file" panel --from-sweep no_sweep.toml --rows mixture --cols dipole_ratio --out p.png
 
+# The hostile pass (issue 28): planted symlinks, FIFOs, deep keys, injection, other scenes.
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > sw_fast.toml
+point=DD_mu1_phi1_seed01  # the one folder of sw_fast.toml
+"$bin" sweep sw_fast.toml --out sw_done 2>/dev/null
+printf 'precious\n' > victim.txt
+mkdir -p decoy
+# plant [-t] DIR NAME...: DIR made; a symlink to victim.txt at each DIR/NAME (not with -t:
+# where the file must not be there before); and, for the next 300 process ids P, dangling
+# symlinks DIR/.NAME.tmp.P and DIR/.probe.tmp.P into decoy/: the names every writer opened,
+# following links, before temporary names became random. A write through any of them creates
+# a file in decoy/ or changes victim.txt. One ln for all, so that planting uses up no process
+# ids.
+plant() {
+  local at_names=1 dir n p i links=()
+  [ "$1" = -t ] && { at_names=0; shift; }
+  dir=$1; shift
+  mkdir -p "$dir"
+  p=$(sh -c 'echo $$')
+  for n in "$@" probe; do for ((i = p; i < p + 300; i++)); do links+=("$tmp/decoy/.$n.tmp.$i"); done; done
+  ln -s "${links[@]}" "$dir/"
+  if [ "$at_names" -eq 1 ]; then for n in "$@"; do ln -s "$tmp/victim.txt" "$dir/$n"; done; fi
+}
+# untouched DIR NAME...: nothing was written through a planted link (decoy/ empty, victim.txt
+# as it was) and each DIR/NAME is now a regular file, not the link.
+untouched() {
+  local dir=$1 n; shift
+  [ -z "$(ls -A decoy)" ] && [ "$(cat victim.txt)" = precious ] || return 1
+  for n in "$@"; do [ -f "$dir/$n" ] && [ ! -L "$dir/$n" ] || return 1; done
+}
+
+heading "Planted symlinks: no write through them (temporary names random, created exclusively)"
+plant s_png x.png
+holds 0 'untouched s_png x.png' "render PNG: symlinks at the output and at its old temporary names .x.png.tmp.PID" render run1 --out s_png/x.png
+plant s_svg x.svg
+holds 0 'untouched s_svg x.svg' "render SVG into a folder of planted symlinks" render run1 --out s_svg/x.svg
+plant s_pdf x.pdf
+holds 0 'untouched s_pdf x.pdf' "render PDF (Cairo opens the temporary path itself)" render run1 --out s_pdf/x.pdf
+plant s_mov m.mp4 p.png
+holds 0 'untouched s_mov m.mp4 p.png' "movie and its poster (libavformat opens the temporary path itself)" movie "${fast[@]}" --size 64x48 --out s_mov/m.mp4 --poster s_mov/p.png
+plant s_run config.toml final.xyz summary.json trajectory.xyz series.csv
+holds 0 'untouched s_run config.toml final.xyz summary.json trajectory.xyz' "run: config.toml, trajectory.xyz and the rest of the run folder" run "${fast[@]}" --set output.trajectory_every_steps=10 --out s_run
+plant s_col results.csv aggregate.csv cluster_sizes.csv series_aggregate.csv
+holds 0 'untouched s_col results.csv aggregate.csv cluster_sizes.csv series_aggregate.csv' "collect: the four tables" collect sw_done --out s_col
+if command -v gnuplot >/dev/null; then
+  plant s_plot f.png f.dat f.png.gp
+  holds 0 'untouched s_plot f.png f.dat f.png.gp' "plot: the figure, its data and script (gnuplot writes the temporary path)" plot sw_done/aggregate.csv --out s_plot/f.png
+fi
+mkdir -p ck_sym; printf '[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > ck_sym/a.toml
+plant ck_sym/check-out report.html
+plant -t ck_sym a.golden.png a.golden.json
+holds 0 'untouched ck_sym/check-out report.html && untouched ck_sym a.golden.png a.golden.json' "check --update: the report and the goldens" check ck_sym --update
+plant s_bench
+links=()
+p=$(sh -c 'echo $$')
+for ((i = p; i < p + 300; i++)); do
+  links+=("$tmp/decoy/.magrains_bench_${i}_encode.mp4.tmp.$i" "$tmp/decoy/.magrains_bench_${i}_pipeline.mp4.tmp.$i")
+done
+ln -s "${links[@]}" s_bench/
+TMPDIR=$tmp/s_bench
+export TMPDIR
+holds 0 'untouched s_bench && [ -z "$(find s_bench -type f)" ]' "bench-video with TMPDIR full of planted symlinks (its movies in TMPDIR)" bench-video --quick --frames 10
+unset TMPDIR
+plant s_dry
+holds 0 'untouched s_dry && [ -z "$(find s_dry -type f)" ]' "sweep --dry-run: the writability probe .probe.tmp.PID (truncated the link's target)" sweep sw_fast.toml --out s_dry --dry-run
+mkdir -p sw_link other_folder; printf 'kept\n' > other_folder/summary.json; ln -s ../other_folder "sw_link/$point"
+try 1 "sw_link/$point: is a symlink, not a run folder of its own" "sweep: a run folder that is a symlink to another folder (had that folder's files replaced)" sweep sw_fast.toml --out sw_link
+
+heading "FIFOs and devices where a file is expected: refused at once, never waited on"
+cp -r run1 f_sum; rm f_sum/summary.json; mkfifo f_sum/summary.json
+try 2 "f_sum: not a finished run folder (summary.json is not a regular file)" "render: summary.json a FIFO (hung)" render f_sum --out x.png
+try 2 "f_sum: not a finished run folder (summary.json is not a regular file)" "analyse: summary.json a FIFO (hung)" analyse f_sum
+try 2 "f_sum: not a finished run folder (summary.json is not a regular file)" "render --time: summary.json a FIFO" render f_sum --time 0 --out x.png
+cp -r run1 f_cfg; rm f_cfg/config.toml; mkfifo f_cfg/config.toml
+try 2 "f_cfg: not a finished run folder (config.toml is not a regular file)" "render: config.toml a FIFO (hung)" render f_cfg --out x.png
+cp -r run1 f_xyz; rm f_xyz/final.xyz; mkfifo f_xyz/final.xyz
+try 2 "f_xyz: not a finished run folder (final.xyz is not a regular file" "render: final.xyz a FIFO" render f_xyz --out x.png
+cp -r run1 f_zero; rm f_zero/summary.json; ln -s /dev/zero f_zero/summary.json
+try 2 "f_zero: not a finished run folder (summary.json is not a regular file)" "analyse: summary.json is /dev/zero (read until memory ran out)" analyse f_zero
+cp -r run1 f_big; truncate -s 17M f_big/summary.json
+try 2 "f_big: not a finished run folder (summary.json is larger than 16 MiB)" "analyse: a 17 MB summary.json (size cap)" analyse f_big
+cp -r sw_done sw_hfifo; rm "sw_hfifo/$point/config.hash"; mkfifo "sw_hfifo/$point/config.hash"
+try 2 "sw_hfifo: no finished sweep runs found" "collect: config.hash a FIFO (hung)" collect sw_hfifo
+cp -r sw_done sw_sfifo; rm "sw_sfifo/$point/summary.json"; mkfifo "sw_sfifo/$point/summary.json"
+holds 0 "[ -f sw_sfifo/$point/summary.json ] && [ ! -p sw_sfifo/$point/summary.json ]" "sweep resume: summary.json a FIFO (hung, and ignored SIGTERM): the run is redone" sweep sw_fast.toml --out sw_sfifo
+mkdir -p p_fifo_runs/old; mkfifo p_fifo_runs/old/config.toml
+printf 'rows = { key = "scene.mixture", values = ["DD"] }\ncolumns = { key = "scene.mix_ratio", values = [1.0] }\nruns = "p_fifo_runs"\nreuse = ["p_fifo_runs"]\nfix = { "scene.n_grains" = 20, "stop.t_max_s" = 0.3, "propulsion.t_off_s" = 0.2 }\n' > p_fifo.toml
+holds 0 '[ -f p_fifo.png ] && [ -p p_fifo_runs/old/config.toml ]' "panel --reuse: a FIFO config.toml among the runs searched (hung)" panel p_fifo.toml --out p_fifo.png
+mkdir -p ck_fifo; cp ck_sym/a.toml ck_fifo/; "$bin" check ck_fifo --update >/dev/null 2>&1
+rm ck_fifo/a.golden.png; mkfifo ck_fifo/a.golden.png
+holds 2 'grep -q "ck_fifo/a.golden.png: not a regular file" <<<"$out"' "check: the golden PNG a FIFO (hung)" check ck_fifo
+mkdir -p ck_jfifo; cp ck_sym/a.toml ck_jfifo/; "$bin" check ck_jfifo --update >/dev/null 2>&1
+rm ck_jfifo/a.golden.json; mkfifo ck_jfifo/a.golden.json
+holds 2 'grep -q "ck_jfifo/a.golden.json: not a regular file" <<<"$out"' "check: the golden JSON a FIFO (hung)" check ck_jfifo
+mkdir -p font_fifos; for f in DejaVuSans.ttf DejaVuSans-Bold.ttf DejaVuSans-Oblique.ttf; do mkfifo "font_fifos/$f"; done
+export MAGRAINS_FONT_DIR=$tmp/font_fifos
+try 1 "font_fifos/DejaVuSans-Bold.ttf: not a regular file" "render: the fonts in MAGRAINS_FONT_DIR FIFOs (hung)" render run1 --out x.png
+try 1 "font_fifos/DejaVuSans-Bold.ttf: not a regular file" "render PDF: the fonts FIFOs (Cairo's faces)" render run1 --out x.pdf
+unset MAGRAINS_FONT_DIR
+
+heading "Deep TOML keys (were SIGSEGV): refused before parsing, naming the line"
+deep_key=$(printf 'a.%.0s' $(seq 59999))a
+printf '[scene]\n%s = 1\n' "$deep_key" > deep_key.toml
+try 2 "deep_key.toml:2: a key of more than 100 dotted parts" "run: one key of 60000 dotted parts (120 kB, under the 4 MiB cap)" run deep_key.toml
+printf '# a scene\n[%s]\nx = 1\n' "$deep_key" > deep_table.toml
+try 2 "deep_table.toml:2: a key of more than 100 dotted parts" "run: a table header of 60000 parts" run deep_table.toml
+printf '[[%s]]\nx = 1\n' "$deep_key" > deep_array_table.toml
+try 2 "deep_array_table.toml:1: a key of more than 100 dotted parts" "run: an array-of-tables header of 60000 parts" run deep_array_table.toml
+printf 'x = %s1%s\n' "$(printf '[%.0s' $(seq 60000))" "$(printf ']%.0s' $(seq 60000))" > deep_nest.toml
+try 2 "deep_nest.toml:1:" "run: an array nested 60000 deep" run deep_nest.toml
+printf '[sweep]\nmixture = ["DD"]\n%s = 1\n' "$deep_key" > sw_deep.toml
+try 2 "sw_deep.toml:3: a key of more than 100 dotted parts" "sweep: a key of 60000 parts" sweep sw_deep.toml --dry-run
+printf "${grid}"'%s = 1\n' "$deep_key" > p_deep.toml
+try 2 "p_deep.toml:4: a key of more than 100 dotted parts" "panel: a key of 60000 parts" panel p_deep.toml --out p.png
+mkdir -p ck_deep; cp ck_key/a.toml ck_deep/; printf '%s = 1\n' "$deep_key" > ck_deep/check.toml
+try 2 "ck_deep/check.toml:1: a key of more than 100 dotted parts" "check.toml: a key of 60000 parts" check ck_deep
+try 2 "--set scene.n_grains" "--set: an inline table with a key of 60000 parts" run --set "scene.n_grains={$deep_key=1}"
+
+heading "Strings of summary.json into the tables: checked against the schema, every cell RFC 4180"
+cp -r sw_done sw_mix; sed -i 's/"mixture": "DD"/"mixture": "DD\\n=cmd|'"'"' \/C calc'"'"'!A0,x"/' "sw_mix/$point/summary.json"
+try 2 "sw_mix/$point/summary.json: mixture \"DD\\n=cmd" "collect: a mixture with a newline, a formula and a comma (was a formula line in results.csv)" collect sw_mix
+cp -r sw_done sw_stop; sed -i 's/"stop_reason": "[a-z_]*"/"stop_reason": "t_max,@SUM(1+1)"/' "sw_stop/$point/summary.json"
+try 2 "sw_stop/$point/summary.json: stop_reason \"t_max,@SUM(1+1)\" is not one of" "collect: a stop_reason with a comma and a formula (added a cell)" collect sw_stop
+cp run1/final.xyz '=cmd|calc.xyz'
+holds 0 'grep -q "^'"'"'=cmd|calc.xyz," <<<"$out" && ! grep -q "^=cmd" <<<"$out"' "analyse: a state file named =cmd|calc.xyz (started a CSV row on stdout with a formula)" analyse '=cmd|calc.xyz'
+
+heading "Tables replaced as one set"
+printf '[sweep]\nmixture = ["TT"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n[output]\nseries_every_steps = 10\n' > sw_series.toml
+"$bin" sweep sw_series.toml --out sw_series 2>/dev/null
+mkdir -p full_tables
+if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs full_tables 2>/dev/null; then
+  mounts+=("$tmp/full_tables")
+  # The old tables of one folder, then a disk with one free page: the new results.csv,
+  # aggregate.csv and cluster_sizes.csv would each fit (one page, freed again by the rename),
+  # the new series_aggregate.csv (two pages) would not.
+  "$bin" collect sw_done --out full_tables/t 2>/dev/null
+  cat /dev/zero > full_tables/filler 2>/dev/null || true
+  truncate -s -4096 full_tables/filler
+  try 1 "No space left on device" "collect: the disk fills while the four tables are replaced (left three new beside an old series_aggregate.csv)" collect sw_series --out full_tables/t
+fi
+
+heading "Runs of another scene: never taken as this one's"
+cp -r sw_done sw_other
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 21\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > sw_fast21.toml
+expect_files=any
+try 0 "sw_other: 1 finished runs of another scene are in the folders of this sweep's points (e.g. $point)" "sweep after a sweep of another scene into one --out (silently redid its finished runs)" sweep sw_fast21.toml --out sw_other
+expect_files=same
+# Two sweeps of different scenes into one --out at once: the first holds the point's folder
+# (locked while its run of about 7 s is done); the second waits for it, then refuses the
+# other scene's run it finds there instead of replacing it (both exited 0, the folder ending
+# with the second scene).
+printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 200\n[stop]\nt_max_s = 50\n[propulsion]\nt_off_s = 50\n' > sw_slow.toml
+slow_pid=
+if next_in_shard; then
+  "$bin" sweep sw_slow.toml --out sw_conc >/dev/null 2>&1 &
+  slow_pid=$!
+  sleep 2
+fi
+expect_files=any
+holds 2 '[[ $said == *"sw_conc/$point: another process has just written a run of another scene here"* ]] && grep -q "^n_grains = 200" "sw_conc/$point/config.toml"' "two sweeps of different scenes into one --out at once (both exited 0, the folders ending with the second scene's)" sweep sw_fast21.toml --out sw_conc
+[ -z "$slow_pid" ] || wait "$slow_pid" 2>/dev/null || true
+expect_files=same
+cp -r run1 r_traj; "$bin" run "${fast[@]}" --set output.trajectory_every_steps=10 --out r_traj_other 2>/dev/null; cp r_traj_other/trajectory.xyz r_traj/
+try 2 "r_traj: trajectory.xyz is not in the manifest of summary.json" "render --time: a trajectory.xyz that is not the run's (drawn as its own)" render r_traj --time 0.1 --out x.png
+"$bin" run "${fast[@]}" --set output.trajectory_every_steps=10 --set scene.seed=7 --out r_traj_seed7 2>/dev/null
+cp -r r_traj_other r_traj_swapped; cp r_traj_seed7/trajectory.xyz r_traj_swapped/
+try 2 "r_traj_swapped: not a finished run folder (trajectory.xyz does not match summary.json" "render --time: the run's trajectory.xyz replaced" render r_traj_swapped --time 0.1 --out x.png
+
+heading "Injection into reports"
+mkdir -p ck_js; printf '[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > 'ck_js/javascript:alert(document.domain).toml'
+holds 0 'grep -q "href=\"../javascript%3Aalert" ck_js/check-out/report.html && ! grep -q "href=\"javascript:" ck_js/check-out/report.html' "check: a scene file javascript:alert(document.domain).toml (a clickable javascript: link in report.html)" check ck_js --update
+mkdir -p ck_img; cp ck_sym/a.toml 'ck_img/<img src=x onerror=alert(1)>.toml'
+holds 0 '! grep -q "<img src=x" ck_img/r.md && grep -q "&lt;img src=x onerror=alert(1)&gt;" ck_img/r.md' "check --report .md: a scene named <img src=x onerror=alert(1)> (unescaped four times)" check ck_img --update --report ck_img/r.md
+file p_title.toml "${grid}"'title = "a\\u0001b\\u001b[31m"\n'
+try 2 'p_title.toml:4: title: string "a\x01b\x1b[31m" holds a control character' "panel: a title with control characters (an SVG that is not well-formed XML)" panel p_title.toml --out p.svg
+
+heading "Weak cases: accepted as written, echoed as typed"
+sed 's/$/\r/' run1/final.xyz > crlf.xyz
+holds 0 '[ -f crlf.png ]' "render: a CRLF state file (a regression: \"arena_circumradius_d=22.5\\r is not a number\")" render crlf.xyz --out crlf.png
+gzip -c run1/final.xyz > gz.xyz
+try 2 'gz.xyz:1: expected the number of grains, got "\x1f\x8b' "render: a gzip file as a state (its bytes were echoed raw)" render gz.xyz --out x.png
+
+awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "inf" } { print }' sw_done/aggregate.csv > inf_agg.csv
+try 2 "inf_agg.csv:2: k1_mean: not a finite number (inf)" "plot: an inf in aggregate.csv (was drawn)" plot inf_agg.csv --out fig.png
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2
@@ -612,7 +848,9 @@ if [ "$check_only" -eq 0 ]; then
     echo "line or flag at fault, and the files left: the scratch folder byte for byte as before the"
     echo "case, unless the row says otherwise. Progress lines are left out of the last column; ⏎"
     echo "marks a line break. A row marked (warned) was accepted on purpose, with a warning as its"
-    echo "first line; a row marked **FAILED** says what did not hold."
+    echo "first line; a row marked (held) is a hostile case magrains must get through with a check"
+    echo "of its own (no file written through a planted symlink, no wait on a FIFO, ...); a row"
+    echo "marked **FAILED** says what did not hold."
     echo
     echo "Cases: $cases. Failed: $failed."
     printf '%s\n' "${rows[@]}"

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "run/config_hash.hpp"
+#include "run/folder_lock.hpp"
 #include "run/run_folder.hpp"
 
 namespace mg::run {
@@ -38,6 +39,11 @@ struct Ended {
 }
 
 }  // namespace
+
+void refuse_symlinked_run_folder(const std::filesystem::path& dir) {
+  if (std::error_code ec; !dir.empty() && std::filesystem::is_symlink(dir, ec))
+    throw RuntimeFailure(dir.string() + ": is a symlink, not a run folder of its own (not written through)");
+}
 
 int default_jobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
@@ -68,6 +74,9 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
     wake.notify_one();
   };
 
+  // A run folder that is a symlink would have another folder's files replaced (or reused):
+  // refused before anything runs.
+  for (const BatchJob& job : jobs) refuse_symlinked_run_folder(job.dir);
   // A finished folder found now is reused without starting a worker for it.
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -86,11 +95,18 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
       const std::size_t i = todo[k];
       const BatchJob& job = jobs[i];
       try {
+        // Held while the job runs: another process sharing the folder waits, then finds it done.
+        std::optional<FolderLock> folder_lock;
+        if (!job.dir.empty()) folder_lock.emplace(job.dir, [&] { return abort_runs || interrupted(); });
+        if (abort_runs || interrupted()) break;
         if (options.reuse && job_finished(job)) {  // finished meanwhile by another process sharing it
           { std::lock_guard lock(mutex); ++outcome.reused; }
           hand_out({i, std::nullopt, ""});
           continue;
         }
+        if (!job.dir.empty() && !job.replace_other_scene && run_folder_finished(job.dir))
+          throw InputError(job.dir.string() + ": another process has just written a run of another scene here (two " +
+                           "sweeps of different scenes into one --out?); give each its own --out");
         if (!job.dir.empty()) begin_run_folder(job.dir);
         RunOptions ro;
         ro.progress = false;

@@ -23,6 +23,9 @@ struct BatchJob {
   std::vector<std::pair<std::string, std::string>> extra_files;  // (name, content) written with the run
   std::function<void(const physics::Simulation&)> on_step;       // after every step, in the worker
   bool record_series = false;  // keep the run's series (RunOptions::record_series): series.csv in its folder
+  // Whether a finished run of another scene in `dir` may be redone (replaced). false: one
+  // found there once this job's turn comes (another process wrote it meanwhile) is refused.
+  bool replace_other_scene = true;
 };
 
 struct BatchOptions {
@@ -52,6 +55,11 @@ struct BatchOutcome {
   double run_wall_s = 0;  // sum of the wall seconds of the runs done (one thread each)
   double run_cpu_s = 0;   // sum of their CPU seconds (the thread's CPU clock)
 };
+
+// Throws RuntimeFailure "DIR: is a symlink, not a run folder of its own" when `dir` is a
+// symlink: a run into it would replace (or reuse) another folder's files. run_batch refuses
+// such a job before anything runs; a command that prints first calls it earlier.
+void refuse_symlinked_run_folder(const std::filesystem::path& dir);
 
 // Runs the jobs. With stop_on_error, the first exception of a job is rethrown (its label
 // prefixed, InputError and RuntimeFailure keeping their kind) after every worker stopped.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -28,10 +29,15 @@ double CsvTable::number(std::size_t row, int col) const {
   try {
     std::size_t used = 0;
     const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::exception&) {
+    if (used == s.size() && !std::isinf(v)) return v;
+    if (used == s.size())  // never written by the tables: an inf would be drawn off the figure
+      throw InputError(one_line(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a finite number (" +
+                                excerpt(s, 40) + ")"));
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
   }
-  throw InputError(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" + s + ")");
+  throw InputError(one_line(source + ":" + std::to_string(row + 2) + ": " + header[col] + ": not a number (" +
+                            excerpt(s, 40) + ")"));
 }
 
 std::string csv_number(double v) {
@@ -41,10 +47,18 @@ std::string csv_number(double v) {
   return buf;
 }
 
+bool is_formula_cell(const std::string& s) {
+  if (s.empty() || std::string_view("=+-@\t\r").find(s[0]) == std::string_view::npos) return false;
+  char* end = nullptr;
+  (void)std::strtod(s.c_str(), &end);  // a number ("-0.5", "+1e3", "-inf") is not a formula
+  return end != s.c_str() + s.size();
+}
+
 std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  const std::string text = is_formula_cell(s) ? "'" + s : s;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
 
