@@ -312,6 +312,7 @@ state count_huge.xyz "count_huge.xyz:1: 6000 grains: at most 5000" "6000 grains 
 state count_64.xyz "count_64.xyz:1:" "count beyond 64 bits" "99999999999999999999" "$comment" "$grain"
 state no_comment.xyz "no_comment.xyz:1: missing the comment line" "no comment line" "1"
 state foreign.xyz "foreign.xyz:2: Properties= lacks shape:S:1" "foreign Properties= (another program's XYZ)" "1" "Properties=species:S:1:pos:R:3" "C 0 0 0"
+state twice.xyz "twice.xyz:2: Properties= names column pos twice" "a column named twice (the last pos won silently)" "1" "Properties=species:S:1:pos:R:3:pos:R:3:shape:S:1:mu:R:1:angle:R:1 Time=0 step=0 arena_sides=40 arena_circumradius_d=5" "type1 0 0 0 1 1 0 disk 1 0"
 state no_time.xyz "no_time.xyz:2: comment line lacks Time=" "comment line without Time=" "1" "${comment/Time=0.5 /}" "$grain"
 state time_nan.xyz "time_nan.xyz:2: Time=nan" "Time=nan (was accepted)" "1" "${comment/Time=0.5/Time=nan}" "$grain"
 state time_neg.xyz "time_neg.xyz:2: Time=-1" "negative Time (was accepted)" "1" "${comment/Time=0.5/Time=-1}" "$grain"

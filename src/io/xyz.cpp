@@ -98,6 +98,10 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
                  std::to_string(w.count) + ", got " + c.name + ":" + c.type + ":" + std::to_string(c.count);
         return {};
       }
+      if (*w.at >= 0) {  // which of the two is meant cannot be told: the last one silently won
+        *error = std::string("Properties= names column ") + w.name + " twice";
+        return {};
+      }
       *w.at = c.first;
     }
   }

@@ -83,6 +83,9 @@ TEST(XyzColumns, AMissingOrMistypedColumnIsNamed) {
             "s.xyz:2: Properties= must be name:type:count triples, got \"species:S:1:pos:R\"");
   EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:Q:3" + kComment),
             "s.xyz:2: Properties= entry pos:Q:3 is not name:R|I|S|L:count");
+  // A column named twice is refused: the last pos used to win silently.
+  EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:R:3:pos:R:3:shape:S:1:mu:R:1:angle:R:1" + kComment),
+            "s.xyz:2: Properties= names column pos twice");
 }
 
 // The grain type is the `type` column, which magrains writes (ASE reads it as a plain array,
