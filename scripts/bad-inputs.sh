@@ -413,6 +413,7 @@ try 2 "--time: Value 1e400 not a finite number" "render --time 1e400 (was echoed
 try 2 "--frame -1: expected a frame index" "render --frame -1" render run1/final.xyz --frame -1 --out x.png
 try 2 "--msaa 3: expected 1, 2, 4, 8 or 16" "render --msaa 3" render run1 --msaa 3 --out x.png
 try 2 "--msaa 3: expected 1, 2, 4, 8 or 16" "render --bench --size --msaa 3 (one case alone)" render --bench --size 64x48 --msaa 3
+try 2 "--size 16384x16384: canvas 16384x16384 with 4 samples per pixel: OpenGL cannot make its offscreen framebuffer" "render a config at 16384x16384: refused before simulating (was after, blamed on --out)" render "$repo/configs/quick.toml" --size 16384x16384 --out big.png
 try 2 "--size '0x0'" "render --size 0x0" render run1 --size 0x0 --out x.png
 try 2 "--size '100000x100000'" "render --size huge" render run1 --size 100000x100000 --out x.png
 try 2 "--size 'nanxnan'" "render --size nanxnan" render run1 --size nanxnan --out x.png
@@ -622,6 +623,8 @@ file p_font.toml "${grid}font_scale = 9\n"
 try 2 "p_font.toml:4: font_scale" "panel: font_scale 9" panel p_font.toml --out p.png
 file p_cell.toml "${grid}cell_px = 5\n"
 try 2 "p_cell.toml:4: cell_px" "panel: cell_px 5" panel p_cell.toml --out p.png
+file p_huge.toml 'rows = { key = "scene.dipole_ratio", values = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10] }\ncolumns = { key = "scene.mix_ratio", values = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0] }\nseed = 1\ncell_px = 2000\n'
+try 2 "p_huge.toml: cell_px 2000 and 100 cells: canvas 20800x20501 exceeds the GL limit" "panel: a canvas too large for GL, found before any cell is simulated (was after 170 cells, blamed on --out)" panel p_huge.toml --out p.png
 file p_dpi.toml "${grid}dpi = 0\n"
 try 2 "p_dpi.toml:4: dpi: expected a number 10..10000" "panel: dpi 0" panel p_dpi.toml --out p.png
 file p_seed.toml "${grid}seed = -1\n"

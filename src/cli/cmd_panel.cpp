@@ -123,6 +123,23 @@ void simulate_missing(std::vector<panel::GridPage>& pages, int jobs, double& cpu
   if (o.interrupted) throw RuntimeFailure("panel: interrupted; finished cells are kept in their run folders");
 }
 
+// The layout of a page: its title, labels and the grid's style.
+render::PanelSpec panel_spec_of(const panel::GridPage& page, const panel::GridSpec& g) {
+  render::PanelSpec spec;
+  spec.title = page.title;
+  if (!g.seed)  // the cells' captions name their seed; the title says how it was chosen
+    spec.title += (spec.title.empty() ? "" : "   ") + std::string("cells: the seed of the median ⟨k₁⟩ of ") +
+                  std::to_string(g.seeds.size());
+  spec.row_labels = page.row_labels;
+  spec.column_labels = page.column_labels;
+  spec.cell_px = g.style.cell_px;
+  spec.cell_options.color = render::parse_color_mode(g.style.color);
+  spec.cell_options.contacts = g.style.contacts;
+  spec.cell_options.headings = g.style.headings;
+  spec.cell_options.font_scale = g.style.font_scale;
+  return spec;
+}
+
 // "1, 2, 4" (the seeds of `runs` that were found, or `!found` those that were not).
 std::string seed_list(const std::vector<panel::CellRun>& runs, bool found) {
   std::string out;
@@ -175,18 +192,7 @@ PageCounts draw_page(const panel::GridPage& page, const panel::GridSpec& g, rend
     }
     pcs[i] = {&states[i], &analyses[i], caption};
   }
-  render::PanelSpec spec;
-  spec.title = page.title;
-  if (!g.seed)  // the cells' captions name their seed; the title says how it was chosen
-    spec.title += (spec.title.empty() ? "" : "   ") + std::string("cells: the seed of the median ⟨k₁⟩ of ") +
-                  std::to_string(g.seeds.size());
-  spec.row_labels = page.row_labels;
-  spec.column_labels = page.column_labels;
-  spec.cell_px = g.style.cell_px;
-  spec.cell_options.color = render::parse_color_mode(g.style.color);
-  spec.cell_options.contacts = g.style.contacts;
-  spec.cell_options.headings = g.style.headings;
-  spec.cell_options.font_scale = g.style.font_scale;
+  const render::PanelSpec spec = panel_spec_of(page, g);
   const render::Canvas canvas = render::layout_panel(renderer.fonts(), spec, pcs);
   try {
     render::write_picture(page.out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background,
@@ -210,6 +216,19 @@ void run_panel(const PanelArgs& a, int& exit_code) {
   std::vector<panel::GridPage> pages = panel::expand_grid(g);
   for (const auto& page : pages) check_picture_output(page.out);
 
+  // Every page's canvas is made before anything is simulated: one too large for GL (a big
+  // grid of big cells) fails now, not after its cells have run.
+  render::Renderer renderer(64, 64, 4);
+  for (const auto& page : pages) {
+    const render::Canvas empty = render::layout_panel(renderer.fonts(), panel_spec_of(page, g),
+                                                      std::vector<render::PanelCell>(page.cells.size()));
+    try {
+      renderer.reserve_canvas(empty.width, empty.height);
+    } catch (const RuntimeFailure& e) {
+      throw InputError(g.source + ": cell_px " + std::to_string(g.style.cell_px) + " and " +
+                       std::to_string(page.cells.size()) + " cells: " + e.what());
+    }
+  }
   const int missing = find_runs(pages, g);
   std::size_t runs = 0;
   for (const auto& page : pages)
@@ -233,7 +252,6 @@ void run_panel(const PanelArgs& a, int& exit_code) {
 
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_s();
-  render::Renderer renderer(64, 64, 4);
   double sim_cpu = 0;
   int empty = 0, partial = 0;
   for (const auto& page : pages) {

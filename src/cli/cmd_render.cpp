@@ -94,6 +94,13 @@ void run_render(const RenderArgs& a) {
   check_picture_output(out);
   check_msaa(a.msaa);
 
+  // The canvas is made first: a size GL cannot draw fails before any simulation.
+  render::Renderer renderer(w, h, a.msaa);
+  try {
+    renderer.reserve_canvas(w, h);
+  } catch (const RuntimeFailure& e) {
+    throw InputError("--size " + a.size + ": " + e.what());
+  }
   State state;
   std::optional<SceneConfig> config;
   std::string moment_caption;
@@ -120,7 +127,6 @@ void run_render(const RenderArgs& a) {
   opt.title = !a.title.empty() ? a.title : config ? scene_title(*config) : std::string();
   opt.caption = moment ? moment_caption : time_caption(state);
 
-  render::Renderer renderer(w, h, a.msaa);
   render::DrawList list;
   render::add_scene(list, renderer.fonts(), state, &analysis, opt,
                     render::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});

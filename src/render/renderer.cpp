@@ -30,6 +30,15 @@ class Framebuffers {
       throw RuntimeFailure("canvas " + std::to_string(width) + "x" + std::to_string(height) +
                            " exceeds the GL limit of " + std::to_string(max_size) + " px per side");
     width_ = width, height_ = height, samples_ = samples;
+    try {
+      allocate();
+    } catch (...) {
+      release();  // nothing half-made is kept for the next frame of this size
+      throw;
+    }
+  }
+  void allocate() {
+    const int width = width_, height = height_, samples = samples_;
     glGenFramebuffers(2, fb_);
     glGenRenderbuffers(1, &resolved_rb_);
     glBindRenderbuffer(GL_RENDERBUFFER, resolved_rb_);
@@ -52,9 +61,11 @@ class Framebuffers {
   bool multisampled() const { return samples_ > 1; }
 
  private:
-  static void check() {
+  void check() const {
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw RuntimeFailure("OpenGL: incomplete offscreen framebuffer");
+      throw RuntimeFailure("canvas " + std::to_string(width_) + "x" + std::to_string(height_) + " with " +
+                           std::to_string(samples_) + " samples per pixel: OpenGL cannot make its offscreen "
+                           "framebuffer (too large; draw it smaller or with fewer samples)");
   }
   void release() {
     if (width_ == 0) return;
@@ -321,6 +332,11 @@ void Renderer::render_into(Image& out, const State& s, const analysis::Analysis*
   add_scene(list, impl_->fonts, s, a, options,
             Rect{0, 0, static_cast<float>(impl_->width), static_cast<float>(impl_->height)});
   impl_->draw(out, list, impl_->width, impl_->height, options.background);
+}
+
+void Renderer::reserve_canvas(int width, int height) {
+  impl_->context->make_current();
+  impl_->fbo.ensure(width, height, impl_->samples);
 }
 
 Image Renderer::draw(const DrawList& list, int width, int height, const Rgba& background) {

@@ -39,6 +39,10 @@ class Renderer {
   Image draw(const DrawList& list, int width, int height, const Rgba& background);
   void draw_into(Image& out, const DrawList& list, int width, int height, const Rgba& background);
 
+  // Makes the framebuffers of a width x height canvas now, so that one too large for GL fails
+  // before any work is spent on what it would show (RuntimeFailure naming size and samples).
+  void reserve_canvas(int width, int height);
+
   FontAtlas& fonts();
   int width() const;
   int height() const;
