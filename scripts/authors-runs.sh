@@ -11,6 +11,10 @@
 # Each run goes to OUT_DIR/MIXTURE-muMU-n1N1/seedS/ with params.ini, final.xvc, energias.dat
 # and cpu_seconds (user + system CPU of the process, from bash's times).
 #
+# DONE_CSV=runs.csv skips the runs already measured there (a metrics CSV of
+# `authors-compare.py metrics`: mixture, dipole_ratio, n_type1, seed), so that a batch split
+# over sessions, whose run folders are gone, runs only what is missing.
+#
 # NOISE_FREQ=P sets the impulse period (the program's noiseFreq, in steps; default 10, its
 # example file's value); put runs of another P in another OUT_DIR.
 #
@@ -24,8 +28,10 @@
 set -euo pipefail
 xvc_every=${XVC_EVERY_STEPS:-100000000}; t_max=${T_MAX_S:-1000.0}; fin_ekin=1.039
 noise_freq=${NOISE_FREQ:-10}
+done_csv=${DONE_CSV:-}
 [ -z "${T_MAX_S:-}" ] || fin_ekin=0.0
 [[ $xvc_every =~ ^[1-9][0-9]*$ ]] || { echo "authors-runs: XVC_EVERY_STEPS=$xvc_every: not a positive step count" >&2; exit 2; }
+[ -z "$done_csv" ] || [ -r "$done_csv" ] || { echo "authors-runs: DONE_CSV=$done_csv: cannot read" >&2; exit 2; }
 [[ $noise_freq =~ ^[1-9][0-9]*$ ]] || { echo "authors-runs: NOISE_FREQ=$noise_freq: not a positive step count" >&2; exit 2; }
 [[ $t_max =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "authors-runs: T_MAX_S=$t_max: not a time in s" >&2; exit 2; }
 if [ "${1:-}" != --params ]; then
@@ -85,6 +91,10 @@ fi
 one_run() {  # MIXTURE MU N1 N2 SEED
   local dir="$out/$1-mu$2-n1$3/seed$5"
   [ -s "$dir/final.xvc" ] && return 0
+  if [ -n "$done_csv" ] && awk -F, -v m="$1" -v mu="$2" -v n1="$3" -v s="$5" \
+      'NR > 1 && $1 == m && $2 + 0 == mu + 0 && $3 + 0 == n1 + 0 && $4 + 0 == s + 0 { found = 1 } END { exit !found }' "$done_csv"; then
+    return 0
+  fi
   rm -rf "$dir.tmp" && mkdir -p "$dir.tmp"
   params "$@" > "$dir.tmp/params.ini"
   ( cd "$dir.tmp" && { time -p "$selfmag" params.ini > log.txt 2>&1; } 2> time.txt )
@@ -93,7 +103,7 @@ one_run() {  # MIXTURE MU N1 N2 SEED
   echo "authors-runs: $1 mu $2 n1 $3 seed $5: $(cat "$dir/cpu_seconds") s CPU" >&2
 }
 export -f one_run params
-export selfmag out xvc_every t_max fin_ekin noise_freq
+export selfmag out xvc_every t_max fin_ekin noise_freq done_csv
 
 # Seed-major order: a partial batch covers every point with its first seeds.
 for s in $(seq "$first" "$last"); do
