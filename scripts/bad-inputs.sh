@@ -536,6 +536,8 @@ try 2 "--spread: wide not in {band,bars,none}" "plot: --spread wide" plot bad_ag
 try 2 "--band: wide not in {sd,se}" "plot: --band wide" plot bad_aggregate.csv --band wide
 try 2 "--ymax: Value 0 not a finite number in range 0.5 to 100" "plot: --ymax 0" plot bad_aggregate.csv --ymax 0
 try 2 "plot: give an aggregate.csv, series_aggregate.csv or series.csv" "plot: no table named" plot
+printf 'point,mixture,dipole_ratio,mix_ratio,point_hash,n,k1_mean,k1_sd,k1_se\na,DD,1,0.053,h1,1,nan,nan,nan\n' > nan_mean.csv
+try 2 "nan_mean.csv:2: k1_mean: not a finite number (nan)" "plot: a mean of nan (was drawn as a gap)" plot nan_mean.csv --out fig.png
 try 2 "--width 12: give the unit" "plot: --width without a unit" plot bad_aggregate.csv --width 12 --out fig.png
 try 2 "--width wide: expected column, page or a width" "plot: --width not a width" plot bad_aggregate.csv --width wide --out fig.png
 try 2 "--width 0.5cm: must be between 1 and 50 cm" "plot: --width below 1 cm" plot bad_aggregate.csv --width 0.5cm --out fig.png

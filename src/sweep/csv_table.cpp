@@ -23,6 +23,14 @@ bool CsvTable::has_column(const std::string& name) const {
   return false;
 }
 
+double CsvTable::finite(std::size_t row, int col) const {
+  const double v = number(row, col);
+  if (std::isnan(v))
+    throw InputError(one_line(source + ":" + std::to_string(row + 2) + ": " + header[col] +
+                              ": not a finite number (" + excerpt(rows.at(row).at(static_cast<std::size_t>(col)), 40) + ")"));
+  return v;
+}
+
 double CsvTable::number(std::size_t row, int col) const {
   const std::string& s = rows.at(row).at(static_cast<std::size_t>(col));
   if (s.empty() || s == "nan") return NAN;

@@ -17,6 +17,10 @@ struct CsvTable {
   // The cell as a number (NaN for "nan" or empty: what the tables write for an undefined
   // spread); throws InputError naming the line and column for text or an infinite value.
   double number(std::size_t row, int col) const;
+  // The same, refusing "nan" too: for the columns a figure draws as positions (a mean, an
+  // axis value), where the tables never write nan; spreads keep number() (a one-seed point
+  // has no sd).
+  double finite(std::size_t row, int col) const;
 };
 
 // A number as the sweep tables write it: "%.10g", "nan" for NaN.

@@ -217,11 +217,11 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
       data << "# panel " << char('a' + p) << ": phi_1/phi_2 = " << phi_text(phis[p]) << ", " << cv.mixture
            << (cv.extras.empty() ? "" : ", " + cv.extras) << "\n";
       for (std::size_t r : rows) {
-        const double mean = t.number(r, c_mean), sd = t.number(r, c_sd), se = t.number(r, c_se);
+        const double mean = t.finite(r, c_mean), sd = t.number(r, c_sd), se = t.number(r, c_se);
         const double w = band == Band::Sd ? sd : se;
         const double half = std::isnan(w) || options.spread == Spread::None ? 0 : w;
         panel_max = std::max(panel_max, mean + half);
-        data << num(t.number(r, c_mu)) << " " << num(mean) << " " << num(mean - half) << " " << num(mean + half) << " "
+        data << num(t.finite(r, c_mu)) << " " << num(mean) << " " << num(mean - half) << " " << num(mean + half) << " "
              << num(sd) << " " << num(se) << " " << num(t.number(r, c_n)) << "\n";
       }
       data << "\n\n";
@@ -343,7 +343,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
         const int k = static_cast<int>(std::find(series.begin(), series.end(), series_name) - series.begin());
         data << "# " << mix << ", phi_1/phi_2 = " << phi_text(phi) << ", " << series_name << "\n";
         for (std::size_t r : rows)
-          data << num(t.number(r, c_size)) << " " << num(t.number(r, c_frac)) << " "
+          data << num(t.finite(r, c_size)) << " " << num(t.number(r, c_frac)) << " "
                << num(t.number(r, t.column("clusters_per_run"))) << " " << num(t.number(r, c_n)) << "\n";
         data << "\n\n";
         cmds << (first ? "plot " : ", \\\n     ") << gp_quote(data_name) << " index " << block << " using 1:2 with "

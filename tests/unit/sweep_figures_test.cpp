@@ -68,3 +68,21 @@ TEST(SweepFigures, MissingColumnIsAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+// A mean or an axis value of nan is refused naming the file, line and column (it was drawn
+// as a gap); a spread of nan, what a one-seed point has, is drawn without its band.
+TEST(SweepFigures, ANanMeanIsRefusedANanSpreadIsNot) {
+  using namespace mg::sweep;
+  const char* header = "point,mixture,dipole_ratio,mix_ratio,point_hash,n,k1_mean,k1_sd,k1_se\n";
+  const CsvTable bad = parse_csv(std::string(header) + "a,DD,1,0.053,h1,1,nan,nan,nan\n", "agg.csv");
+  try {
+    figure3(bad, {}, "f.dat", "f.png");
+    ADD_FAILURE() << "a nan mean was drawn";
+  } catch (const mg::InputError& e) {
+    EXPECT_STREQ(e.what(), "agg.csv:2: k1_mean: not a finite number (nan)");
+  }
+  const CsvTable one_seed = parse_csv(std::string(header) + "a,DD,1,0.053,h1,1,3,nan,nan\n", "agg.csv");
+  EXPECT_NO_THROW(figure3(one_seed, {}, "f.dat", "f.png"));
+}
+}  // namespace
