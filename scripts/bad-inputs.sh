@@ -655,7 +655,7 @@ try 2 "--fix mix_ratio: expected KEY=VALUE" "panel --from-sweep: --fix without a
 try 2 "--from-sweep: give --rows KEY and --cols KEY" "panel --from-sweep without --cols" panel --from-sweep p_sweep.toml --rows mixture --out p.png
 try 2 "no_sweep.toml: cannot open sweep file" "panel --from-sweep: missing sweep file" panel --from-sweep no_sweep.toml --rows mixture --cols dipole_ratio --out p.png
 
-# The hostile pass (issue 28): planted symlinks, FIFOs, deep keys, injection, other scenes.
+# The hostile pass: planted symlinks, FIFOs, deep keys, injection, other scenes.
 printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 20\n[stop]\nt_max_s = 0.3\n[propulsion]\nt_off_s = 0.2\n' > sw_fast.toml
 point=DD_mu1_phi1_seed01  # the one folder of sw_fast.toml
 "$bin" sweep sw_fast.toml --out sw_done 2>/dev/null

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bounded fuzzing of the readers (issue 8), run by `scripts/bootstrap test` after the tests.
+# Bounded fuzzing of the readers, run by `scripts/bootstrap test` after the tests.
 # Builds the libFuzzer targets (tests/fuzz/) with clang in build-fuzz, runs each for
 # FUZZ_SECONDS (default 20) from a fresh copy of its seed corpus (tests/fuzz/corpus/<name>)
 # with its dictionary, and fails on any crash, hang (> 10 s for one input), leak, sanitizer

@@ -17,7 +17,7 @@ struct Variant {
   std::vector<std::string> sets;  // --set style overrides on the base scene
 };
 
-// The variants of issue 7, the first being the reference and the second the defaults.
+// The variants of the speed-against-error table, the first being the reference and the second the defaults.
 std::vector<Variant> standard_variants();
 
 struct BenchOptions {

@@ -10,6 +10,7 @@
 #include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "render/gallery.hpp"
 #include "render/gallery_pick.hpp"
 #include "render/image.hpp"
@@ -62,9 +63,8 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       std::string label = std::filesystem::path((*inputs)[i]).filename().string();
       if (label.empty()) label = std::filesystem::path((*inputs)[i]).parent_path().filename().string();
       if (loaded[i].config) {
-        char mu[32];
-        std::snprintf(mu, sizeof mu, "%.3g", loaded[i].config->dipole_ratio);
-        label = loaded[i].config->mixture + " · μ₁/μ₂ = " + mu + " · φ₁/φ₂ = " + ratio_text(loaded[i].config->mix_ratio);
+        label = loaded[i].config->mixture + " · μ₁/μ₂ = " + ratio_text(loaded[i].config->dipole_ratio) +
+                " · φ₁/φ₂ = " + ratio_text(loaded[i].config->mix_ratio);
       }
       sources.push_back({&loaded[i].state, &analyses[i], label});
     }

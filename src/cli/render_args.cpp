@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "io/xyz.hpp"
 #include "render/picture_file.hpp"
 #include "run/run_folder.hpp"
@@ -116,18 +117,8 @@ std::pair<int, int> parse_size(const std::string& text) {
   return {w, h};
 }
 
-std::string ratio_text(double r) {
-  // The one number format of a ratio in every picture and figure (docs/figures.md): its
-  // shortest form to 3 significant digits, "1", "0.333", "0.053", "2.5".
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", r);
-  return buf;
-}
-
 std::string scene_title(const SceneConfig& c) {
-  char mu[32];
-  std::snprintf(mu, sizeof mu, "%.3g", c.dipole_ratio);
-  return c.mixture + "   μ₁/μ₂ = " + mu + "   φ₁/φ₂ = " + ratio_text(c.mix_ratio) +
+  return c.mixture + "   μ₁/μ₂ = " + ratio_text(c.dipole_ratio) + "   φ₁/φ₂ = " + ratio_text(c.mix_ratio) +
          "   N = " + std::to_string(c.total_grains());
 }
 

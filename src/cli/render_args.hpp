@@ -60,7 +60,5 @@ std::string time_caption(const State& s);
 // A state's figures for a cell caption: "⟨k₁⟩ = 3.29 · 40 clusters · seed 1" (clusters of
 // two or more grains, as the cluster legend counts them).
 std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed);
-// 0.333 -> "0.333", 1 -> "1.00", 5 -> "5"
-std::string ratio_text(double r);
 
 }  // namespace mg::cli

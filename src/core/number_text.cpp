@@ -23,6 +23,12 @@ std::string short_number_text(double v) {
   return buf;
 }
 
+std::string ratio_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 std::string shortest_number_text(double v) {
   char buf[40];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);

@@ -72,12 +72,8 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
     if (static_cast<std::size_t>(it.cluster) >= it.analysis->clusters.size())
       throw InputError("gallery: an item names cluster " + std::to_string(it.cluster) + " of " +
                        std::to_string(it.analysis->clusters.size()));
-    for (int i : it.analysis->clusters[static_cast<std::size_t>(it.cluster)].members) {
-      const Grain& g = it.state->grains[static_cast<std::size_t>(i)];
-      if (std::none_of(shapes_drawn.grains.begin(), shapes_drawn.grains.end(),
-                       [&](const Grain& h) { return h.type == g.type && h.shape == g.shape; }))
-        shapes_drawn.grains.push_back(g);
-    }
+    for (int i : it.analysis->clusters[static_cast<std::size_t>(it.cluster)].members)
+      add_key_grain(shapes_drawn, it.state->grains[static_cast<std::size_t>(i)]);
   }
   if (shapes_drawn.grains.empty()) throw InputError("gallery: no clusters to show");
   const float title_h = spec.title.empty() ? 0.0f : std::round(fonts.line_height(title) + pad);

@@ -47,6 +47,12 @@ std::string count_text(int n, const char* one, const char* many) {
 
 }  // namespace
 
+void add_key_grain(State& key, const Grain& g) {
+  if (std::none_of(key.grains.begin(), key.grains.end(),
+                   [&](const Grain& h) { return h.type == g.type && h.shape == g.shape; }))
+    key.grains.push_back(g);
+}
+
 BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
                    const RenderOptions& options, float x, float y, float text_px, bool with_counts) {
   const TextStyle text = label_style(text_px);

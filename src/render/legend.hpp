@@ -22,6 +22,10 @@ struct BoxSize {
 BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
                    const RenderOptions& options, float x_px, float y_px, float text_px,
                    bool with_counts = true);
+// Adds `g` to `key` unless a grain of its type and shape is there already: the state a key
+// without counts is given (a panel's or a gallery's), one grain of each (type, shape) drawn,
+// so that it shows each type in the shapes present and no other.
+void add_key_grain(State& key, const Grain& g);
 
 // A scale bar of the largest of 1, 2, 5, 10 d that stays short (1 d whenever d is at least
 // 12 px), labelled "d" or "5 d" beneath; its bottom-left corner at (x, y).

@@ -53,14 +53,8 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
   State shapes_present;
   for (const auto& c : cells)
     if (c.state)
-      for (const Grain& g : c.state->grains) {
-        const bool seen = std::any_of(shapes_present.grains.begin(), shapes_present.grains.end(),
-                                      [&](const Grain& h) { return h.type == g.type && h.shape == g.shape; });
-        if (!seen) shapes_present.grains.push_back(g);
-      }
-  const State* any = shapes_present.grains.empty() ? nullptr : &shapes_present;
-  const State none;
-  const BoxSize legend = add_legend(nullptr, fonts, any ? *any : none, nullptr, key, 0, 0, legend_text, false);
+      for (const Grain& g : c.state->grains) add_key_grain(shapes_present, g);
+  const BoxSize legend = add_legend(nullptr, fonts, shapes_present, nullptr, key, 0, 0, legend_text, false);
   const float bottom = std::round(pad + std::max(legend.h, 2.2f * legend_text) + pad);
 
   Canvas canvas;
@@ -111,7 +105,7 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
     }
 
   // Shared key (left) and scale bar (right) beneath the grid.
-  add_legend(&out, fonts, any ? *any : none, nullptr, key, left, top + rows * cell + pad, legend_text, false);
+  add_legend(&out, fonts, shapes_present, nullptr, key, left, top + rows * cell + pad, legend_text, false);
   if (px_per_d > 0) {
     const BoxSize bar = add_scale_bar(nullptr, fonts, px_per_d, 0, 0, legend_text);
     add_scale_bar(&out, fonts, px_per_d, left + cols * cell - bar.w, top + rows * cell + pad + bar.h,

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "scene/config.hpp"
 #include "sweep/figure_layout.hpp"
 #include "sweep/plot_style.hpp"
@@ -105,14 +106,6 @@ bool natural_less(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
-
-std::string phi_text(double phi) {
-  // The one number format of a ratio in every figure and picture: its shortest form, as
-  // the panels' axis labels give it ("1", "0.053", "0.333").
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", phi);
-  return buf;
-}
 
 PlotFormat plot_format(const std::string& out, const std::string& option) {
   std::string ext = std::filesystem::path(out).extension().string();
@@ -214,7 +207,7 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
         if (std::abs(std::round(t.number(r, c_phi) * 1000) / 1000 - phis[p]) < 1e-9) rows.push_back(r);
       if (rows.empty()) continue;
       std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return t.number(a, c_mu) < t.number(b, c_mu); });
-      data << "# panel " << char('a' + p) << ": phi_1/phi_2 = " << phi_text(phis[p]) << ", " << cv.mixture
+      data << "# panel " << char('a' + p) << ": phi_1/phi_2 = " << ratio_text(phis[p]) << ", " << cv.mixture
            << (cv.extras.empty() ? "" : ", " + cv.extras) << "\n";
       for (std::size_t r : rows) {
         const double mean = t.finite(r, c_mean), sd = t.number(r, c_sd), se = t.number(r, c_se);
@@ -248,7 +241,7 @@ GnuplotFigure figure3(const CsvTable& t, const Figure3Options& options, const st
       ++block;
     }
     char title[128];
-    std::snprintf(title, sizeof title, "(%c) φ_1/φ_2 = %s", char('a' + p), phi_text(phis[p]).c_str());
+    std::snprintf(title, sizeof title, "(%c) φ_1/φ_2 = %s", char('a' + p), ratio_text(phis[p]).c_str());
     // Head room above the curves: a tenth of the height (the key is below the panels).
     const double top = options.ymax > 0 ? options.ymax : std::ceil(std::max(panel_max, 1.0) * 1.1 * 2) / 2;
     panels.push_back(std::string("set title ") + gp_quote(title) + "\nset yrange [0:" + num(top) + "]\n" +
@@ -341,7 +334,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
       for (const auto& series_name : keys) {
         const auto& rows = rows_of[series_name];
         const int k = static_cast<int>(std::find(series.begin(), series.end(), series_name) - series.begin());
-        data << "# " << mix << ", phi_1/phi_2 = " << phi_text(phi) << ", " << series_name << "\n";
+        data << "# " << mix << ", phi_1/phi_2 = " << ratio_text(phi) << ", " << series_name << "\n";
         for (std::size_t r : rows)
           data << num(t.finite(r, c_size)) << " " << num(t.number(r, c_frac)) << " "
                << num(t.number(r, t.column("clusters_per_run"))) << " " << num(t.number(r, c_n)) << "\n";
@@ -353,7 +346,7 @@ GnuplotFigure cluster_size_figure(const CsvTable& t, PlotFormat format, const st
         ++block;
       }
       s << layout.place(panel++, "'cluster size s (grains)'", "'grain fraction'")
-        << "set title " << gp_quote(mix + " · φ_1/φ_2 = " + phi_text(phi)) << "\n";
+        << "set title " << gp_quote(mix + " · φ_1/φ_2 = " + ratio_text(phi)) << "\n";
       if (first) s << "set label 1 'no data' at graph 0.4,0.5\nplot NaN notitle\nunset label 1\n";
       else s << cmds.str() << "\n";
     }

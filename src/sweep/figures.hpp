@@ -63,8 +63,6 @@ std::vector<int> extra_columns(const CsvTable& t);
 std::string extras_label(const CsvTable& t, std::size_t row, const std::vector<int>& cols);
 // gnuplot enhanced text with each literal underscore escaped ("_{" stays a subscript);
 std::string literal(const std::string& s);
-// phi_1/phi_2 as every figure says it, its shortest form: "1", "0.333", "0.053".
-std::string phi_text(double phi);
 
 // From cluster_sizes.csv: rows phi_1/phi_2, columns mixtures; fraction of grains in
 // clusters of size s against s, one curve per mu_1/mu_2 (and extra-axis value).

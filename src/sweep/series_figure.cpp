@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "sweep/plot_style.hpp"
 
 namespace mg::sweep {
@@ -107,7 +108,7 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
   for (const auto& rows : curves) {
     const std::size_t r0 = rows.front();
     std::string title = mixture_label(t.rows[r0][c_mix]) + ", μ_{1}/μ_{2} = " + t.rows[r0][c_mu] +
-                        ", φ_{1}/φ_{2} = " + phi_text(t.number(r0, c_phi));
+                        ", φ_{1}/φ_{2} = " + ratio_text(t.number(r0, c_phi));
     if (!extras.empty()) title += ", " + extras_label(t, r0, extras);
     titles.push_back(literal(title));
     data << "# " << t.rows[r0][c_point] << "\n";

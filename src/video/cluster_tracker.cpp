@@ -70,17 +70,20 @@ std::vector<int> ClusterTracker::color_slots(int n_slots, const std::vector<std:
     const int slot = slot_of_identity_[cluster_identity_[c]];
     if (cluster_size_[c] >= 2 && slot >= 0) ++use[slot];
   }
+  // The slot a fragment split off a coloured cluster borrows during its grace (-1: none);
+  // such a fragment gets no slot of its own until the grace is over.
+  const auto borrowed = [&](int id) {
+    const auto i = static_cast<std::size_t>(id);
+    const int parent = parent_of_identity_[i];
+    return parent >= 0 && frame_ - born_of_identity_[i] < kSplitGraceFrames ? slot_of_identity_[parent] : -1;
+  };
   // New clusters in order of identity (older first), so the choice does not depend on
   // the cluster numbering of the analysis.
-  // A fragment split off a coloured cluster gets no slot of its own during its grace.
-  const auto borrowing = [&](int c) {
-    const auto id = static_cast<std::size_t>(cluster_identity_[c]);
-    const int parent = parent_of_identity_[id];
-    return parent >= 0 && slot_of_identity_[parent] >= 0 && frame_ - born_of_identity_[id] < kSplitGraceFrames;
-  };
   std::vector<int> fresh;
-  for (int c = 0; c < n_clusters; ++c)
-    if (cluster_size_[c] >= 2 && slot_of_identity_[cluster_identity_[c]] < 0 && !borrowing(c)) fresh.push_back(c);
+  for (int c = 0; c < n_clusters; ++c) {
+    const int id = cluster_identity_[c];
+    if (cluster_size_[c] >= 2 && slot_of_identity_[id] < 0 && borrowed(id) < 0) fresh.push_back(c);
+  }
   std::sort(fresh.begin(), fresh.end(),
             [&](int a, int b) { return cluster_identity_[a] < cluster_identity_[b]; });
   for (int c : fresh) {
@@ -95,21 +98,15 @@ std::vector<int> ClusterTracker::color_slots(int n_slots, const std::vector<std:
   // What each cluster shows: its own slot when it has two grains or more; within the grace
   // after a split, its parent's slot (a fragment not yet given one of its own) or, fallen
   // to one grain, its former slot; otherwise a monomer's grey (-1).
-  const auto in_grace = [&](long long since) { return since >= 0 && frame_ - since < kSplitGraceFrames; };
-  std::vector<int> shown(n_clusters, -1);
+  std::vector<int> shown_of_identity(next_identity_, -1);
   for (int c = 0; c < n_clusters; ++c) {
     const int id = cluster_identity_[c];
-    const int parent = parent_of_identity_[static_cast<std::size_t>(id)];
-    const bool young = in_grace(born_of_identity_[static_cast<std::size_t>(id)]);
-    if (cluster_size_[c] >= 2) last_multi_of_identity_[static_cast<std::size_t>(id)] = frame_;
-    if (cluster_size_[c] >= 2 && slot_of_identity_[id] >= 0) shown[c] = slot_of_identity_[id];
-    else if (const long long last = last_multi_of_identity_[static_cast<std::size_t>(id)];
-             cluster_size_[c] < 2 && slot_of_identity_[id] >= 0 && last >= 0 && in_grace(last + 1))
-      shown[c] = slot_of_identity_[id];
-    else if (parent >= 0 && young && slot_of_identity_[parent] >= 0) shown[c] = slot_of_identity_[parent];
+    long long& last_multi = last_multi_of_identity_[static_cast<std::size_t>(id)];
+    if (cluster_size_[c] >= 2) last_multi = frame_;
+    const bool own = slot_of_identity_[id] >= 0 &&
+                     (cluster_size_[c] >= 2 || (last_multi >= 0 && frame_ - last_multi <= kSplitGraceFrames));
+    shown_of_identity[id] = own ? slot_of_identity_[id] : borrowed(id);
   }
-  std::vector<int> shown_of_identity(next_identity_, -1);
-  for (int c = 0; c < n_clusters; ++c) shown_of_identity[cluster_identity_[c]] = shown[c];
   std::vector<int> per_grain(grain_identity_.size(), -1);
   for (std::size_t g = 0; g < grain_identity_.size(); ++g) per_grain[g] = shown_of_identity[grain_identity_[g]];
   return per_grain;

@@ -1,4 +1,4 @@
-# libFuzzer targets for the readers (issue 8). Included only with -DMAGRAINS_FUZZ=ON and
+# libFuzzer targets for the readers. Included only with -DMAGRAINS_FUZZ=ON and
 # clang (CC=clang CXX=clang++); scripts/fuzz-smoke.sh builds and runs them.
 # Each fuzzer is compiled from the few sources its reader needs, not linked against
 # magrains_lib, so it needs neither Box2D nor OSMesa nor FFmpeg.

@@ -1,4 +1,4 @@
-// The render command's error behaviour (issue 3): an unwritable output path, an unknown
+// The render command's error behaviour: an unwritable output path, an unknown
 // colour mode and a state file with a bad line each give one clear line on stderr, exit
 // status 2, and no PNG (partial or temporary) left behind.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Numerical stability on hard cases (issue 7). Each must end with no NaN or Inf, every grain
+// Numerical stability on hard cases. Each must end with no NaN or Inf, every grain
 // inside the arena, the largest overlap under 2% of d, and bounded energy: at every step the
 // kinetic plus magnetic energy KE + U, U = sum k mu_a mu_b / (3 r^3), stays below its start
 // value plus the work the impulses can have done (sum of J.v + J^2/2m over impulses), plus 2%

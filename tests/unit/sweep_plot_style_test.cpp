@@ -94,7 +94,7 @@ TEST(SweepPlotStyle, LevelsAreGreysThatLightenWithMarkersAndDashesOfTheirOwn) {
 }
 
 // The test's own yardstick: the old Figure 3 colours (matplotlib's tab10 blue, red, green,
-// purple) fail it, as the issue measured (DD against TD about 8 under deuteranopia).
+// purple) fail it, as measured when these colours were replaced (DD against TD about 8 under deuteranopia).
 TEST(SweepPlotStyle, TheOldFigureColoursFailTheMargin) {
   const auto worst = mg::testing::worst_case(mg::testing::linear_rgb("#1f77b4"), mg::testing::linear_rgb("#9467bd"));
   EXPECT_LT(worst.delta_e, kMarginDeltaE);
