@@ -94,22 +94,19 @@ void run_render(const RenderArgs& a) {
   check_picture_output(out);
   check_msaa(a.msaa);
 
-  // The canvas is made first: a size GL cannot draw fails before any simulation.
-  render::Renderer renderer(w, h, a.msaa);
-  try {
-    renderer.reserve_canvas(w, h);
-  } catch (const RuntimeFailure& e) {
-    throw InputError("--size " + a.size + ": " + e.what());
-  }
+  // Files are read and a config is checked before the canvas is made (no GL work for an input
+  // that fails to read); the canvas is made before any simulation, so that a size GL cannot
+  // draw fails first.
   State state;
   std::optional<SceneConfig> config;
   std::string moment_caption;
+  const bool simulate = !moment && !is_saved_state(input);
   if (moment) {
     TrajectoryMoment m = load_trajectory_moment(input, a.time_s, a.frame);
     state = std::move(m.state);
     config = std::move(m.config);
     moment_caption = m.caption;
-  } else if (is_saved_state(input)) {
+  } else if (!simulate) {
     LoadedState loaded = load_saved_state(input);
     state = std::move(loaded.state);
     config = std::move(loaded.config);
@@ -117,6 +114,14 @@ void run_render(const RenderArgs& a) {
     SceneArgs scene = a.scene;
     scene.config_path = a.input;
     config = resolve_scene(scene);
+  }
+  render::Renderer renderer(w, h, a.msaa);
+  try {
+    renderer.reserve_canvas(w, h);
+  } catch (const RuntimeFailure& e) {
+    throw InputError("--size " + a.size + ": " + e.what());
+  }
+  if (simulate) {
     install_interrupt_handler();
     run::RunOptions ro;
     ro.interrupt = interrupt_flag();
