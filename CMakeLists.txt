@@ -40,8 +40,7 @@ if(MAGRAINS_SANITIZE)
   add_compile_options(-UNDEBUG)
   # Linked as a fixed-address executable: a position-independent one carries a million
   # relative relocations (ASan's metadata of every global), which the loader applies at every
-  # start, 315 against 148 ms of CPU for `magrains --version`; the tests start these
-  # executables some thousand times.
+  # start, and the tests start these executables some thousand times (docs/architecture.md).
   add_link_options(-fsanitize=address,undefined -no-pie)
 endif()
 
@@ -59,46 +58,63 @@ add_custom_command(
   DEPENDS ${EMBED_FILES} ${CMAKE_SOURCE_DIR}/scripts/embed_files.cmake
   COMMENT "Embedding shaders and default config" VERBATIM)
 
-# The library holds everything; every folder of src/ but cli/ is one layer of it.
-file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/physics/*.cpp ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/video/*.cpp ${CMAKE_SOURCE_DIR}/src/sweep/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/check/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/run/*.cpp ${CMAKE_SOURCE_DIR}/src/panel/*.cpp)
-add_library(magrains_lib STATIC ${LIB_SOURCES} ${EMBED_CPP})
-# Installed as libmagrains.a, imported by find_package(magrains) as magrains::magrains.
-set_target_properties(magrains_lib PROPERTIES OUTPUT_NAME magrains EXPORT_NAME magrains)
-target_include_directories(magrains_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/magrains>)
+# The standard headers most files include, precompiled once and used by every layer (REUSE_FROM):
+# parsed in every file they would cost much of its compile time (docs/architecture.md, "Build
+# time"). Each file still includes what it uses; the fuzz build (tests/fuzz) compiles without them.
+set(MAGRAINS_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <map> <memory>
+    <optional> <sstream> <string> <string_view> <vector>)
+
+# One static library per layer (docs/architecture.md). Each links only the layers below it;
+# third-party libraries are PRIVATE unless a public header includes theirs. A layer sees the
+# headers of the layers it links and no others: its include root is a folder of the build
+# tree that holds links to its own src/ folders only (cmake/layers.cmake), so an include that
+# runs against the layers fails to compile (tests/layers/).
+include(cmake/layers.cmake)
+
+magrains_layer(core FOLDERS core EXTRA_SOURCES ${EMBED_CPP})
+target_link_libraries(magrains_core PUBLIC tomlplusplus::tomlplusplus PRIVATE ${CMAKE_DL_LIBS})
+magrains_layer(model FOLDERS scene physics analysis io LINKS magrains_core)
+target_link_libraries(magrains_model PUBLIC nlohmann_json::nlohmann_json PRIVATE box2d::box2d Eigen3::Eigen)
+
+magrains_layer(run FOLDERS run LINKS magrains_model)
+target_link_libraries(magrains_run PRIVATE Threads::Threads)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/run/run_scene.cpp PROPERTIES
+  COMPILE_DEFINITIONS MAGRAINS_VERSION="${PROJECT_VERSION}")
+
+magrains_layer(render FOLDERS render LINKS magrains_model)
+target_link_libraries(magrains_render PRIVATE PNG::PNG Freetype::Freetype PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+# OSMesa: its headers only. The library is opened at its first use (core/shared_library.hpp):
+# linked, its ~135 libraries would load at every start, even `magrains --version`.
+target_include_directories(magrains_render SYSTEM PRIVATE
+  $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
 # Only a default: the environment variable MAGRAINS_FONT_DIR overrides it at run time.
 set(MAGRAINS_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH
     "Folder of the DejaVu fonts when the environment variable MAGRAINS_FONT_DIR is not set")
-target_compile_definitions(magrains_lib PRIVATE MAGRAINS_DEFAULT_FONT_DIR="${MAGRAINS_FONT_DIR}")
-target_compile_definitions(magrains_lib PUBLIC MAGRAINS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(magrains_lib PUBLIC box2d::box2d Eigen3::Eigen tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json PNG::PNG Freetype::Freetype PkgConfig::CAIRO Threads::Threads
-  ${CMAKE_DL_LIBS})
-# OSMesa and FFmpeg: their headers only. The libraries are opened at their first use
-# (src/core/shared_library.hpp): linked, their ~135 libraries cost every invocation of the
-# executable 150-200 ms of CPU before main(), even `magrains --version`.
-foreach(headers_of PkgConfig::OSMESA PkgConfig::FFMPEG)
-  target_include_directories(magrains_lib SYSTEM PUBLIC
-    $<TARGET_PROPERTY:${headers_of},INTERFACE_INCLUDE_DIRECTORIES>)
-endforeach()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/render/font_atlas.cpp PROPERTIES
+  COMPILE_DEFINITIONS MAGRAINS_DEFAULT_FONT_DIR="${MAGRAINS_FONT_DIR}")
+
+magrains_layer(video FOLDERS video LINKS magrains_render magrains_run)
+# FFmpeg: its headers only, opened at run time like OSMesa (src/video/av_api.cpp).
+target_include_directories(magrains_video SYSTEM PRIVATE
+  $<TARGET_PROPERTY:PkgConfig::FFMPEG,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(magrains_video PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+
+magrains_layer(tools FOLDERS sweep panel check bench LINKS magrains_render magrains_run)
+target_link_libraries(magrains_tools PRIVATE nlohmann_json::nlohmann_json)
+
+# The whole library for the tests and for outside projects that want every layer.
+add_library(magrains_all INTERFACE)
+target_link_libraries(magrains_all INTERFACE magrains_core magrains_model magrains_run magrains_render
+                      magrains_video magrains_tools)
+set_target_properties(magrains_all PROPERTIES EXPORT_NAME magrains)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(magrains ${CLI_SOURCES})
-target_link_libraries(magrains PRIVATE magrains_lib CLI11::CLI11)
-
-# The standard headers most files include, precompiled once per target: parsed in every file
-# they cost about 1.5 s of its compile time (C++20's <algorithm>, <filesystem>, <sstream>).
-# Each file still includes what it uses; the fuzz build (tests/fuzz) compiles without them.
-set(MAGRAINS_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <functional> <map> <memory>
-    <optional> <sstream> <string> <string_view> <vector>)
-target_precompile_headers(magrains_lib PRIVATE ${MAGRAINS_PCH_HEADERS})
-target_precompile_headers(magrains PRIVATE ${MAGRAINS_PCH_HEADERS})
+magrains_layer_includes(magrains cli cli)
+target_link_libraries(magrains PRIVATE magrains_all CLI11::CLI11)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/cli/main.cpp PROPERTIES
+  COMPILE_DEFINITIONS MAGRAINS_VERSION="${PROJECT_VERSION}")
+target_precompile_headers(magrains REUSE_FROM magrains_core)
 
 include(cmake/install.cmake)
 

@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test executable per folder of tests/ keeps GL-free tests apart from GL ones.
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${UNIT_TESTS})
-target_link_libraries(unit_tests PRIVATE magrains_lib GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE magrains_all GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   MAGRAINS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAGRAINS_BINARY="$<TARGET_FILE:magrains>")
 add_dependencies(unit_tests magrains)
@@ -14,13 +14,16 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 if(GL_TESTS)
   add_executable(gl_tests ${GL_TESTS})
-  target_link_libraries(gl_tests PRIVATE magrains_lib GTest::gtest_main)
+  target_link_libraries(gl_tests PRIVATE magrains_all GTest::gtest_main)
   target_compile_definitions(gl_tests PRIVATE
     MAGRAINS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAGRAINS_BINARY="$<TARGET_FILE:magrains>")
   add_dependencies(gl_tests magrains)
   target_precompile_headers(gl_tests PRIVATE <gtest/gtest.h> ${MAGRAINS_PCH_HEADERS})
   gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+# The layers of cmake/layers.cmake, enforced by the build.
+add_subdirectory(layers)
 
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
@@ -47,7 +50,7 @@ set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 300)
 # Debian's python3-ase and python3-jsonschema are installed for Debian's python3.
 set(MAGRAINS_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with ASE and jsonschema, for tests/formats")
 add_executable(xyz_dump ${CMAKE_CURRENT_SOURCE_DIR}/formats/xyz_dump.cpp)
-target_link_libraries(xyz_dump PRIVATE magrains_lib)
+target_link_libraries(xyz_dump PRIVATE magrains_all)
 add_test(NAME formats_xyz_ase COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/formats/xyz_ase_test.py
          $<TARGET_FILE:magrains> $<TARGET_FILE:xyz_dump> ${CMAKE_CURRENT_BINARY_DIR}/formats-xyz)
 set_tests_properties(formats_xyz_ase PROPERTIES LABELS formats TIMEOUT 300)
@@ -75,7 +78,7 @@ add_test(NAME slurm_sbatch_status
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sbatch_status_test.sh ${CMAKE_SOURCE_DIR})
 # media/ is what the current build makes (scripts/remake-media.py; docs/figures.md).
 add_executable(image_diff ${CMAKE_CURRENT_SOURCE_DIR}/media/image_diff.cpp)
-target_link_libraries(image_diff PRIVATE magrains_lib)
+target_link_libraries(image_diff PRIVATE magrains_all)
 add_test(NAME media_fresh
          COMMAND ${MAGRAINS_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/media/media_fresh_test.py
                  $<TARGET_FILE:magrains> $<TARGET_FILE:image_diff> ${CMAKE_SOURCE_DIR})

@@ -9,9 +9,9 @@
 #include "analysis/analysis.hpp"
 #include "core/rng.hpp"
 #include "render/draw_list.hpp"
-#include "render/image_compare.hpp"
+#include "render/image/image_compare.hpp"
 #include "render/scene_layout.hpp"
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 
 namespace mg::bench {
 namespace {

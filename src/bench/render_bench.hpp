@@ -32,7 +32,7 @@ State clustered_bench_state(int grains, std::uint64_t seed = 1);
 RenderBenchResult bench_render(const RenderBenchCase& c, int frames);
 
 // How far frames with fewer samples per pixel are from a many-sample reference of the same
-// clustered state with contacts (the renderer's own comparison, render/image_compare.hpp,
+// clustered state with contacts (the renderer's own comparison, render/image/image_compare.hpp,
 // at the golden tests' settings: YIQ threshold 0.1, anti-aliasing excepted). The reference
 // is drawn k times larger with the GL's most samples and box-filtered down, k^2 x samples
 // >= reference_msaa per pixel.

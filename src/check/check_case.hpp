@@ -10,7 +10,7 @@
 #include "check/check_figures.hpp"
 #include "check/check_report.hpp"
 #include "check/check_tolerances.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 
 namespace mg::check {
 

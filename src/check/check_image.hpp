@@ -1,6 +1,6 @@
 #pragma once
 // The picture half of a check: the rendered picture against its golden PNG under the
-// folder's tolerances (YIQ distance per pixel, anti-aliasing tolerated: render/image_compare.hpp)
+// folder's tolerances (YIQ distance per pixel, anti-aliasing tolerated: render/image/image_compare.hpp)
 // and a limit on the differing pixels: the smaller of max_diff_fraction of all pixels and
 // max_diff_grain_fraction of one grain's area (docs/check.md "Tolerances"). GL-free.
 
@@ -8,8 +8,8 @@
 #include <string>
 
 #include "check/check_tolerances.hpp"
-#include "render/image.hpp"
-#include "render/image_compare.hpp"
+#include "render/image/image.hpp"
+#include "render/image/image_compare.hpp"
 
 namespace mg::check {
 

@@ -6,9 +6,9 @@
 
 #include "analysis/analysis.hpp"
 #include "core/units.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "render/render_options.hpp"
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 #include "scene/state.hpp"
 
 namespace mg::check {

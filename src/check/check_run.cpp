@@ -10,7 +10,7 @@
 #include "check/check_tolerances.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 #include "run/batch.hpp"
 #include "scene/config.hpp"
 

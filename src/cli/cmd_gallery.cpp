@@ -1,6 +1,6 @@
 // magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf] [--dpi D]: representative clusters of saved states
 // (globular, linear, branched, square and triangular arrangements, the TD triangle), picked
-// by the analysis' own measures (render/gallery_pick.hpp) and drawn zoomed with captions.
+// by the analysis' own measures (render/page/gallery_pick.hpp) and drawn zoomed with captions.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -11,10 +11,10 @@
 #include "cli/render_args.hpp"
 #include "core/error.hpp"
 #include "core/number_text.hpp"
-#include "render/gallery.hpp"
-#include "render/gallery_pick.hpp"
-#include "render/image.hpp"
-#include "render/picture_file.hpp"
+#include "render/page/gallery.hpp"
+#include "render/page/gallery_pick.hpp"
+#include "render/image/image.hpp"
+#include "render/page/picture_file.hpp"
 
 namespace mg::cli {
 

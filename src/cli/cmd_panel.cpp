@@ -20,8 +20,8 @@
 #include "panel/grid_cells.hpp"
 #include "panel/grid_spec.hpp"
 #include "panel/run_index.hpp"
-#include "render/panel.hpp"
-#include "render/picture_file.hpp"
+#include "render/page/grid_layout.hpp"
+#include "render/page/picture_file.hpp"
 #include "run/batch.hpp"
 #include "run/config_hash.hpp"
 

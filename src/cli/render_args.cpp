@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/number_text.hpp"
 #include "io/xyz.hpp"
-#include "render/picture_file.hpp"
+#include "render/page/picture_file.hpp"
 #include "run/run_folder.hpp"
 
 namespace mg::cli {

@@ -47,7 +47,7 @@ void check_output_extension(const std::filesystem::path& out, const std::string&
 void check_output_path(const std::filesystem::path& out, const std::string& extension,
                        const std::string& option = "--out");
 
-// check_output_path for a picture: the name ends in .png, .svg or .pdf (render/picture_file.hpp).
+// check_output_path for a picture: the name ends in .png, .svg or .pdf (render/page/picture_file.hpp).
 void check_picture_output(const std::filesystem::path& out, const std::string& option = "--out");
 
 // "WxH" -> (W, H), each 16..16384; InputError otherwise.

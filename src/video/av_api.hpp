@@ -67,7 +67,7 @@ extern "C" {
 namespace mg::video {
 
 // One pointer per function, named as the function: an unqualified call in namespace
-// mg::video finds the pointer, not the global prototype (render/gl_api.hpp says why), so the
+// mg::video finds the pointer, not the global prototype (render/gl/gl_api.hpp says why), so the
 // call sites read as plain FFmpeg. Null until load_av_functions().
 #define MG_AV_DECLARE_POINTER(library, name) extern decltype(&::name) name;
 MG_AV_FUNCTIONS(MG_AV_DECLARE_POINTER)

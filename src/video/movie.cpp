@@ -14,7 +14,7 @@
 #include "core/progress.hpp"
 #include "render/cluster_coloring.hpp"
 #include "render/color.hpp"
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 #include "run/run_scene.hpp"
 #include "run/time_series.hpp"
 #include "scene/placement.hpp"

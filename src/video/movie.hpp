@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "render/render_options.hpp"
 #include "scene/config.hpp"
 #include "scene/state.hpp"

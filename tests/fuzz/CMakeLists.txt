@@ -1,7 +1,7 @@
 # libFuzzer targets for the readers. Included only with -DMAGRAINS_FUZZ=ON and
 # clang (CC=clang CXX=clang++); scripts/fuzz-smoke.sh builds and runs them.
 # Each fuzzer is compiled from the few sources its reader needs, not linked against
-# magrains_lib, so it needs neither Box2D nor OSMesa nor FFmpeg.
+# the layers' libraries, so it needs neither Box2D nor OSMesa nor FFmpeg.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MAGRAINS_FUZZ=ON needs clang (libFuzzer): configure with CC=clang CXX=clang++")
 endif()

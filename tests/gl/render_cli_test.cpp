@@ -12,7 +12,7 @@
 #include <string>
 
 #include "io/xyz.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "render_fixture.hpp"
 
 namespace mg::render {

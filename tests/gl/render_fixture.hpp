@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 #include "render/scene_layout.hpp"
 #include "scene/geometry.hpp"
 

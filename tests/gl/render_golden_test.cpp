@@ -11,8 +11,8 @@
 #include <filesystem>
 
 #include "analysis/analysis.hpp"
-#include "render/image.hpp"
-#include "render/image_compare.hpp"
+#include "render/image/image.hpp"
+#include "render/image/image_compare.hpp"
 #include "render_fixture.hpp"
 
 namespace mg::render {

@@ -17,7 +17,7 @@
 #include "analysis/analysis.hpp"
 #include "io/xyz.hpp"
 #include "run/run_folder.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "render_fixture.hpp"
 #include "scene/config.hpp"
 

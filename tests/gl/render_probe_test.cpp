@@ -6,8 +6,8 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
-#include "render/image.hpp"
-#include "render/shader_program.hpp"
+#include "render/image/image.hpp"
+#include "render/gl/shader_program.hpp"
 #include "render_fixture.hpp"
 
 namespace mg::render {

@@ -15,11 +15,11 @@
 #include <sstream>
 
 #include "analysis/analysis.hpp"
-#include "render/cairo_canvas.hpp"
-#include "render/image.hpp"
-#include "render/image_compare.hpp"
-#include "render/picture_file.hpp"
-#include "render/svg_writer.hpp"
+#include "render/vector/cairo_canvas.hpp"
+#include "render/image/image.hpp"
+#include "render/image/image_compare.hpp"
+#include "render/page/picture_file.hpp"
+#include "render/vector/svg_writer.hpp"
 #include "render_fixture.hpp"
 
 namespace mg::render {

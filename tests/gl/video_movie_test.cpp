@@ -7,10 +7,10 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 #include "scene/placement.hpp"
 #include "video/movie_overlay.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "scene/config.hpp"
 #include "video/mp4_decoder.hpp"
 #include "video/movie.hpp"

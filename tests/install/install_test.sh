@@ -2,8 +2,10 @@
 # Checks `cmake --install`: the executable, the library, its headers and a CMake package land
 # under a prefix, with no path of the build machine in them; an outside project
 # (tests/install/consumer: find_package(magrains), magrains::magrains) builds against the
-# installed package, runs a scene and gets the analysis the installed `magrains run` writes
-# for the same scene; and the installed binary finds its fonts at run time through
+# installed package through the layers that run scenes alone (COMPONENTS run, magrains::run:
+# neither libpng, FreeType nor Cairo is looked for or linked, and no GL or FFmpeg header is
+# needed), runs a scene and gets the analysis the installed `magrains run` writes for the same
+# scene; the layers' own headers (GL and FFmpeg entry points) are not installed; and the installed binary finds its fonts at run time through
 # MAGRAINS_FONT_DIR (a copy elsewhere works, a wrong folder is named in the error).
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
@@ -16,11 +18,18 @@ fail() { echo "install_test: FAIL: $*" >&2; exit 1; }
 
 prefix=$work/prefix
 cmake --install "$BUILD" --prefix "$prefix" >"$work/install.log" || fail "cmake --install: $(tail -n 3 "$work/install.log")"
-for f in bin/magrains lib/libmagrains.a include/magrains/run/run_scene.hpp include/magrains/analysis/analysis.hpp \
-  lib/cmake/magrains/magrainsConfig.cmake lib/cmake/magrains/magrainsConfigVersion.cmake; do
+for f in bin/magrains lib/libmagrains_core.a lib/libmagrains_model.a lib/libmagrains_run.a lib/libmagrains_render.a \
+  lib/libmagrains_video.a lib/libmagrains_tools.a include/magrains/run/run_scene.hpp include/magrains/analysis/analysis.hpp \
+  include/magrains/render/gl/renderer.hpp lib/cmake/magrains/magrainsConfig.cmake lib/cmake/magrains/magrainsConfigVersion.cmake; do
   [ -s "$prefix/$f" ] || fail "$f not installed"
 done
 [ ! -e "$prefix/include/magrains/cli" ] || fail "the command line's own headers were installed"
+for f in render/gl/gl_api.hpp render/gl/shader_program.hpp video/av_api.hpp physics/box2d_timers.hpp; do
+  [ ! -e "$prefix/include/magrains/$f" ] || fail "the internal header $f was installed"
+done
+# No installed header includes GL, FFmpeg, Box2D or Eigen: an outside project needs none of theirs.
+bad=$(grep -rlE '#include <(GL/|lib(avcodec|avformat|avutil|swscale)/|box2d/|Eigen/)' "$prefix/include/magrains" || true)
+[ -z "$bad" ] || fail "installed headers include GL, FFmpeg, Box2D or Eigen headers: $bad"
 leaks=$(grep -rlaF -e "$SRC" -e "$BUILD" "$prefix" || true)
 [ -z "$leaks" ] || fail "a path of the build machine ($SRC or $BUILD) is in: $leaks"
 
@@ -28,6 +37,9 @@ cmake -S "$SRC/tests/install/consumer" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Re
   -DCMAKE_PREFIX_PATH="$prefix" >"$work/consumer.log" 2>&1 || fail "configuring the outside project: $(tail -n 5 "$work/consumer.log")"
 cmake --build "$work/consumer" -j2 >>"$work/consumer.log" 2>&1 || fail "building the outside project: $(tail -n 5 "$work/consumer.log")"
 got=$("$work/consumer/consumer") || fail "the outside project failed to run"
+drawing=$({ grep -ohE 'cairo|freetype|libpng|OSMesa|avcodec|avformat|swscale' "$work/consumer/CMakeCache.txt" \
+  "$work/consumer/CMakeFiles/consumer.dir/link.txt" || true; } | sort -u | tr '\n' ' ')
+[ -z "$drawing" ] || fail "the outside project that only runs scenes found or linked: $drawing"
 
 "$prefix/bin/magrains" run --set scene.n_grains=30 --set scene.arena_diameter_d=14 --set propulsion.t_off_s=0.5 \
   --out "$work/run" 2>/dev/null || fail "the installed magrains run failed"

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "render/image.hpp"
-#include "render/image_compare.hpp"
+#include "render/image/image.hpp"
+#include "render/image/image_compare.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

@@ -9,7 +9,7 @@
 #include "check/check_case.hpp"
 #include "check/check_image.hpp"
 #include "check_support.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 
 namespace mg::check {
 namespace {

@@ -16,7 +16,7 @@
 
 #include "core/rng.hpp"
 #include "hardening_support.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "video/mp4_decoder.hpp"
 
 namespace fs = std::filesystem;

@@ -10,7 +10,7 @@
 #include "core/text_file.hpp"
 #include "hardening_support.hpp"
 #include "render/font_atlas.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 
 namespace mg::hardening {
 namespace {

@@ -11,10 +11,10 @@
 #include <fstream>
 #include <string>
 
-#include "render/cairo_canvas.hpp"
+#include "render/vector/cairo_canvas.hpp"
 #include "render/font_atlas.hpp"
-#include "render/image.hpp"
-#include "render/svg_writer.hpp"
+#include "render/image/image.hpp"
+#include "render/vector/svg_writer.hpp"
 
 namespace mg::render {
 namespace {

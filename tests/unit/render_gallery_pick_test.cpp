@@ -1,4 +1,4 @@
-// Gallery picks look like their labels (render/gallery_pick.hpp, docs/rendering.md): every
+// Gallery picks look like their labels (render/page/gallery_pick.hpp, docs/rendering.md): every
 // pick satisfies the criteria docs/analysis.md states for its class, a clear example wins
 // over a larger cluster that is linear only by elongation (a two-grain ribbon), a Y whose
 // arms carry side grains near their tips is the "branched" pick (the old rules called it
@@ -12,7 +12,7 @@
 #include "analysis_states.hpp"
 #include "analysis/shape_class.hpp"
 #include "core/units.hpp"
-#include "render/gallery_pick.hpp"
+#include "render/page/gallery_pick.hpp"
 
 namespace mg::render {
 namespace {

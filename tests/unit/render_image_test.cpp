@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "render/image.hpp"
-#include "render/image_compare.hpp"
+#include "render/image/image.hpp"
+#include "render/image/image_compare.hpp"
 
 namespace mg::render {
 namespace {

@@ -7,7 +7,7 @@
 #include "render/draw_list.hpp"
 #include "render/font_atlas.hpp"
 #include "render/legend.hpp"
-#include "render/panel.hpp"
+#include "render/page/grid_layout.hpp"
 #include "render/scene_layout.hpp"
 
 namespace mg::render {
@@ -188,7 +188,7 @@ TEST(RenderLayout, APanelKeyShowsOnlyTheShapesItsCellsHold) {
 }  // namespace mg::render
 
 #include "analysis/analysis.hpp"
-#include "render/gallery.hpp"
+#include "render/page/gallery.hpp"
 
 namespace mg::render {
 namespace {

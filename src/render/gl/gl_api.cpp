@@ -1,4 +1,4 @@
-#include "render/gl_api.hpp"
+#include "render/gl/gl_api.hpp"
 
 namespace mg::render {
 

@@ -4,7 +4,7 @@
 // first context): the executable links no GL library, so the commands that do not draw do
 // not load Mesa and LLVM (core/shared_library.hpp).
 #if defined(__gl_glext_h_) && !defined(GL_GLEXT_PROTOTYPES)
-#error "include render/gl_api.hpp before any other GL header: it needs glext.h's prototypes"
+#error "include render/gl/gl_api.hpp before any other GL header: it needs glext.h's prototypes"
 #endif
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1  // the prototypes give each pointer its type, below

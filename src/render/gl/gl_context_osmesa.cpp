@@ -1,5 +1,5 @@
 // The OSMesa backend of GlContext: Mesa's llvmpipe on the CPU, core profile.
-#include "render/gl_api.hpp"  // first: GL/osmesa.h includes GL/gl.h and glext.h
+#include "render/gl/gl_api.hpp"  // first: GL/osmesa.h includes GL/gl.h and glext.h
 
 #include <GL/osmesa.h>
 #include <malloc.h>
@@ -10,7 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/shared_library.hpp"
-#include "render/gl_context.hpp"
+#include "render/gl/gl_context.hpp"
 
 // The OSMesa functions this file calls, loaded with the GL ones by load_osmesa().
 #define MG_OSMESA_FUNCTIONS(X) \

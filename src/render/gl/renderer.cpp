@@ -1,4 +1,4 @@
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "render/gl_api.hpp"
-#include "render/gl_context.hpp"
+#include "render/gl/gl_api.hpp"
+#include "render/gl/gl_context.hpp"
 #include "render/scene_layout.hpp"
-#include "render/shader_program.hpp"
+#include "render/gl/shader_program.hpp"
 
 namespace mg::render {
 namespace {

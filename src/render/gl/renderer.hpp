@@ -14,7 +14,7 @@
 #include "analysis/analysis.hpp"
 #include "render/draw_list.hpp"
 #include "render/font_atlas.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 #include "render/render_options.hpp"
 #include "scene/state.hpp"
 

@@ -1,9 +1,9 @@
-#include "render/shader_program.hpp"
+#include "render/gl/shader_program.hpp"
 
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "render/shader_source.hpp"
+#include "render/gl/shader_source.hpp"
 
 namespace mg::render {
 namespace {

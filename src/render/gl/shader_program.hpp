@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gl_api.hpp"
+#include "render/gl/gl_api.hpp"
 
 namespace mg::render {
 

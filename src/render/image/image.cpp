@@ -1,4 +1,4 @@
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 
 #include <png.h>
 #include <zlib.h>

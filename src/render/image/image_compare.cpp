@@ -1,4 +1,4 @@
-#include "render/image_compare.hpp"
+#include "render/image/image_compare.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 
 namespace mg::render {
 

@@ -1,4 +1,4 @@
-#include "render/gallery.hpp"
+#include "render/page/gallery.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
-#include "render/panel.hpp"
-#include "render/renderer.hpp"
+#include "render/page/grid_layout.hpp"
+#include "render/gl/renderer.hpp"
 
 namespace mg::render {
 

@@ -1,4 +1,4 @@
-#include "render/gallery_pick.hpp"
+#include "render/page/gallery_pick.hpp"
 
 #include <algorithm>
 #include <cmath>

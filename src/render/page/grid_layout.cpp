@@ -1,4 +1,4 @@
-#include "render/panel.hpp"
+#include "render/page/grid_layout.hpp"
 
 #include <algorithm>
 #include <cmath>

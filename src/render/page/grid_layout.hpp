@@ -8,7 +8,7 @@
 
 #include "analysis/analysis.hpp"
 #include "render/draw_list.hpp"
-#include "render/renderer.hpp"
+#include "render/gl/renderer.hpp"
 
 namespace mg::render {
 

@@ -1,12 +1,12 @@
-#include "render/picture_file.hpp"
+#include "render/page/picture_file.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <string>
 
 #include "core/error.hpp"
-#include "render/cairo_canvas.hpp"
-#include "render/svg_writer.hpp"
+#include "render/vector/cairo_canvas.hpp"
+#include "render/vector/svg_writer.hpp"
 
 namespace mg::render {
 

@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "render/draw_list.hpp"
-#include "render/image.hpp"
-#include "render/renderer.hpp"
+#include "render/image/image.hpp"
+#include "render/gl/renderer.hpp"
 
 namespace mg::render {
 

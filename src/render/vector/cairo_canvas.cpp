@@ -1,4 +1,4 @@
-#include "render/cairo_canvas.hpp"
+#include "render/vector/cairo_canvas.hpp"
 
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
@@ -15,7 +15,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "render/vector_ops.hpp"
+#include "render/vector/vector_ops.hpp"
 
 namespace mg::render {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/font_atlas.hpp"
-#include "render/image.hpp"
+#include "render/image/image.hpp"
 
 namespace mg::render {
 

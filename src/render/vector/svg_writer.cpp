@@ -1,4 +1,4 @@
-#include "render/svg_writer.hpp"
+#include "render/vector/svg_writer.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/xml_text.hpp"
-#include "render/vector_ops.hpp"
+#include "render/vector/vector_ops.hpp"
 
 namespace mg::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/vector_ops.hpp"
+#include "render/vector/vector_ops.hpp"
 
 #include <algorithm>
 #include <cmath>
