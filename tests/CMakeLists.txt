@@ -28,7 +28,7 @@ add_subdirectory(layers)
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
 
-# The bad-input suite (scripts/bad-inputs.sh, docs/bad-inputs.md): some 290 hostile inputs on
+# The bad-input suite (scripts/bad-inputs.sh, docs/bad-inputs.md, which counts them): hostile inputs on
 # the real binary, each asserting the exit status, one line naming the culprit and the files
 # left. As root it also mounts small tmpfs (read-only, full disk).
 # Two shards (every other case), so that ctest -j2 runs them side by side: alone, the suite was
@@ -40,7 +40,7 @@ foreach(shard 1 2)
 endforeach()
 
 # scripts/slurm-sweep.sbatch under a real single-node Slurm (tests/slurm/; needs root and
-# slurm-wlm, munge: scripts/install-deps.sh). About 30 s, most of it waiting for the jobs.
+# slurm-wlm, munge: scripts/install-deps.sh); most of its time is spent waiting for the jobs.
 add_test(NAME slurm_sweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh
          $<TARGET_FILE:magrains> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 300)
