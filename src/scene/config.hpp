@@ -1,6 +1,8 @@
 #pragma once
 // A scene: everything that determines a run, read from TOML and validated strictly.
-// Every field's comment gives its unit and its TOML key; configs/default.toml documents them.
+// Every field's comment gives its unit and its TOML key. The member initialisers are the scene
+// defaults; configs/default.toml, the default scene, restates every one of them with its
+// meaning, and tests/unit/scene_defaults_test.cpp checks that the two agree key by key.
 
 #include <array>
 #include <cstdint>
