@@ -6,7 +6,8 @@
       build NEW, interleaved (BASE, NEW, BASE, NEW, ...), REPS times each; with --authors,
       the authors' program (selfMag) on the same scene (DD, mu_1/mu_2 = 5, 150 + 150 disks,
       its input from scripts/authors-runs.sh --params) in the same interleaved order, on
-      the first --authors-reps repeats (default 1: it needs ~20 times the CPU). CPU time is the process's user + system time (getrusage of the
+      the first --authors-reps repeats (default 1: it needs many times the CPU; the ratio
+      measured is in docs/speed-vs-error.md, "The speed-up"). CPU time is the process's user + system time (getrusage of the
       child, all its threads), robust to the load other programs put on the machine.
   bench-speed.py movie BASE NEW [--reps 3] [--size 1280x720] [--work DIR]
       `magrains movie` of the default scene, interleaved as above; wall time and CPU time,
@@ -153,7 +154,7 @@ def main():
         s.add_argument("--work", default="/tmp/bench-speed")
         if what == "run":
             s.add_argument("--authors")
-            s.add_argument("--authors-reps", type=int, default=1, help="repeats of the authors' program (~190 s CPU each)")
+            s.add_argument("--authors-reps", type=int, default=1, help="repeats of the authors' program (each many times a magrains run's CPU)")
             s.add_argument("--seed", type=int, default=11)
         else:
             s.add_argument("--size", default="1280x720")

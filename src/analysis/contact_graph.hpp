@@ -14,8 +14,8 @@ namespace mg::analysis {
 
 // Default surface-gap tolerance, in d. Box2D counts two polygons as touching up to a gap of
 // two skins (2 b2_polygonRadius = 0.02 d) and leaves resting triangle contacts right at that
-// gap (measured: 0.0178 to 0.0201 d), so the tolerance must sit clearly above it: two skins
-// plus two linear slops, 0.03 d (docs/analysis.md "Touching" has the measurements).
+// gap, so the tolerance must sit clearly above it: two skins plus two linear slops, 0.03 d
+// (docs/analysis.md "Touching" has the measurements).
 inline constexpr double kDefaultGapTolerance_d = 0.03;
 
 struct ContactGraph {

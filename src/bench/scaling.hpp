@@ -16,7 +16,7 @@ struct ScalingOptions {
   std::vector<double> cutoffs_d = {6.0};   // each with the cell list; 0 = the exact sum
   int steps = 1000;                        // steps per run, from t = 0 (the grains propelled)
   int exact_steps_max_n = 3000;            // above this N the exact sum runs exact_steps_large
-  int exact_steps_large = 30;              // (it is O(N^2): ~50 ms a step at 10^4)
+  int exact_steps_large = 30;              // (it is O(N^2); its cost: docs/speed-vs-error.md "Scaling")
   std::vector<std::string> base_sets;      // changes to the reference scene
   std::filesystem::path out_dir = "docs/bench";
 };

@@ -1,8 +1,8 @@
 #pragma once
 // Opening a shared library at run time (dlopen), for the heavy optional stacks: OSMesa with
 // LLVM, and FFmpeg with its codecs, together some 135 libraries. Linked into the executable
-// they cost 150-200 ms of CPU before main() in every invocation, even `magrains --version`;
-// opened here, only the commands that draw or film pay for them (docs/rendering.md "Speed").
+// they are loaded before main() in every invocation, even `magrains --version`; opened here,
+// only the commands that draw or film pay for them (docs/rendering.md "Speed" measures both).
 
 #include <string>
 

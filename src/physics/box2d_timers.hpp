@@ -1,7 +1,7 @@
 #pragma once
 // Box2D's profile timers switched off (box2d_timers.cpp): the packaged library reads the
 // clock seven times for every island in every step (b2Island::Solve) to fill b2Profile,
-// which nothing here reads; on a VM a clock read costs ~70 ns, a third of a 300-grain step.
+// which nothing here reads (what those reads cost: docs/speed-vs-error.md, "The speed-up").
 
 namespace mg::physics {
 

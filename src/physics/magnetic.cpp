@@ -12,8 +12,8 @@ namespace {
 // Compiled with reassociation allowed (CMakeLists.txt) so the sums vectorise; the order of
 // operations is fixed by the build, so a build stays bit-for-bit deterministic. No AVX-512
 // clone on purpose: it sums in another order (16 lanes), so the golden scenes would then
-// hold only on AVX-512 machines; it was 1.5 to 2 times faster here (300 dipoles: float 24
-// against 36 us, double 42 against 87 us).
+// hold only on AVX-512 machines (what it would gain is measured in docs/speed-vs-error.md,
+// "The speed-up").
 template <class T>
 __attribute__((target_clones("avx2", "default"))) void all_pairs_kernel(
     std::size_t n, const T* __restrict x, const T* __restrict y, const T* __restrict m, T k, T rc2,

@@ -30,8 +30,8 @@ MG_OSMESA_FUNCTIONS(MG_OSMESA_DEFINE_POINTER)
 constexpr const char* kLibrary = "libOSMesa.so.8";
 constexpr const char* kPackage = "libosmesa6";
 
-// Opens libOSMesa (with libLLVM and ~20 more libraries: 70 ms of CPU, paid only by the
-// commands that draw) and fills the OSMesa and GL pointers, once per process: the first
+// Opens libOSMesa (with libLLVM and some 20 more libraries, whose loading only the commands
+// that draw pay: docs/rendering.md, "Speed") and fills the OSMesa and GL pointers, once per process: the first
 // context, in whichever thread, waits for it (a static's initialisation is thread-safe; after
 // a failure the next call tries again). The GL functions are taken by dlsym from libOSMesa,
 // which exports them: the very functions the executable called when it linked libOSMesa.
@@ -93,8 +93,8 @@ OSMesaContext try_create(int major, int minor) {
 
 // Mesa allocates and frees two image-sized buffers in every frame it reads back (8.3 MB
 // each at 1920x1080, seen with gdb). glibc hands freed memory at the top of the heap back
-// to the kernel and the next frame faults every page in again: a quarter of a 1080p
-// frame's CPU (docs/rendering.md). Keeping up to 512 MB of freed memory, and serving
+// to the kernel and the next frame faults every page in again (what that costs a 1080p
+// frame: docs/rendering.md, "Speed"). Keeping up to 512 MB of freed memory, and serving
 // blocks up to 32 MB from the heap, makes the buffers free to reuse.
 void keep_freed_image_buffers() {
   static const bool done = [] {

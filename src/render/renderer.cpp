@@ -245,7 +245,7 @@ struct Renderer::Impl {
                            {{0, 2, offsetof(SolidVertex, x_px)}, {1, 4, offsetof(SolidVertex, color)}}, 0);
           // An opaque fill (the arena's floor, a third of a frame's pixels) is drawn without
           // blending: the same pixels, and llvmpipe skips reading the framebuffer back
-          // (1.2 of 9.7 ms at 1920x1080, docs/rendering.md).
+          // (docs/rendering.md, "Speed", measures the saving).
           const auto v0 = list.solids().begin() + c.first;
           const bool opaque = std::all_of(v0, v0 + c.count, [](const SolidVertex& v) { return v.color.a >= 1.0f; });
           if (opaque) glDisable(GL_BLEND);

@@ -2,7 +2,7 @@
 // Frames that look like a rendered movie of grains, made cheaply (no GL): a dark disk-shaped
 // arena and `n` coloured, anti-aliased disks moving at constant speed and bouncing off its
 // wall. For the video benchmark, where the encoder should see realistic content and motion
-// without the producer's drawing cost dominating (~1-2 ms per 1080p frame).
+// without the producer's drawing cost dominating (what a frame costs: docs/video.md, "Speed").
 
 #include <cstdint>
 #include <vector>

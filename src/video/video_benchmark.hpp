@@ -17,7 +17,8 @@ struct VideoBenchmarkOptions {
   int crf = 18;
   int grains = 600;            // disks in the synthetic scene
   // Stand-in renderer cost per frame at 1920x1080, in ms of busy CPU on the producer thread
-  // (scaled by pixel count for other sizes): the OSMesa renderer takes ~5-10 ms there.
+  // (scaled by pixel count for other sizes): about what the OSMesa renderer takes there
+  // (docs/video.md, "Speed", says where the value comes from).
   double render_ms_1080p = 7.5;
   std::string out_dir;         // where the temporary movies go; empty = system temp dir
 };

@@ -35,8 +35,8 @@ fail() {
   exit 1
 }
 
-# 12 runs of 150 grains propelled for 4 s: about 0.5 s of CPU each, 3 per shard, so that a
-# task can be caught while it runs.
+# 12 runs of 150 grains propelled for 4 s, 3 per shard: long enough that a task can be caught
+# while it runs.
 RUNS=12
 cat >"$work/sweep.toml" <<'TOML'
 [sweep]

@@ -2,9 +2,10 @@
 // contact Box2D reports touching at the end of a run is a geometric contact (surface gap
 // <= 0.03 d), and the geometric graph has at most 15% more edges (pairs resting within the
 // tolerance whose Box2D manifold is momentarily empty, mostly creeping grains of the seed
-// model: measured 0 to 13%, the most in tt_seed).
+// model). It prints that share per scene; docs/analysis.md "Touching" quotes it.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "run/run_scene.hpp"
@@ -23,5 +24,8 @@ TEST(ContactAgreement, Box2DTouchingContactsAreGeometricContactsOnShippedScenes)
     EXPECT_GT(r.box2d_edges, 0) << path;
     EXPECT_EQ(r.box2d_edges_not_geometric, 0) << path;
     EXPECT_LE(r.geometric_edges_not_box2d, 0.15 * edges) << path << ": " << r.geometric_edges_not_box2d << " of " << edges;
+    std::printf("%s: %d of %d geometric contacts not Box2D's (%.1f%%)\n",
+                std::filesystem::path(path).filename().c_str(), r.geometric_edges_not_box2d, edges,
+                edges > 0 ? 100.0 * r.geometric_edges_not_box2d / edges : 0.0);
   }
 }
