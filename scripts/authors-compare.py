@@ -23,7 +23,8 @@
       kinetic energy, the number of clusters holding type-1 grains, the monomer fraction and
       <k_1> on both sides, with Welch's t of the two structure figures. The authors' side are
       runs with snapshots (XVC_EVERY_STEPS of authors-runs.sh: seedS/xvc_NNNNNN.xvc), the
-      magrains side run folders with trajectory.xyz (docs/reproduction.md, section 0, gives the runs).
+      magrains side run folders with trajectory.xyz (docs/reproduction-log.md, "The lean of the
+      monomer fraction", gives the runs).
   authors-compare.py ablation AUTHORS.csv PRESET.csv NAME=RESULTS.csv... [--base NAME=RESULTS.csv NAME=RESULTS.csv...]
       The ablation of the preset: per variant (NAME, its sweep's results.csv) and point, the
       shift of <k_1>, the cluster count and the monomer fraction from the preset's runs

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The paper's claims checked on a Figure 3 sweep, with numbers (docs/reproduction.md, section 4).
+"""The paper's claims checked on a Figure 3 sweep, with numbers (docs/reproduction.md, "The paper
+from the authors' model", prints the table).
 
   paper-claims.py collect RESULTS.csv RUNS_DIR OUT.csv [MAGRAINS]
       One row per run of a sweep (its --tables results.csv, its --out folder of run folders):

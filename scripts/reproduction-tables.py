@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Markdown tables of docs/reproduction.md, from an aggregate.csv written by `magrains
+"""Markdown tables of docs/reproduction.md and of its log docs/reproduction-log.md (the
+calibration: period, periodshape, friction), from an aggregate.csv written by `magrains
 sweep` or `magrains collect` (docs/sweeps.md). Nothing in those tables is typed by hand.
 
     scripts/reproduction-tables.py AGGREGATE.csv MODE
