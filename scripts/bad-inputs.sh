@@ -802,9 +802,9 @@ expect_files=any
 try 0 "sw_other: 1 finished runs of another scene are in the folders of this sweep's points (e.g. $point)" "sweep after a sweep of another scene into one --out (silently redid its finished runs)" sweep sw_fast21.toml --out sw_other
 expect_files=same
 # Two sweeps of different scenes into one --out at once: the first holds the point's folder
-# (locked while its run, long enough for the second to arrive, is done); the second waits for it, then refuses the
-# other scene's run it finds there instead of replacing it (both exited 0, the folder ending
-# with the second scene).
+# (locked while its run, long enough for the second to arrive, is done); the second waits
+# for it, then refuses the other scene's run it finds there instead of replacing it (both
+# exited 0, the folder ending with the second scene).
 printf '[sweep]\nmixture = ["DD"]\ndipole_ratio = [1]\nmix_ratio = [1.0]\nseeds = 1\n[scene]\nn_grains = 200\n[stop]\nt_max_s = 50\n[propulsion]\nt_off_s = 50\n' > sw_slow.toml
 slow_pid=
 if next_in_shard; then

@@ -7,8 +7,9 @@
       the authors' program (selfMag) on the same scene (DD, mu_1/mu_2 = 5, 150 + 150 disks,
       its input from scripts/authors-runs.sh --params) in the same interleaved order, on
       the first --authors-reps repeats (default 1: it needs many times the CPU; the ratio
-      measured is in docs/speed-vs-error.md, "The speed-up"). CPU time is the process's user + system time (getrusage of the
-      child, all its threads), robust to the load other programs put on the machine.
+      measured is in docs/speed-vs-error.md, "The speed-up"). CPU time is the process's
+      user + system time (getrusage of the child, all its threads), robust to the load
+      other programs put on the machine.
   bench-speed.py movie BASE NEW [--reps 3] [--size 1280x720] [--work DIR]
       `magrains movie` of the default scene, interleaved as above; wall time and CPU time,
       and the per-stage line each build prints.

@@ -31,8 +31,8 @@ constexpr const char* kLibrary = "libOSMesa.so.8";
 constexpr const char* kPackage = "libosmesa6";
 
 // Opens libOSMesa (with libLLVM and some 20 more libraries, whose loading only the commands
-// that draw pay: docs/rendering.md, "Speed") and fills the OSMesa and GL pointers, once per process: the first
-// context, in whichever thread, waits for it (a static's initialisation is thread-safe; after
+// that draw pay: docs/rendering.md, "Speed") and fills the OSMesa and GL pointers, once per
+// process: the first context, in whichever thread, waits for it (a static's initialisation is thread-safe; after
 // a failure the next call tries again). The GL functions are taken by dlsym from libOSMesa,
 // which exports them: the very functions the executable called when it linked libOSMesa.
 void load_osmesa() {

@@ -2,7 +2,8 @@
 # slurmd) under one folder, with its own munge key and socket, slurm.conf, state, spool and
 # logs. Nothing under /etc or /run is configured or written: clients find the cluster through
 # SLURM_CONF. Needs root (slurmd starts jobs as their user) and Debian's slurm-wlm and munge.
-#   slurm_start DIR   start it (waits up to 20 s for the node); exports SLURM_CONF; fails with one line if it cannot.
+#   slurm_start DIR   start it (waiting up to 20 s for the node); exports SLURM_CONF; fails
+#                     with one line if it cannot.
 #                     DIR's parents must be searchable by all (munged checks its socket's path).
 #   slurm_stop        stop the daemons started by slurm_start (idempotent; call it from a trap)
 #   slurm_logs        the tail of the daemons' logs, for a failure message
