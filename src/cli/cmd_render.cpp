@@ -14,10 +14,7 @@
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "render/image/image.hpp"
-#include "render/page/picture_file.hpp"
-#include "render/gl/renderer.hpp"
-#include "render/scene_layout.hpp"
+#include "render/page/state_picture.hpp"
 #include "run/run_scene.hpp"
 #include "scene/limits.hpp"
 
@@ -49,11 +46,6 @@ std::filesystem::path default_out(const std::filesystem::path& input, bool from_
   return std::filesystem::path(input.stem().string() + ".png");
 }
 
-void check_msaa(int msaa) {
-  if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8 && msaa != 16)
-    throw InputError("--msaa " + std::to_string(msaa) + ": expected 1, 2, 4, 8 or 16 samples per pixel");
-}
-
 // The renderer benchmark: every size and MSAA of the table in docs/rendering.md, then the
 // error against a 16-sample reference; or, with --size (and --msaa), that one case alone.
 void run_bench(int frames, std::optional<std::pair<int, int>> size, std::optional<int> msaa) {
@@ -75,12 +67,8 @@ void run_bench(int frames, std::optional<std::pair<int, int>> size, std::optiona
 
 void run_render(const RenderArgs& a) {
   // Every check that can fail on bad input comes before any simulation or drawing.
-  render::RenderOptions opt;
-  opt.color = render::parse_color_mode(a.color);
-  opt.contacts = a.contacts;
-  opt.dipole_markers = !a.no_markers;
-  opt.headings = !a.no_headings;
-  if (a.transparent) opt.background = render::with_alpha(render::palette::background(), 0);
+  render::RenderOptions opt =
+      render::render_options_of({a.color, a.contacts, !a.no_markers, !a.no_headings, a.transparent});
   const auto [w, h] = parse_size(a.size);
   if (a.input.empty()) throw InputError("render: give a run folder, a state .xyz or a config .toml");
   const std::filesystem::path input(a.input);
@@ -115,12 +103,7 @@ void run_render(const RenderArgs& a) {
     scene.config_path = a.input;
     config = resolve_scene(scene);
   }
-  render::Renderer renderer(w, h, a.msaa);
-  try {
-    renderer.reserve_canvas(w, h);
-  } catch (const RuntimeFailure& e) {
-    throw InputError("--size " + a.size + ": " + e.what());
-  }
+  const auto renderer = render::picture_renderer(w, h, a.msaa, a.size);
   if (simulate) {
     install_interrupt_handler();
     run::RunOptions ro;
@@ -131,15 +114,7 @@ void run_render(const RenderArgs& a) {
   const analysis::Analysis analysis = analysis::analyse(state);
   opt.title = !a.title.empty() ? a.title : config ? scene_title(*config) : std::string();
   opt.caption = moment ? moment_caption : time_caption(state);
-
-  render::DrawList list;
-  render::add_scene(list, renderer.fonts(), state, &analysis, opt,
-                    render::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
-  try {
-    render::write_picture(out, renderer, list, w, h, opt.background, render::PngOptions{a.transparent, false, a.dpi});
-  } catch (const RuntimeFailure& e) {
-    throw InputError(std::string("--out: ") + e.what());  // the path was the user's choice
-  }
+  render::write_state_picture(out, *renderer, state, analysis, render::StatePicture{opt, w, h, a.dpi, a.transparent});
   std::fprintf(stderr, "magrains: wrote %s (%dx%d, %s colours%s)\n", out.c_str(), w, h, a.color.c_str(),
                a.contacts ? ", contacts" : "");
 }

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/number_text.hpp"
+#include "run/scene_source.hpp"
 
 namespace mg::cli {
 
@@ -44,12 +45,7 @@ CLI::Validator one_line_text() {
 
 CLI::Validator seed_check() {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
-        if (!digits || std::stoull(text) > (std::uint64_t{1} << 62))
-          return "Value " + text + " is not a seed (a whole number 0 to 4611686018427387904)";
-        return std::string();
-      },
+      [](std::string& text) -> std::string { return run::seed_problem(text); },
       "SEED in [0 - 2^62]");
 }
 

@@ -1,28 +1,30 @@
 #pragma once
-// Shared by render, panel and gallery: loading a drawable state from a run folder, an XYZ
-// file or a config, output-path checks, and the picture titles.
+// Shared by render, panel, gallery and movie: the helpers of the library layers they use
+// (saved states, output checks, captions), and one moment of a trajectory.
 
 #include <filesystem>
 #include <optional>
 #include <string>
 
-#include "analysis/analysis.hpp"
-#include "render/render_options.hpp"
+#include "render/captions.hpp"
+#include "render/page/picture_checks.hpp"
+#include "run/saved_state.hpp"
 #include "scene/config.hpp"
 #include "scene/state.hpp"
 
 namespace mg::cli {
 
-struct LoadedState {
-  State state;
-  std::optional<SceneConfig> config;  // known for run folders and configs
-  std::string source;                 // what was read, for messages
-};
-
-// A finished run folder (final.xyz; config.toml when present) or an .xyz file. Throws
-// InputError naming the folder/file (and the bad line of a state file).
-LoadedState load_saved_state(const std::filesystem::path& input);
-bool is_saved_state(const std::filesystem::path& input);  // a folder or an .xyz file
+using render::check_msaa;
+using render::check_output_extension;
+using render::check_output_path;
+using render::check_picture_output;
+using render::figures_caption;
+using render::parse_size;
+using render::scene_title;
+using render::time_caption;
+using run::is_saved_state;
+using run::load_saved_state;
+using run::LoadedState;
 
 // One frame of a trajectory: RUN_DIR/trajectory.xyz (with RUN_DIR/config.toml) or a
 // trajectory .xyz file, the frame nearest `time_s` or frame `frame` (exactly one given).
@@ -35,30 +37,5 @@ struct TrajectoryMoment {
 };
 TrajectoryMoment load_trajectory_moment(const std::filesystem::path& input, std::optional<double> time_s,
                                         std::optional<long long> frame);
-
-// Throws InputError (exit 2) unless the name of `out` ends in `extension` (".png", ".mp4";
-// any case): the only format written to it.
-void check_output_extension(const std::filesystem::path& out, const std::string& extension,
-                            const std::string& option = "--out");
-
-// Throws InputError (exit 2) unless `out` can be created: its folder exists and is a
-// writable folder, `out` itself is not a folder, and check_output_extension passes.
-// Checked before any work is done.
-void check_output_path(const std::filesystem::path& out, const std::string& extension,
-                       const std::string& option = "--out");
-
-// check_output_path for a picture: the name ends in .png, .svg or .pdf (render/page/picture_file.hpp).
-void check_picture_output(const std::filesystem::path& out, const std::string& option = "--out");
-
-// "WxH" -> (W, H), each 16..16384; InputError otherwise.
-std::pair<int, int> parse_size(const std::string& text);
-
-// "DT   μ₁/μ₂ = 1   φ₁/φ₂ = 0.333   N = 300"
-std::string scene_title(const SceneConfig& c);
-// "t = 123 s"
-std::string time_caption(const State& s);
-// A state's figures for a cell caption: "⟨k₁⟩ = 3.29 · 40 clusters · seed 1" (clusters of
-// two or more grains, as the cluster legend counts them).
-std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed);
 
 }  // namespace mg::cli

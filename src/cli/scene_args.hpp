@@ -1,24 +1,16 @@
 #pragma once
-// The scene arguments shared by every command that simulates: [CONFIG] --seed --set.
+// The scene arguments shared by every command that simulates: [CONFIG] --seed --set
+// (resolved by run::resolve_scene, which the Python module uses too).
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
-#include <string>
-#include <vector>
-
-#include "scene/config.hpp"
+#include "run/scene_source.hpp"
 
 namespace mg::cli {
 
-struct SceneArgs {
-  std::string config_path;            // empty: the embedded default scene
-  std::optional<std::int64_t> seed;   // --seed overrides scene.seed (validated like it)
-  std::vector<std::string> sets;      // --set key=value
-};
+using SceneArgs = run::SceneSource;
+using run::resolve_scene;
 
 void add_scene_args(CLI::App& cmd, SceneArgs& args, bool config_positional = true);
-// Reads and validates the scene (InputError on any problem).
-SceneConfig resolve_scene(const SceneArgs& args);
 
 }  // namespace mg::cli

@@ -1,0 +1,61 @@
+#include "render/page/picture_checks.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "render/page/picture_file.hpp"
+
+namespace mg::render {
+
+void check_output_extension(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
+  std::string ext = out.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != extension)
+    throw InputError(option + " " + out.string() + ": the file name must end in " + extension + " (the only format written)");
+}
+
+namespace {
+// The checks of check_output_path that do not depend on the format.
+void check_output_location(const std::filesystem::path& out, const std::string& option) {
+  if (std::filesystem::is_directory(out))
+    throw InputError(option + " " + out.string() + ": is a folder, expected a file name");
+  const auto dir = out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(option + " " + out.string() + ": folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(option + " " + out.string() + ": folder " + dir.string() + " is not writable");
+}
+}  // namespace
+
+void check_output_path(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
+  if (out.empty()) throw InputError(option + ": empty path");
+  check_output_extension(out, extension, option);
+  check_output_location(out, option);
+}
+
+void check_picture_output(const std::filesystem::path& out, const std::string& option) {
+  if (out.empty()) throw InputError(option + ": empty path");
+  if (!picture_format(out))
+    throw InputError(option + " " + out.string() + ": the file name must end in .png, .svg or .pdf");
+  check_output_location(out, option);
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < 16 || h < 16 || w > 16384 || h > 16384)
+    throw InputError("--size '" + text + "': expected WxH with 16 <= W, H <= 16384, e.g. 1920x1080");
+  return {w, h};
+}
+
+void check_msaa(int msaa) {
+  if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8 && msaa != 16)
+    throw InputError("--msaa " + std::to_string(msaa) + ": expected 1, 2, 4, 8 or 16 samples per pixel");
+}
+
+}  // namespace mg::render
