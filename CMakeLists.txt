@@ -26,6 +26,11 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Position-independent code everywhere, so that the layers link into the Python module (a
+# shared object, src/python/); every target alike, so that they all use core's one
+# precompiled header. -fno-semantic-interposition keeps the code that of -fPIE: calls within
+# a library are not routed through the PLT.
+add_compile_options(-fPIC -fno-semantic-interposition)
 if(MAGRAINS_SANITIZE)
   # -O1 with line tables only: sanitizer reports keep file:line, and the build costs half of
   # -O2 -g (the sanitizer pass is the second full build of `scripts/bootstrap test`).
@@ -119,6 +124,7 @@ target_precompile_headers(magrains REUSE_FROM magrains_core)
 include(cmake/install.cmake)
 
 include(CTest)
+include(cmake/python.cmake)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -15,9 +15,12 @@ packages=(
 )
 # Only for the tests: a private single-node Slurm (tests/slurm/), the independent readers of
 # the output files (tests/formats/), the rasterisers of the PDF and SVG test (poppler-utils,
-# librsvg2-bin) and clang for the fuzzers and the sanitizer runtime. MAGRAINS_NO_TEST_DEPS=1
-# (what `scripts/bootstrap demo` sets) leaves them out.
-test_packages=(slurm-wlm munge python3-ase python3-jsonschema poppler-utils librsvg2-bin clang libclang-rt-14-dev)
+# librsvg2-bin), clang for the fuzzers and the sanitizer runtime, and the Python module with
+# what its tests and example use (pybind11 and Python's headers to build it; numpy, pytest,
+# networkx, pandas, matplotlib: tests/python/, docs/examples/). MAGRAINS_NO_TEST_DEPS=1 (what
+# `scripts/bootstrap demo` sets, which builds only the executable) leaves them out.
+test_packages=(slurm-wlm munge python3-ase python3-jsonschema poppler-utils librsvg2-bin clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-networkx python3-pandas python3-matplotlib)
 if [ "${MAGRAINS_NO_TEST_DEPS:-0}" != 1 ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()

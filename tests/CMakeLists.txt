@@ -25,6 +25,9 @@ endif()
 # The layers of cmake/layers.cmake, enforced by the build.
 add_subdirectory(layers)
 
+# The Python module (cmake/python.cmake): pytest against the command line, label python.
+add_subdirectory(python)
+
 # The project's own golden scenes (docs/check.md): every mixture with both friction models.
 add_test(NAME golden_scenes COMMAND magrains check ${CMAKE_SOURCE_DIR}/tests/golden/scenes --out ${CMAKE_BINARY_DIR}/golden-check --quiet)
 

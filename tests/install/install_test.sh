@@ -6,7 +6,8 @@
 # neither libpng, FreeType nor Cairo is looked for or linked, and no GL or FFmpeg header is
 # needed), runs a scene and gets the analysis the installed `magrains run` writes for the same
 # scene; the layers' own headers (GL and FFmpeg entry points) are not installed; and the installed binary finds its fonts at run time through
-# MAGRAINS_FONT_DIR (a copy elsewhere works, a wrong folder is named in the error).
+# MAGRAINS_FONT_DIR (a copy elsewhere works, a wrong folder is named in the error); and the
+# Python module, when built, lands under PREFIX/lib/python3.X/dist-packages and imports from there.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 BUILD=$(realpath "$1")
@@ -49,6 +50,19 @@ print(a["cluster_count"], a["edge_count"], repr(a["mean_degree"]))' "$work/run/s
 # The same three figures: printed with 17 digits by the consumer, by Python's repr from JSON.
 got_norm=$(python3 -c 'import sys; c, e, k = sys.argv[1:]; print(c, e, repr(float(k)))' $got)
 [ "$got_norm" = "$want" ] || fail "the outside project's analysis ($got) differs from magrains run's ($want)"
+
+# The Python module (when built): under PREFIX/lib/python3.X/dist-packages, imported from there
+# through PYTHONPATH (docs/python.md), it runs the same scene to the same figures.
+if [ -d "$BUILD/python/magrains" ]; then
+  py=$(grep -oP '^MAGRAINS_PYTHON:FILEPATH=\K.*' "$BUILD/CMakeCache.txt")
+  pydir=$(ls -d "$prefix"/lib/python3*/dist-packages 2>/dev/null | head -n 1)
+  [ -n "$pydir" ] && [ -f "$pydir/magrains/__init__.py" ] || fail "the Python module was not installed under $prefix/lib/python3.X/dist-packages"
+  got_py=$(cd "$work" && PYTHONPATH=$pydir "$py" -c 'import magrains
+a = magrains.run(magrains.config(overrides={"scene.n_grains": 30, "scene.arena_diameter_d": 14, "propulsion.t_off_s": 0.5})).analysis
+print(a["cluster_count"], a["edge_count"], repr(a["mean_degree"]))' 2>"$work/python.err") ||
+    fail "the installed Python module failed: $(tail -n 3 "$work/python.err")"
+  [ "$got_py" = "$want" ] || fail "the installed Python module's analysis ($got_py) differs from magrains run's ($want)"
+fi
 
 mkdir "$work/fonts"
 cp /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf /usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf \
