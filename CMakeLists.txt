@@ -30,7 +30,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # shared object, src/python/); every target alike, so that they all use core's one
 # precompiled header. -fno-semantic-interposition keeps the code that of -fPIE: calls within
 # a library are not routed through the PLT.
-add_compile_options(-fPIC -fno-semantic-interposition)
+# Not in the sanitizer build, which builds no Python module (cmake/python.cmake).
+if(NOT MAGRAINS_SANITIZE)
+  add_compile_options(-fPIC -fno-semantic-interposition)
+endif()
 if(MAGRAINS_SANITIZE)
   # -O1 with line tables only: sanitizer reports keep file:line, and the build costs half of
   # -O2 -g (the sanitizer pass is the second full build of `scripts/bootstrap test`).
