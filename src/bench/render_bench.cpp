@@ -1,12 +1,11 @@
 #include "bench/render_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 
 #include "analysis/analysis.hpp"
+#include "core/clock.hpp"
 #include "core/rng.hpp"
 #include "render/draw_list.hpp"
 #include "render/image_compare.hpp"
@@ -14,14 +13,6 @@
 #include "render/renderer.hpp"
 
 namespace mg::bench {
-namespace {
-double process_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-}  // namespace
-
 State clustered_bench_state(int grains, std::uint64_t seed) {
   State s;
   Rng rng(seed);
@@ -68,16 +59,16 @@ RenderBenchResult bench_render(const RenderBenchCase& c, int frames) {
   r.frames = frames;
   r.min_ms = 1e300;
   double total = 0;
-  const double cpu0 = process_cpu_ms();
+  const double cpu0_s = process_cpu_s();
   for (int i = 0; i < frames; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = WallClock::now();
     renderer.render_into(image, s, &a, options);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = 1e3 * seconds_since(t0);
     total += ms;
     r.min_ms = std::min(r.min_ms, ms);
   }
   r.mean_ms = total / std::max(frames, 1);
-  r.cpu_ms = (process_cpu_ms() - cpu0) / std::max(frames, 1);
+  r.cpu_ms = 1e3 * (process_cpu_s() - cpu0_s) / std::max(frames, 1);
   return r;
 }
 

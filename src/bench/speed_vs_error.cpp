@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "bench/probes.hpp"
 #include "bench/stats.hpp"
 #include "core/atomic_file.hpp"
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "run/batch.hpp"
@@ -169,9 +169,9 @@ std::string run_speed_vs_error(const BenchOptions& o) {
 
   // Analysis and output costs, measured once on a final state of the defaults.
   const State& probe_state = records[o.seeds].final_state;
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = WallClock::now();
   analysis::analyse(probe_state);
-  const double analysis_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double analysis_s = seconds_since(t0);
 
   auto column = [&](int v, auto get) {
     std::vector<double> x;

@@ -3,9 +3,7 @@
 // whose scene has a finished run folder under the given roots is drawn from it; the others
 // are simulated through the batch runner, in parallel, and kept as run folders (or listed,
 // with --no-simulate).
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -14,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/flag_checks.hpp"
 #include "cli/render_args.hpp"
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "io/xyz.hpp"
@@ -80,8 +79,6 @@ panel::GridSpec grid_of(const PanelArgs& a) {
   if (a.dpi > 0) g.style.dpi = a.dpi;
   return g;
 }
-
-double process_cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Points every run at a finished folder: its own, else one under the roots.
 int find_runs(std::vector<panel::GridPage>& pages, const panel::GridSpec& g) {
@@ -250,7 +247,7 @@ void run_panel(const PanelArgs& a, int& exit_code) {
     simulate_missing(pages, a.jobs, cpu_now);
   }
 
-  const auto wall0 = std::chrono::steady_clock::now();
+  const auto wall0 = WallClock::now();
   const double cpu0 = process_cpu_s();
   double sim_cpu = 0;
   int empty = 0, partial = 0;
@@ -259,7 +256,7 @@ void run_panel(const PanelArgs& a, int& exit_code) {
     empty += c.empty, partial += c.partial;
   }
   const double draw_cpu = process_cpu_s() - cpu0;
-  const double draw_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double draw_wall = seconds_since(wall0);
   std::fprintf(stderr,
                "panel: drawing took %.2f s CPU (%.2f s wall: reading states, analysis, layout, pixels, file); "
                "the runs drawn cost %.1f s CPU to simulate (%.1f s of it now)\n",

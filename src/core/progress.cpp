@@ -9,7 +9,7 @@ namespace mg {
 
 Progress::Progress(std::string label, std::string unit, bool enabled)
     : label_(std::move(label)), unit_(std::move(unit)), enabled_(enabled), tty_(::isatty(2) != 0),
-      start_(Clock::now()), last_(start_ - std::chrono::hours(1)) {}
+      start_(WallClock::now()), last_(start_ - std::chrono::hours(1)) {}
 
 std::string Progress::format_duration(double s) {
   char buf[32];
@@ -31,10 +31,10 @@ double Progress::eta_s(double done, double not_timed, double total, double elaps
 
 void Progress::update(double done, double total, const std::string& detail) {
   if (!enabled_) return;
-  const auto now = Clock::now();
-  const double since_last = std::chrono::duration<double>(now - last_).count();
+  const auto now = WallClock::now();
+  const double since_last = seconds_between(last_, now);
   if (since_last < (tty_ ? 0.2 : 5.0)) return;
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double elapsed = seconds_between(start_, now);
   const double rate = rate_per_s(done, not_timed_, elapsed);
   const double eta = eta_s(done, not_timed_, total, elapsed);
   std::string line = label_;
@@ -59,7 +59,7 @@ void Progress::update(double done, double total, const std::string& detail) {
 
 void Progress::finish(const std::string& detail) {
   if (!enabled_) return;
-  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  const double elapsed = seconds_since(start_);
   std::fprintf(stderr, "%s%s done in %s%s%s\n", tty_ && drawn_ ? "\r\033[K" : "", label_.c_str(),
                format_duration(elapsed).c_str(), detail.empty() ? "" : ": ", detail.c_str());
 }

@@ -2,8 +2,9 @@
 // A progress line on stderr for long work: what is done, the rate, the ETA.
 // Redrawn in place on a terminal, one line every few seconds otherwise (logs, CI).
 
-#include <chrono>
 #include <string>
+
+#include "core/clock.hpp"
 
 namespace mg {
 
@@ -26,10 +27,9 @@ class Progress {
   static double eta_s(double done, double not_timed, double total, double elapsed_s);
 
  private:
-  using Clock = std::chrono::steady_clock;
   std::string label_, unit_;
   bool enabled_, tty_;
-  Clock::time_point start_, last_;
+  WallClock::time_point start_, last_;
   double last_done_ = 0, not_timed_ = 0;
   bool drawn_ = false;
 };

@@ -1,22 +1,12 @@
 #include "physics/runner.hpp"
 
-#include <time.h>
-
-#include <chrono>
+#include "core/clock.hpp"
 
 namespace mg::physics {
 
-namespace {
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-}  // namespace
-
 RunOutcome run_until_stop(Simulation& sim, const std::function<void(const Simulation&)>& on_step,
                           const std::atomic<bool>* interrupted) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = WallClock::now();
   const double cpu0 = thread_cpu_s();
   RunOutcome out;
   while ((out.reason = sim.stop_reason()) == StopReason::None) {
@@ -28,7 +18,7 @@ RunOutcome run_until_stop(Simulation& sim, const std::function<void(const Simula
     if (on_step) on_step(sim);
   }
   out.message = sim.instability();
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_s = seconds_since(t0);
   out.cpu_s = thread_cpu_s() - cpu0;
   return out;
 }

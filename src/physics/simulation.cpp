@@ -2,10 +2,10 @@
 
 #include <box2d/box2d.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "core/clock.hpp"
 #include "physics/box2d_timers.hpp"
 #include "physics/guard.hpp"
 #include "physics/magnetic.hpp"
@@ -28,10 +28,6 @@ namespace {
 // A reference that makes the linker take box2d_timers.cpp (Box2D's profile clock reads off).
 [[gnu::used]] const bool* const kLinkBox2dTimers = &kBox2dTimersOff;
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 constexpr std::uintptr_t kWallTag = 0;  // body user data: 0 wall, i + 1 grain i
 
 int grain_of(const b2Fixture* f) {
@@ -273,18 +269,18 @@ void Simulation::step() {
   if (!instability_.empty()) return;
   // The authors' order: the impulse, then the magnetic and base-friction forces from the
   // velocities it left, then the Box2D step.
-  auto t0 = Clock::now();
+  auto t0 = WallClock::now();
   apply_propulsion();
-  auto t1 = Clock::now();
+  auto t1 = WallClock::now();
   apply_magnetic_forces();
-  auto t2 = Clock::now();
-  timings_.magnetic_s += std::chrono::duration<double>(t2 - t1).count();
+  auto t2 = WallClock::now();
+  timings_.magnetic_s += seconds_between(t1, t2);
   if (config_.base_friction == BaseFriction::Seed) apply_seed_friction();
-  timings_.propulsion_friction_s += std::chrono::duration<double>(t1 - t0).count() + seconds_since(t2);
-  t2 = Clock::now();
+  timings_.propulsion_friction_s += seconds_between(t0, t1) + seconds_since(t2);
+  t2 = WallClock::now();
   world_->world.Step(static_cast<float>(config_.dt_s), config_.velocity_iterations, config_.position_iterations);
-  auto t3 = Clock::now();
-  timings_.box2d_s += std::chrono::duration<double>(t3 - t2).count();
+  auto t3 = WallClock::now();
+  timings_.box2d_s += seconds_between(t2, t3);
   read_back();
   timings_.readback_s += seconds_since(t3);
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "run/config_hash.hpp"
@@ -55,8 +56,7 @@ bool job_finished(const BatchJob& job) {
 }
 
 BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+  const auto start = WallClock::now();
   BatchOutcome outcome;
   outcome.total = static_cast<int>(jobs.size());
 
@@ -170,7 +170,7 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
       for (Ended& e : batch)
         if (options.on_done) options.on_done(e.job, e.result ? &*e.result : nullptr, e.error);
       if (all_stopped && batch.empty()) break;
-      const double minutes = std::chrono::duration<double>(Clock::now() - start).count() / 60.0;
+      const double minutes = seconds_since(start) / 60.0;
       char detail[160];
       std::snprintf(detail, sizeof detail, "%.1f runs/min, %d jobs, %d already done of %d",
                     minutes > 0 ? ran / minutes : 0.0, outcome.workers, reused, outcome.total);
@@ -184,7 +184,7 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& op
   }
   for (auto& t : threads) t.join();
   outcome.interrupted = interrupted();
-  outcome.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  outcome.wall_s = seconds_since(start);
   char buf[200];
   std::snprintf(buf, sizeof buf, "%d runs done, %d already done, %d abandoned%s", outcome.ran, outcome.reused,
                 outcome.abandoned, outcome.interrupted ? " (interrupted)" : "");

@@ -1,24 +1,11 @@
 #include "video/frame_pipeline.hpp"
 
-#include <chrono>
-#include <ctime>
 #include <string>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 
 namespace mg::video {
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-}  // namespace
 
 FramePipeline::FramePipeline(std::unique_ptr<Mp4Encoder> encoder, ConvertOn convert_on,
                              int capacity)
@@ -65,7 +52,7 @@ void FramePipeline::push(const std::uint8_t* rgba) {
       spare_yuv_.pop_back();
     }
   }
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   producer_converter_.convert(rgba, item.yuv);
   const double dt = seconds_since(t0);
   {
@@ -78,7 +65,7 @@ void FramePipeline::push(const std::uint8_t* rgba) {
 void FramePipeline::enqueue(Item item) {
   {
     std::unique_lock lock(mutex_);
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     not_full_.wait(lock, [&] { return queue_.size() < capacity_ || error_ || stop_now_; });
     stats_.producer_wait_s += seconds_since(t0);
     if (error_) std::rethrow_exception(error_);
@@ -101,7 +88,7 @@ void FramePipeline::consume() {
     Item item;
     {
       std::unique_lock lock(mutex_);
-      const auto t0 = Clock::now();
+      const auto t0 = WallClock::now();
       not_empty_.wait(lock, [&] { return !queue_.empty() || closing_ || stop_now_; });
       stats_.consumer_wait_s += seconds_since(t0);
       if (stop_now_ || queue_.empty()) return;  // aborted, or closing with nothing left
@@ -112,11 +99,11 @@ void FramePipeline::consume() {
     try {
       double convert_s = 0;
       if (convert_on_ == ConvertOn::Consumer) {
-        const auto t0 = Clock::now();
+        const auto t0 = WallClock::now();
         consumer_converter_.convert(item.rgba.data(), consumer_yuv_);
         convert_s = seconds_since(t0);
       }
-      const auto t1 = Clock::now();
+      const auto t1 = WallClock::now();
       encoder_->add_frame(convert_on_ == ConvertOn::Consumer ? consumer_yuv_ : item.yuv);
       const double encode_s = seconds_since(t1);
       std::lock_guard lock(mutex_);
@@ -151,7 +138,7 @@ void FramePipeline::finish() {
   stop_consumer();
   try {
     rethrow_consumer_error();
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     encoder_->finish();  // flushes the encoder's delayed frames
     std::lock_guard lock(mutex_);
     stats_.encode_s += seconds_since(t0);

@@ -1,6 +1,5 @@
 #include "video/movie.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -10,6 +9,7 @@
 
 #include "analysis/analysis.hpp"
 #include "core/bounded_queue.hpp"
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "render/cluster_coloring.hpp"
@@ -22,11 +22,6 @@
 #include "video/movie_overlay.hpp"
 
 namespace mg::video {
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-}  // namespace
 
 OverlayScene overlay_scene(const SceneConfig& c) { return {c.mixture, c.dipole_ratio, c.mix_ratio, c.t_off_s}; }
 
@@ -70,7 +65,7 @@ class Filming {
   }
 
   void emit(const State& s) {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     const analysis::Analysis a = analysis::analyse(s);
     if (o_.color == render::ColorMode::Cluster) {
       tracker_.update(a.cluster);
@@ -81,10 +76,10 @@ class Filming {
         movie_overlay(overlay_scene(config_), static_cast<int>(s.grains.size()), run::series_row(s, a, 0.0));
     ro_.title = text.title;
     ro_.caption = text.caption;
-    const auto t1 = Clock::now();
-    res_.analyse_s += std::chrono::duration<double>(t1 - t0).count();
+    const auto t1 = WallClock::now();
+    res_.analyse_s += seconds_between(t0, t1);
     renderer_->render_into(frame_, s, &a, ro_);
-    res_.render_s += since_s(t1);
+    res_.render_s += seconds_since(t1);
     if (o_.on_frame) o_.on_frame(res_.rendered, s, frame_);
     pipe_->push(frame_.rgba.data());
     ++res_.rendered;
@@ -153,9 +148,9 @@ class SimulationThread {
     try {
       std::int64_t last_step = 0;  // the initial state is filmed by the caller
       auto push = [&](const State& s) {
-        const auto t0 = Clock::now();
+        const auto t0 = WallClock::now();
         if (!queue_.push(s)) stop_ = true;
-        push_wait_s_ += since_s(t0);
+        push_wait_s_ += seconds_since(t0);
         last_step = s.step;
       };
       run::RunOptions run_opts;
@@ -184,7 +179,7 @@ class SimulationThread {
 }  // namespace
 
 MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
-  const auto t_start = Clock::now();
+  const auto t_start = WallClock::now();
   check_options(o);
   MovieResult res;
   res.every_steps = o.every_steps > 0 ? o.every_steps : real_time_every_steps(o.fps, config.dt_s);
@@ -209,13 +204,13 @@ MovieResult make_movie(const SceneConfig& config, const MovieOptions& o) {
   res.simulate_s = run.outcome.wall_s - sim.push_wait_s();
   res.stop_reason = res.interrupted ? "interrupted" : physics::stop_reason_name(run.outcome.reason);
   film.finish(!res.interrupted);
-  res.wall_s = since_s(t_start);
+  res.wall_s = seconds_since(t_start);
   return res;
 }
 
 MovieResult make_movie_from_frames(const std::vector<State>& frames, const SceneConfig& config,
                                    const MovieOptions& o) {
-  const auto t_start = Clock::now();
+  const auto t_start = WallClock::now();
   check_options(o);
   if (frames.empty()) throw InputError("movie: the trajectory holds no frame");
   MovieResult res;
@@ -230,7 +225,7 @@ MovieResult make_movie_from_frames(const std::vector<State>& frames, const Scene
     film.emit(s);
   }
   film.finish(!res.interrupted);
-  res.wall_s = since_s(t_start);
+  res.wall_s = seconds_since(t_start);
   return res;
 }
 

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "core/clock.hpp"
 #include "video/color_convert.hpp"
 #include "video/frame_pipeline.hpp"
 #include "video/mp4_encoder.hpp"
@@ -20,21 +20,6 @@
 namespace mg::video {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double process_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 double load_average_1min() {
   double l[1] = {0};
   return getloadavg(l, 1) == 1 ? l[0] : 0.0;
@@ -42,9 +27,9 @@ double load_average_1min() {
 
 // Keeps the CPU busy for `ms` (a stand-in for rendering on the producer thread).
 void spin_ms(double ms) {
-  const auto until = Clock::now() + std::chrono::duration<double, std::milli>(ms);
+  const auto until = WallClock::now() + std::chrono::duration<double, std::milli>(ms);
   volatile double x = 1;
-  while (Clock::now() < until)
+  while (WallClock::now() < until)
     for (int i = 0; i < 200; ++i) x = x * 1.0000001 + 1e-9;
 }
 
@@ -76,11 +61,11 @@ VideoBenchmarkRow bench_convert(int w, int h, const VideoBenchmarkOptions& o) {
   double t = 0, cpu = 0;
   for (int i = 0; i < o.frames; ++i) {
     scene.next(rgba);
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     const double c0 = process_cpu_s();
     conv.convert(rgba.data(), yuv);
     cpu += process_cpu_s() - c0;
-    t += since_s(t0);
+    t += seconds_since(t0);
   }
   VideoBenchmarkRow r{"convert", w, h, "", "1", o.frames / t, 0, 1e3 * t / o.frames, 0, 0};
   r.cpu_ms_per_frame = 1e3 * cpu / o.frames;
@@ -106,14 +91,14 @@ VideoBenchmarkRow bench_encode(int w, int h, const std::string& preset, int thre
   const auto path = movie_path(o, "encode");
   Mp4Encoder enc(path, w, h, s);
   const int period = 2 * static_cast<int>(ring.size()) - 2;
-  const auto t0 = Clock::now();
+  const auto t0 = WallClock::now();
   const double c0 = process_cpu_s();
   for (int i = 0; i < o.frames; ++i) {
     const int k = i % period;
     enc.add_frame(ring[k < static_cast<int>(ring.size()) ? k : period - k]);
   }
   enc.finish();
-  const double t = since_s(t0), cpu = process_cpu_s() - c0;
+  const double t = seconds_since(t0), cpu = process_cpu_s() - c0;
   std::filesystem::remove(path);
   VideoBenchmarkRow r{"encode", w, h, preset, threads ? std::to_string(threads) : "auto",
                       o.frames / t, 0, 0, 1e3 * t / o.frames, 0};
@@ -130,21 +115,21 @@ VideoBenchmarkRow bench_pipeline(int w, int h, const std::string& preset, int th
   s.preset = preset;
   s.threads = threads;
   const auto path = movie_path(o, "pipeline");
-  const auto t_start = Clock::now();
+  const auto t_start = WallClock::now();
   const double c0 = process_cpu_s(), producer_c0 = thread_cpu_s();
   FramePipeline pipe(std::make_unique<Mp4Encoder>(path, w, h, s), side);
   double render_s = 0;
   for (int i = 0; i < o.frames; ++i) {
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     std::vector<std::uint8_t> rgba;
     scene.next(rgba);
     spin_ms(render_ms);
-    render_s += since_s(t0);
+    render_s += seconds_since(t0);
     pipe.push(std::move(rgba));
   }
   const double producer_cpu = thread_cpu_s() - producer_c0;
   pipe.finish();
-  const double wall = since_s(t_start), cpu = process_cpu_s() - c0;
+  const double wall = seconds_since(t_start), cpu = process_cpu_s() - c0;
   std::filesystem::remove(path);
   const PipelineStats st = pipe.stats();
   std::string where = (threads ? std::to_string(threads) : std::string("auto")) +

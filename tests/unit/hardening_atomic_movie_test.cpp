@@ -7,13 +7,13 @@
 #include <signal.h>
 #include <time.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <string>
 #include <vector>
 
+#include "core/clock.hpp"
 #include "core/rng.hpp"
 #include "hardening_support.hpp"
 #include "render/image.hpp"
@@ -43,9 +43,9 @@ TEST(HardeningAtomic, MovieKilledAtRandomMomentsLeavesOnlyCompleteMovieAndPoster
   const fs::path err = root / "stderr.txt";
   const fs::path full = root / "full";
   fs::create_directories(full);
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = mg::WallClock::now();
   const Outcome o = wait_outcome(spawn_magrains(movie_args(full), err), err);
-  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double run_s = mg::seconds_since(t0);
   ASSERT_EQ(o.status, 0) << o.err;
   const int frames = mg::video::probe_mp4(full / "m.mp4").frame_count;
   ASSERT_GT(frames, 100);

@@ -11,12 +11,12 @@
 #include <signal.h>
 #include <time.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/clock.hpp"
 #include "core/rng.hpp"
 #include "hardening_support.hpp"
 
@@ -46,9 +46,9 @@ TEST(HardeningAtomic, RunKilledAtRandomMomentsLeavesOnlyCompleteFilesOrHiddenTem
 
   // The length of an uninterrupted run sets the range of kill moments.
   const fs::path finished = root / "finished";
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = mg::WallClock::now();
   const Outcome full = wait_outcome(spawn_magrains(run_args(finished), err), err);
-  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double run_s = mg::seconds_since(t0);
   ASSERT_EQ(full.status, 0) << full.err;
   for (const auto& name : run_file_names()) ASSERT_EQ(incomplete_reason(finished / name), "") << name;
 

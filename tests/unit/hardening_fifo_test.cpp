@@ -4,8 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include <chrono>
-
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "core/text_file.hpp"
 #include "hardening_support.hpp"
@@ -18,9 +17,9 @@ namespace {
 // Seconds `f` took: a FIFO with no writer would block open() or read() forever.
 template <class F>
 double seconds_of(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = WallClock::now();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return seconds_since(t0);
 }
 
 TEST(HardeningFifo, FifoAsAnInputFileIsRefusedInOneLineWithoutWaiting) {

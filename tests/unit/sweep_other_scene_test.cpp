@@ -8,6 +8,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "run/batch.hpp"
 #include "run/folder_lock.hpp"
@@ -77,7 +78,6 @@ TEST(SweepOtherScene, RunFolderThatIsASymlinkIsRefusedBeforeAnythingRuns) {
 
 TEST(SweepOtherScene, LockedRunFolderMakesASecondLockWaitUntilReleased) {
   const fs::path dir = test::fresh_dir("folder-lock") / "run";
-  using Clock = std::chrono::steady_clock;
   {
     run::FolderLock first(dir, [] { return false; });
     EXPECT_FALSE(first.waited());
@@ -86,9 +86,9 @@ TEST(SweepOtherScene, LockedRunFolderMakesASecondLockWaitUntilReleased) {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
       stop = true;
     });
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     run::FolderLock second(dir, [&] { return stop.load(); });  // gives up when `stop` is set
-    const double waited_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double waited_s = seconds_since(t0);
     giver.join();
     EXPECT_TRUE(second.waited());
     EXPECT_GE(waited_s, 0.25);
