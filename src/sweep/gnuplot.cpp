@@ -1,9 +1,11 @@
 #include "sweep/gnuplot.hpp"
 
 #include <cstdio>
-#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "core/atomic_file.hpp"
+#include "core/child_process.hpp"
 #include "core/error.hpp"
 #include "core/text_file.hpp"
 
@@ -11,20 +13,13 @@ namespace mg::sweep {
 namespace fs = std::filesystem;
 namespace {
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// Runs `command`, returning its exit status and its output (stdout and stderr).
-int run_capture(const std::string& command, std::string& output) {
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (!p) return -1;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) output += buf;
-  const int status = ::pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs gnuplot with `args`; its stdout and stderr, interleaved, in ChildResult::out.
+ChildResult run_gnuplot(std::vector<std::string> args) {
+  ChildCommand c;
+  c.argv = {"gnuplot"};
+  c.argv.insert(c.argv.end(), args.begin(), args.end());
+  c.err = ChildStream::same_as_out();
+  return run_child(c);
 }
 
 std::string first_line(const std::string& s) {
@@ -66,13 +61,12 @@ void set_svg_page_size(const fs::path& svg, const PrintPage& page) {
 void render_with_gnuplot(const fs::path& png, PlotFormat format,
                          const std::function<GnuplotFigure(const std::string&, const std::string&)>& make) {
   const std::string terminal = terminal_name(format);
-  std::string out;
-  if (run_capture("command -v gnuplot", out) != 0)
+  const ChildResult probe = run_gnuplot({"-e", "set terminal " + terminal});
+  if (probe.start_error)
     throw RuntimeFailure("gnuplot not found: `magrains plot` needs gnuplot with the " + terminal +
                          " terminal (Debian/Ubuntu: apt-get install gnuplot-nox)");
-  out.clear();
-  if (run_capture("gnuplot -e 'set terminal " + terminal + "'", out) != 0)
-    throw RuntimeFailure("gnuplot has no " + terminal + " terminal: " + first_line(out) +
+  if (probe.status != 0)
+    throw RuntimeFailure("gnuplot has no " + terminal + " terminal: " + first_line(probe.out) +
                          " (Debian/Ubuntu: gnuplot-nox provides it)");
   const fs::path dir = png.parent_path().empty() ? fs::path(".") : png.parent_path();
   ensure_directory(dir);
@@ -89,11 +83,10 @@ void render_with_gnuplot(const fs::path& png, PlotFormat format,
     TemporaryFile run_script(dir / (stem + ".run.gp"));  // removed when it goes out of scope
     run_script.write(run.script);
     run_script.close();
-    std::string log;
-    const int status = run_capture("gnuplot " + shell_quote(run_script.path().string()), log);
+    const ChildResult drawn = run_gnuplot({run_script.path().string()});
     std::error_code ec;
-    if (status != 0 || fs::file_size(tmp, ec) == 0 || ec)  // created empty: gnuplot wrote nothing
-      throw RuntimeFailure("gnuplot failed on " + script.string() + ": " + first_line(log));
+    if (drawn.status != 0 || fs::file_size(tmp, ec) == 0 || ec)  // created empty: gnuplot wrote nothing
+      throw RuntimeFailure("gnuplot failed on " + script.string() + ": " + first_line(drawn.out));
     if (format == PlotFormat::Svg && run.page.width_cm > 0) set_svg_page_size(tmp, run.page);
   });
 }

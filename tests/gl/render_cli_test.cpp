@@ -4,13 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-
-#include <unistd.h>
 #include <fstream>
 #include <string>
+#include <vector>
 
+#include "../unit/cli_support.hpp"
 #include "io/xyz.hpp"
 #include "render/image.hpp"
 #include "render_fixture.hpp"
@@ -19,21 +18,9 @@ namespace mg::render {
 namespace {
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string err;
-};
+using Result = ChildResult;  // status, and stderr in err
 
-Result run(const std::string& args) {
-  // One file per process: CTest runs these tests in parallel processes.
-  const fs::path err_file = testing::output_dir() / ("cli_stderr." + std::to_string(::getpid()) + ".txt");
-  fs::create_directories(err_file.parent_path());
-  const std::string cmd = std::string(MAGRAINS_BINARY) + " " + args + " 2> " + err_file.string() + " > /dev/null";
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(err_file);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, err};
-}
+Result run(const std::vector<std::string>& args) { return cli_test::run_magrains(args); }
 
 int lines(const std::string& s) {
   int n = 0;
@@ -73,8 +60,8 @@ fs::path small_state(const fs::path& dir) {
 TEST(RenderCli, DrawsASavedStateToTheRequestedSize) {
   const fs::path dir = fresh_dir("cli_ok");
   const fs::path state = small_state(dir);
-  const Result r = run("render " + state.string() + " --size 200x150 --color degree --contacts --out " +
-                       (dir / "out.png").string());
+  const Result r = run({"render", state.string(), "--size", "200x150", "--color", "degree", "--contacts", "--out",
+                        (dir / "out.png").string()});
   ASSERT_EQ(r.status, 0) << r.err;
   const Image img = read_png(dir / "out.png");
   EXPECT_EQ(img.width, 200);
@@ -84,7 +71,7 @@ TEST(RenderCli, DrawsASavedStateToTheRequestedSize) {
 TEST(RenderCli, UnknownColourModeIsOneLineExit2NoPng) {
   const fs::path dir = fresh_dir("cli_colour");
   const fs::path state = small_state(dir);
-  const Result r = run("render " + state.string() + " --color rainbow --out " + (dir / "out.png").string());
+  const Result r = run({"render", state.string(), "--color", "rainbow", "--out", (dir / "out.png").string()});
   expect_refused(r, "rainbow");
   EXPECT_TRUE(no_png_in(dir));
 }
@@ -93,11 +80,11 @@ TEST(RenderCli, UnwritableOutputPathIsOneLineExit2NoPng) {
   const fs::path dir = fresh_dir("cli_out");
   const fs::path state = small_state(dir);
   const fs::path out = dir / "missing_folder" / "out.png";
-  const Result r = run("render " + state.string() + " --out " + out.string());
+  const Result r = run({"render", state.string(), "--out", out.string()});
   expect_refused(r, "missing_folder");
   EXPECT_TRUE(no_png_in(dir));
   // A folder given as the output file is refused the same way.
-  const Result r2 = run("render " + state.string() + " --out " + dir.string());
+  const Result r2 = run({"render", state.string(), "--out", dir.string()});
   EXPECT_EQ(r2.status, 2);
   EXPECT_EQ(lines(r2.err), 1) << r2.err;
 }
@@ -107,14 +94,14 @@ TEST(RenderCli, UnwritableOutputPathIsOneLineExit2NoPng) {
 TEST(RenderCli, UnknownOutputFormatOrOddSampleCountIsOneLineExit2NoFile) {
   const fs::path dir = fresh_dir("cli_format");
   const fs::path state = small_state(dir);
-  const Result jpg = run("render " + state.string() + " --out " + (dir / "out.jpg").string());
+  const Result jpg = run({"render", state.string(), "--out", (dir / "out.jpg").string()});
   expect_refused(jpg, "must end in .png, .svg or .pdf");
   EXPECT_FALSE(fs::exists(dir / "out.jpg"));
-  const Result msaa = run("render " + state.string() + " --msaa 3 --out " + (dir / "out.png").string());
+  const Result msaa = run({"render", state.string(), "--msaa", "3", "--out", (dir / "out.png").string()});
   expect_refused(msaa, "--msaa 3");
   EXPECT_TRUE(no_png_in(dir));
   // Upper-case extensions are PNG names too.
-  EXPECT_EQ(run("render " + state.string() + " --size 64x48 --out " + (dir / "OUT.PNG").string()).status, 0);
+  EXPECT_EQ(run({"render", state.string(), "--size", "64x48", "--out", (dir / "OUT.PNG").string()}).status, 0);
 }
 
 // --out FILE.svg and FILE.pdf write vector files of the canvas size: an SVG document whose
@@ -122,12 +109,12 @@ TEST(RenderCli, UnknownOutputFormatOrOddSampleCountIsOneLineExit2NoFile) {
 TEST(RenderCli, SvgAndPdfOutputsAreWrittenAtTheCanvasSize) {
   const fs::path dir = fresh_dir("cli_vector");
   const fs::path state = small_state(dir);
-  ASSERT_EQ(run("render " + state.string() + " --size 200x150 --title probe --out " + (dir / "out.svg").string()).status, 0);
+  ASSERT_EQ(run({"render", state.string(), "--size", "200x150", "--title", "probe", "--out", (dir / "out.svg").string()}).status, 0);
   std::ifstream svg(dir / "out.svg");
   const std::string doc((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
   EXPECT_NE(doc.find("width=\"200\" height=\"150\""), std::string::npos);
   EXPECT_NE(doc.find(">probe</text>"), std::string::npos);
-  ASSERT_EQ(run("render " + state.string() + " --size 200x150 --out " + (dir / "out.pdf").string()).status, 0);
+  ASSERT_EQ(run({"render", state.string(), "--size", "200x150", "--out", (dir / "out.pdf").string()}).status, 0);
   std::ifstream pdf(dir / "out.pdf", std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(pdf)), std::istreambuf_iterator<char>());
   EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);
@@ -149,20 +136,20 @@ TEST(RenderCli, TimeAndFrameDrawTheNearestTrajectoryFrame) {
   }
   traj.close();
   // A folder with a trajectory but no summary.json is no finished run folder: refused.
-  expect_refused(run("render " + (dir / "run").string() + " --time 1.2 --out " + (dir / "x.png").string()),
+  expect_refused(run({"render", (dir / "run").string(), "--time", "1.2", "--out", (dir / "x.png").string()}),
                  "not a finished run folder (no summary.json)");
   const std::string run_dir = (dir / "run" / "trajectory.xyz").string();
-  const Result ok = run("render " + run_dir + " --time 1.2 --size 120x90");
+  const Result ok = run({"render", run_dir, "--time", "1.2", "--size", "120x90"});
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_TRUE(fs::exists(dir / "run" / "trajectory.png"));
-  const Result svg = run("render " + run_dir + " --time 1.2 --size 120x90 --out " + (dir / "m.svg").string());
+  const Result svg = run({"render", run_dir, "--time", "1.2", "--size", "120x90", "--out", (dir / "m.svg").string()});
   ASSERT_EQ(svg.status, 0) << svg.err;
   std::ifstream in(dir / "m.svg");
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(doc.find(">t = 1.00 s   frame 1 of 0..2 (nearest to 1.2 s)</text>"), std::string::npos);
-  expect_refused(run("render " + run_dir + " --frame 3 --out " + (dir / "x.png").string()), "--frame 3");
-  expect_refused(run("render " + run_dir + " --time -1 --out " + (dir / "x.png").string()), "--time");
-  expect_refused(run("render " + run_dir + " --time 1 --frame 1 --out " + (dir / "x.png").string()), "not both");
+  expect_refused(run({"render", run_dir, "--frame", "3", "--out", (dir / "x.png").string()}), "--frame 3");
+  expect_refused(run({"render", run_dir, "--time", "-1", "--out", (dir / "x.png").string()}), "--time");
+  expect_refused(run({"render", run_dir, "--time", "1", "--frame", "1", "--out", (dir / "x.png").string()}), "not both");
   EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
@@ -181,7 +168,7 @@ TEST(RenderCli, StateFileWithABadLineNamesTheLineExit2NoPng) {
     for (const auto& l : text) s += l + "\n";
     return s;
   }();
-  const Result r = run("render " + state.string() + " --out " + (dir / "out.png").string());
+  const Result r = run({"render", state.string(), "--out", (dir / "out.png").string()});
   expect_refused(r, ":4");
   EXPECT_TRUE(no_png_in(dir));
 }

@@ -6,13 +6,11 @@
 // only partly there from those it has, saying which.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <cmath>
 #include <fstream>
 
+#include "../unit/cli_support.hpp"
 #include "core/atomic_file.hpp"
 #include "analysis/analysis.hpp"
 #include "io/xyz.hpp"
@@ -51,20 +49,24 @@ fs::path reusable_grid(const fs::path& dir, const std::string& extra_keys = "") 
   return grid;
 }
 
-int run_panel(const std::string& args, const fs::path& out, const fs::path& err) {
-  const std::string cmd = std::string(MAGRAINS_BINARY) + " panel " + args + " --out " + out.string() + " 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+// `magrains panel args... --out OUT` with its stderr in the file `err`; the exit status.
+int run_panel(std::vector<std::string> args, const fs::path& out, const fs::path& err) {
+  args.insert(args.begin(), "panel");
+  args.insert(args.end(), {"--out", out.string()});
+  ChildCommand c = cli_test::magrains_command(args);
+  c.out = ChildStream::inherit();
+  c.err = ChildStream::into(err);
+  return run_child(c).status;
 }
 
 TEST(RenderPanelCli, SvgCellsCarryTheirFiguresAndABadFontScaleIsRefused) {
   const fs::path dir = testing::output_dir() / "panel_figures";
   const fs::path grid = reusable_grid(dir, "font_scale = 1.5\n");
-  ASSERT_EQ(run_panel(grid.string(), dir / "panel.svg", dir / "err.txt"), 0) << slurp(dir / "err.txt");
+  ASSERT_EQ(run_panel({grid.string()}, dir / "panel.svg", dir / "err.txt"), 0) << slurp(dir / "err.txt");
   // Two grains not touching: <k_1> = 0, no cluster of two or more; seed 3.
   EXPECT_NE(slurp(dir / "panel.svg").find(">⟨k₁⟩ = 0.00 · 0 clusters · seed 3</text>"), std::string::npos);
   const fs::path bad = reusable_grid(dir, "font_scale = 9\n");
-  EXPECT_EQ(run_panel(bad.string(), dir / "bad.png", dir / "err.txt"), 2);
+  EXPECT_EQ(run_panel({bad.string()}, dir / "bad.png", dir / "err.txt"), 2);
   EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:8: font_scale: expected a number 0.5..4"), std::string::npos)
       << slurp(dir / "err.txt");
   EXPECT_FALSE(fs::exists(dir / "bad.png"));
@@ -74,7 +76,7 @@ TEST(RenderPanelCli, ReusesARunFolderWhoseSceneMatchesExactly) {
   const fs::path dir = testing::output_dir() / "panel_reuse";
   const fs::path grid = reusable_grid(dir);
   const fs::path out = dir / "panel.png", err = dir / "stderr.txt";
-  ASSERT_EQ(run_panel(grid.string(), out, err), 0) << slurp(err);
+  ASSERT_EQ(run_panel({grid.string()}, out, err), 0) << slurp(err);
   EXPECT_NE(slurp(err).find("1 of 1 runs found in run folders, 0 missing"), std::string::npos) << slurp(err);
   EXPECT_FALSE(fs::exists(dir / "new")) << "nothing simulated";
   const Image img = read_png(out);
@@ -89,7 +91,7 @@ TEST(RenderPanelCli, ReusesARunFolderWhoseSceneMatchesExactly) {
 // A sweep of DD at mu_1/mu_2 = 1 and 3, phi_1/phi_2 = 1, 3 seeds, with run folders under
 // dir/sweep for the mu_1/mu_2 = 1 seeds in `seeds` only: <k_1> = 0 (seed 1), 2 (seed 2) and
 // 1 (seed 3). Returns the panel's arguments (representative seed, --no-simulate).
-std::string partial_sweep(const fs::path& dir, const std::vector<std::uint64_t>& seeds) {
+std::vector<std::string> partial_sweep(const fs::path& dir, const std::vector<std::uint64_t>& seeds) {
   fs::remove_all(dir);
   fs::create_directories(dir / "sweep");
   write_file_atomically(dir / "s.toml", "[sweep]\nmixture = [\"DD\"]\ndipole_ratio = [1, 3]\nmix_ratio = [1.0]\n"
@@ -106,15 +108,15 @@ std::string partial_sweep(const fs::path& dir, const std::vector<std::uint64_t>&
     r.analysis = analysis::analyse(r.final_state);
     run::write_run_folder(dir / "sweep" / ("any_name_" + std::to_string(seed)), r);
   }
-  return "--from-sweep " + (dir / "s.toml").string() + " --rows scene.dipole_ratio --cols mix_ratio"
-         " --seed representative --no-simulate --sweep-out " + (dir / "sweep").string() +
-         " --runs " + (dir / "new").string();
+  return {"--from-sweep", (dir / "s.toml").string(), "--rows", "scene.dipole_ratio", "--cols", "mix_ratio",
+          "--seed", "representative", "--no-simulate", "--sweep-out", (dir / "sweep").string(),
+          "--runs", (dir / "new").string()};
 }
 
 TEST(RenderPanelCli, FromSweepDrawsTheRepresentativeSeedAndListsWhatIsMissing) {
   const fs::path dir = testing::output_dir() / "panel_from_sweep";
   // mu_1/mu_2 = 1 ran with <k_1> = 0 (seed 1), 2 (seed 2) and 1 (seed 3): seed 3 is the median.
-  const std::string args = partial_sweep(dir, {1, 2, 3});
+  const std::vector<std::string> args = partial_sweep(dir, {1, 2, 3});
   const fs::path out = dir / "panel.svg", err = dir / "err.txt";
   EXPECT_EQ(run_panel(args, out, err), 3) << slurp(err);
   const std::string said = slurp(err), svg = slurp(out);
@@ -133,7 +135,7 @@ TEST(RenderPanelCli, FromSweepDrawsTheRepresentativeSeedAndListsWhatIsMissing) {
 // exit status is still 3 (incomplete).
 TEST(RenderPanelCli, ARepresentativeCellWithSomeSeedsIsDrawnFromThoseAndSaysWhich) {
   const fs::path dir = testing::output_dir() / "panel_partial_seeds";
-  const std::string args = partial_sweep(dir, {1, 3});
+  const std::vector<std::string> args = partial_sweep(dir, {1, 3});
   const fs::path out = dir / "panel.svg", err = dir / "err.txt";
   EXPECT_EQ(run_panel(args, out, err), 3) << slurp(err);
   const std::string said = slurp(err), svg = slurp(out);
@@ -154,7 +156,7 @@ TEST(RenderPanelCli, ACellSimulatedByThePanelKeepsItsSeries) {
                                            "fix = { \"scene.n_grains\" = 20, \"stop.t_max_s\" = 0.3, "
                                            "\"propulsion.t_off_s\" = 0.2 }\nseed = 1\n"
                                            "runs = \"" + (dir / "runs").string() + "\"\ncell_px = 100\n");
-  ASSERT_EQ(run_panel((dir / "grid.toml").string(), dir / "panel.png", dir / "err.txt"), 0) << slurp(dir / "err.txt");
+  ASSERT_EQ(run_panel({(dir / "grid.toml").string()}, dir / "panel.png", dir / "err.txt"), 0) << slurp(dir / "err.txt");
   int folders = 0;
   for (const auto& e : fs::directory_iterator(dir / "runs")) {
     ++folders;

@@ -9,12 +9,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "analysis/analysis.hpp"
+#include "core/child_process.hpp"
 #include "render/cairo_canvas.hpp"
 #include "render/image.hpp"
 #include "render/image_compare.hpp"
@@ -69,7 +69,14 @@ std::filesystem::path out_dir() {
   return dir;
 }
 
-int run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
+// The exit status of `argv` (a tool such as pdftoppm), its output discarded.
+int run(const std::vector<std::string>& argv) {
+  ChildCommand c;
+  c.argv = argv;
+  c.out = ChildStream::discard();
+  c.err = ChildStream::discard();
+  return run_child(c).status;
+}
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -111,12 +118,12 @@ TEST(RenderVector, PdfRasterisedByPopplerMatchesThePng) {
   const auto pdf = out_dir() / "scene.pdf";
   write_pdf(pdf, d.list, kWidth, kHeight, palette::background(), shared_renderer().fonts());
   const auto stem = out_dir() / "scene-pdf";
-  ASSERT_EQ(run("pdftoppm -r 72 -png -singlefile '" + pdf.string() + "' '" + stem.string() + "'"), 0)
+  ASSERT_EQ(run({"pdftoppm", "-r", "72", "-png", "-singlefile", pdf.string(), stem.string()}), 0)
       << "pdftoppm (poppler-utils) failed on " << pdf;
   expect_close(read_png(stem.string() + ".png"), d.gl, "pdf");
   // Real text: poppler extracts the title and the caption from the PDF.
   const auto txt = out_dir() / "scene.txt";
-  ASSERT_EQ(run("pdftotext '" + pdf.string() + "' '" + txt.string() + "'"), 0);
+  ASSERT_EQ(run({"pdftotext", pdf.string(), txt.string()}), 0);
   // (poppler guesses word spaces from glyph gaps: compared without white space).
   const std::string text = without_spaces(slurp(txt));
   EXPECT_NE(text.find("μ₁/μ₂=5"), std::string::npos) << text;
@@ -128,7 +135,7 @@ TEST(RenderVector, SvgRasterisedByLibrsvgMatchesThePng) {
   const auto svg = out_dir() / "scene.svg";
   write_svg(svg, d.list, kWidth, kHeight, palette::background());
   const auto png = out_dir() / "scene-svg.png";
-  ASSERT_EQ(run("rsvg-convert -o '" + png.string() + "' '" + svg.string() + "'"), 0)
+  ASSERT_EQ(run({"rsvg-convert", "-o", png.string(), svg.string()}), 0)
       << "rsvg-convert (librsvg2-bin) failed on " << svg;
   expect_close(read_png(png), d.gl, "svg");
   const std::string doc = slurp(svg);

@@ -7,22 +7,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int status;
-  std::string err;
-};
-Result run(const std::string& args) {
-  const std::string errfile = (fs::temp_directory_path() / ("mg_cli_err_" + std::to_string(::getpid()))).string();
-  const int rc = std::system((std::string(MAGRAINS_BINARY) + " " + args + " 2>" + errfile + " >/dev/null").c_str());
-  std::ifstream in(errfile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(errfile);
-  return {WEXITSTATUS(rc), ss.str()};
-}
+using Result = mg::ChildResult;  // status, and stderr in err
+using mg::cli_test::run_magrains;
+Result run(const std::vector<std::string>& args) { return run_magrains(args); }
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
@@ -34,18 +26,21 @@ fs::path fresh_dir(const std::string& name) {
   fs::remove_all(d);
   return d;
 }
-// A short scene: 60 grains in a 20 d arena, propelled for 1 s.
-const char* kShort =
-    " --set scene.n_grains=60 --set scene.arena_diameter_d=20.0 --set propulsion.t_off_s=1.0"
-    " --set scene.dipole_ratio=3.0";
+// `args` with a short scene: 60 grains in a 20 d arena, propelled for 1 s.
+std::vector<std::string> short_scene(std::vector<std::string> args) {
+  for (const char* a : {"--set", "scene.n_grains=60", "--set", "scene.arena_diameter_d=20.0", "--set",
+                        "propulsion.t_off_s=1.0", "--set", "scene.dipole_ratio=3.0"})
+    args.push_back(a);
+  return args;
+}
 }  // namespace
 
 // Two runs of one config and seed give byte-identical final.xyz and identical summaries
 // (but for the wall-clock figures).
 TEST(CliRun, SameConfigAndSeedGiveIdenticalResults) {
   const fs::path a = fresh_dir("det_a"), b = fresh_dir("det_b");
-  ASSERT_EQ(run(std::string("run --seed 4 --out ") + a.string() + kShort).status, 0);
-  ASSERT_EQ(run(std::string("run --seed 4 --out ") + b.string() + kShort).status, 0);
+  ASSERT_EQ(run(short_scene({"run", "--seed", "4", "--out", a.string()})).status, 0);
+  ASSERT_EQ(run(short_scene({"run", "--seed", "4", "--out", b.string()})).status, 0);
   EXPECT_EQ(slurp(a / "final.xyz"), slurp(b / "final.xyz"));
   EXPECT_EQ(slurp(a / "config.toml"), slurp(b / "config.toml"));
   auto strip_timing = [](std::string s) {
@@ -63,7 +58,7 @@ TEST(CliRun, SameConfigAndSeedGiveIdenticalResults) {
   EXPECT_NE(slurp(a / "summary.json").find("\"stop_reason\""), std::string::npos);
   // The resolved config reruns the scene exactly.
   const fs::path c = fresh_dir("det_c");
-  ASSERT_EQ(run("run " + (a / "config.toml").string() + " --out " + c.string()).status, 0);
+  ASSERT_EQ(run({"run", (a / "config.toml").string(), "--out", c.string()}).status, 0);
   EXPECT_EQ(slurp(a / "final.xyz"), slurp(c / "final.xyz"));
   fs::remove_all(a), fs::remove_all(b), fs::remove_all(c);
 }
@@ -83,17 +78,21 @@ TEST(CliRun, BadInputGivesOneLineExitTwoAndNoOutput) {
   for (const auto& [text, expected] : cases) {
     std::ofstream(bad) << text;
     const fs::path out = fresh_dir("bad");
-    const Result r = run("run " + bad.string() + " --out " + out.string());
+    const Result r = run({"run", bad.string(), "--out", out.string()});
     EXPECT_EQ(r.status, 2) << text;
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out)) << text;
   }
   const fs::path out = fresh_dir("badflag");
-  for (const std::string& flags : {std::string("--set physics.dt_s=-1"), std::string("--seed banana"),
-                                   std::string("/no/such/config.toml")}) {
-    const Result r = run("run " + flags + " --out " + out.string());
-    EXPECT_EQ(r.status, 2) << flags;
+  for (const std::vector<std::string>& flags : {std::vector<std::string>{"--set", "physics.dt_s=-1"},
+                                                std::vector<std::string>{"--seed", "banana"},
+                                                std::vector<std::string>{"/no/such/config.toml"}}) {
+    std::vector<std::string> args = {"run"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    args.insert(args.end(), {"--out", out.string()});
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << mg::cli_test::shown(flags);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
@@ -107,7 +106,9 @@ TEST(CliRun, UnusableOutFolderIsRefusedBeforeSimulating) {
   const fs::path file = fresh_dir("out_is_file");
   std::ofstream(file) << "a file where the folder should be\n";
   for (const fs::path& out : {file, file / "run"}) {
-    const Result r = run("run" + std::string(kShort) + " --out " + out.string());
+    std::vector<std::string> args = short_scene({"run"});
+    args.insert(args.end(), {"--out", out.string()});
+    const Result r = run(args);
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("magrains: cannot create folder " + out.string() + ": ", 0), 0u) << r.err;
@@ -123,7 +124,7 @@ TEST(CliRun, OverlappingExplicitGrainsRunWithAWarning) {
   std::ofstream(cfg) << "[stop]\nt_max_s = 0.05\n[[grains]]\ntype = 1\nx_d = 0.0\ny_d = 0.0\n"
                          "[[grains]]\ntype = 2\nx_d = 0.2\ny_d = 0.0\n";
   const fs::path out = fresh_dir("overlap");
-  const Result r = run("run " + cfg.string() + " --out " + out.string());
+  const Result r = run({"run", cfg.string(), "--out", out.string()});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err.rfind("magrains: warning: " + cfg.string() + ": [[grains]] overlap by up to 0.8 d", 0), 0u) << r.err;
   EXPECT_TRUE(fs::exists(out / "final.xyz"));
@@ -135,9 +136,12 @@ TEST(CliRun, OverlappingExplicitGrainsRunWithAWarning) {
 // --json with two inputs in one line with exit 2.
 TEST(CliAnalyse, RunFolderGivesTheFiguresOfItsSummary) {
   const fs::path a = fresh_dir("analyse");
-  ASSERT_EQ(run(std::string("run --seed 2 --out ") + a.string() + kShort).status, 0);
+  ASSERT_EQ(run(short_scene({"run", "--seed", "2", "--out", a.string()})).status, 0);
   const fs::path csv = a / "analyse.csv";
-  ASSERT_EQ(std::system((std::string(MAGRAINS_BINARY) + " analyse " + a.string() + " > " + csv.string()).c_str()), 0);
+  mg::ChildCommand analyse = mg::cli_test::magrains_command({"analyse", a.string()});
+  analyse.out = mg::ChildStream::into(csv);
+  analyse.err = mg::ChildStream::inherit();
+  ASSERT_EQ(mg::run_child(analyse).status, 0);
   std::istringstream lines(slurp(csv));
   std::string header, row;
   std::getline(lines, header);
@@ -156,11 +160,11 @@ TEST(CliAnalyse, RunFolderGivesTheFiguresOfItsSummary) {
   EXPECT_NEAR(std::stod(cells[3]), json_number("mean_degree_type1"), 1e-9);
   EXPECT_NEAR(std::stod(cells[6]), json_number("cluster_count"), 1e-9);
   EXPECT_NEAR(std::stod(cells[7]), json_number("largest_cluster"), 1e-9);
-  const Result missing = run("analyse " + (a / "nothing.xyz").string());
+  const Result missing = run({"analyse", (a / "nothing.xyz").string()});
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("nothing.xyz: no such file"), std::string::npos) << missing.err;
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1);
-  const Result two = run("analyse --json " + a.string() + " " + a.string());
+  const Result two = run({"analyse", "--json", a.string(), a.string()});
   EXPECT_EQ(two.status, 2);
   EXPECT_NE(two.err.find("--json: takes exactly one input"), std::string::npos) << two.err;
 }

@@ -45,8 +45,8 @@ using sweep::test::Exec;
 
 // The binary run with LD_LIBRARY_PATH=`libs`, where `libs` holds one-byte files named as the
 // libraries to break: the dynamic loader takes them and refuses them ("file too short").
-Exec run_with_broken(const fs::path& libs, const std::string& args) {
-  return sweep::test::run_binary(args, "LD_LIBRARY_PATH='" + libs.string() + "'");
+Exec run_with_broken(const fs::path& libs, const std::vector<std::string>& args) {
+  return sweep::test::run_binary(args, {{"LD_LIBRARY_PATH", libs.string()}});
 }
 
 class BrokenLibraries : public ::testing::Test {
@@ -66,18 +66,17 @@ TEST_F(BrokenLibraries, CommandsThatNeitherDrawNorFilmDoNotLoadThem) {
   for (const char* soname : {"libOSMesa.so.8", "libavcodec.so.59", "libavformat.so.59",
                              "libavutil.so.57", "libswscale.so.6"})
     make_broken(soname);
-  const Exec version = run_with_broken(dir_ / "libs", "--version");
+  const Exec version = run_with_broken(dir_ / "libs", {"--version"});
   EXPECT_EQ(version.status, 0) << version.err;
   const fs::path run = dir_ / "run";
-  const Exec r = run_with_broken(dir_ / "libs", "run --set scene.n_grains=20 --set stop.t_max_s=0.2 --out '" +
-                                                    run.string() + "'");
+  const Exec r = run_with_broken(dir_ / "libs",
+                                 {"run", "--set", "scene.n_grains=20", "--set", "stop.t_max_s=0.2", "--out", run.string()});
   EXPECT_EQ(r.status, 0) << r.err;
-  const Exec refused = run_with_broken(dir_ / "libs", "run --set scene.bogus=1");
+  const Exec refused = run_with_broken(dir_ / "libs", {"run", "--set", "scene.bogus=1"});
   EXPECT_EQ(refused.status, kExitInputError) << refused.err;
 
   // Drawing needs libOSMesa: one line, naming it and its package.
-  const Exec render = run_with_broken(dir_ / "libs", "render '" + run.string() + "' --out '" +
-                                                         (dir_ / "a.png").string() + "'");
+  const Exec render = run_with_broken(dir_ / "libs", {"render", run.string(), "--out", (dir_ / "a.png").string()});
   EXPECT_EQ(render.status, kExitRuntimeFailure);
   EXPECT_EQ(std::count(render.err.begin(), render.err.end(), '\n'), 1) << render.err;
   EXPECT_NE(render.err.find("cannot load libOSMesa.so.8"), std::string::npos) << render.err;
@@ -88,8 +87,8 @@ TEST_F(BrokenLibraries, CommandsThatNeitherDrawNorFilmDoNotLoadThem) {
 TEST_F(BrokenLibraries, FilmingNamesTheMissingFfmpegLibrary) {
   make_broken("libavutil.so.57");
   const fs::path out = dir_ / "m.mp4";
-  const Exec movie = run_with_broken(dir_ / "libs", "movie --set scene.n_grains=20 --set stop.t_max_s=0.2 "
-                                                    "--size 64x64 --out '" + out.string() + "'");
+  const Exec movie = run_with_broken(dir_ / "libs", {"movie", "--set", "scene.n_grains=20", "--set", "stop.t_max_s=0.2",
+                                                    "--size", "64x64", "--out", out.string()});
   EXPECT_EQ(movie.status, kExitRuntimeFailure);
   EXPECT_EQ(std::count(movie.err.begin(), movie.err.end(), '\n'), 1) << movie.err;
   EXPECT_NE(movie.err.find("cannot load libavutil.so.57"), std::string::npos) << movie.err;

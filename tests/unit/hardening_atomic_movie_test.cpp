@@ -40,11 +40,10 @@ void sleep_s(double s) {
 
 TEST(HardeningAtomic, MovieKilledAtRandomMomentsLeavesOnlyCompleteMovieAndPosterOrHiddenTemporaries) {
   const fs::path root = fresh_dir("kill_movie");
-  const fs::path err = root / "stderr.txt";
   const fs::path full = root / "full";
   fs::create_directories(full);
   const auto t0 = mg::WallClock::now();
-  const Outcome o = wait_outcome(spawn_magrains(movie_args(full), err), err);
+  const Outcome o = run_magrains(movie_args(full));
   const double run_s = mg::seconds_since(t0);
   ASSERT_EQ(o.status, 0) << o.err;
   const int frames = mg::video::probe_mp4(full / "m.mp4").frame_count;
@@ -58,10 +57,10 @@ TEST(HardeningAtomic, MovieKilledAtRandomMomentsLeavesOnlyCompleteMovieAndPoster
     const fs::path dir = root / ("k" + std::to_string(k));
     fs::create_directories(dir);
     const double delay_s = rng.uniform(0.0, 1.1 * run_s);
-    const pid_t pid = spawn_magrains(movie_args(dir), err);
+    mg::ChildProcess child(magrains_command(movie_args(dir)));
     sleep_s(delay_s);
-    ::kill(pid, SIGKILL);
-    killed += wait_outcome(pid, err).status == -1;
+    child.send_signal(SIGKILL);
+    killed += outcome_of(child.wait()).status == -1;
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
       if (std::regex_match(name, tmp)) {

@@ -42,12 +42,11 @@ void sleep_s(double s) {
 
 TEST(HardeningAtomic, RunKilledAtRandomMomentsLeavesOnlyCompleteFilesOrHiddenTemporaries) {
   const fs::path root = fresh_dir("kill");
-  const fs::path err = root / "stderr.txt";
 
   // The length of an uninterrupted run sets the range of kill moments.
   const fs::path finished = root / "finished";
   const auto t0 = mg::WallClock::now();
-  const Outcome full = wait_outcome(spawn_magrains(run_args(finished), err), err);
+  const Outcome full = run_magrains(run_args(finished));
   const double run_s = mg::seconds_since(t0);
   ASSERT_EQ(full.status, 0) << full.err;
   for (const auto& name : run_file_names()) ASSERT_EQ(incomplete_reason(finished / name), "") << name;
@@ -57,10 +56,10 @@ TEST(HardeningAtomic, RunKilledAtRandomMomentsLeavesOnlyCompleteFilesOrHiddenTem
   for (int k = 0; another_kill(k, killed, kKills); ++k) {
     const fs::path out = k % 2 == 0 ? root / ("fresh" + std::to_string(k)) : finished;
     const double delay_s = rng.uniform(0.0, 1.1 * run_s);
-    const pid_t pid = spawn_magrains(run_args(out), err);
+    mg::ChildProcess child(magrains_command(run_args(out)));
     sleep_s(delay_s);
-    const bool sent = ::kill(pid, SIGKILL) == 0;
-    const Outcome o = wait_outcome(pid, err);
+    const bool sent = child.send_signal(SIGKILL);
+    const Outcome o = outcome_of(child.wait());
     (o.status == -1 && sent ? killed : finished_anyway)++;
     if (!fs::exists(out)) continue;
     for (const auto& e : fs::directory_iterator(out)) {

@@ -2,9 +2,7 @@
 // Helpers of the hardening tests: run the magrains binary, mount a small tmpfs, and check
 // that the files of a run folder are complete.
 
-#include <fcntl.h>
 #include <sys/mount.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "io/xyz.hpp"
@@ -43,23 +42,7 @@ inline fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-// Starts `magrains args...` with stdout to /dev/null and stderr to `err_path`.
-inline pid_t spawn_magrains(const std::vector<std::string>& args, const fs::path& err_path) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(null, 1);
-    ::dup2(err, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(MAGRAINS_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(MAGRAINS_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
+using cli_test::magrains_command;  // `magrains args...`: stdout to /dev/null, stderr captured
 
 struct Outcome {
   int status = -1;   // exit status, or -1 when killed by a signal
@@ -67,13 +50,11 @@ struct Outcome {
   std::string last_line;  // its last non-empty line (progress lines come before)
 };
 
-inline Outcome wait_outcome(pid_t pid, const fs::path& err_path) {
-  int ws = 0;
-  while (::waitpid(pid, &ws, 0) < 0 && errno == EINTR) {
-  }
+// How a child started with magrains_command() ended.
+inline Outcome outcome_of(const ChildResult& r) {
   Outcome o;
-  o.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-  o.err = slurp(err_path);
+  o.status = r.status;
+  o.err = r.err;
   std::istringstream in(o.err);
   for (std::string line; std::getline(in, line);) {
     const auto cr = line.rfind('\r');  // a progress bar redraws with \r
@@ -83,12 +64,7 @@ inline Outcome wait_outcome(pid_t pid, const fs::path& err_path) {
   return o;
 }
 
-inline Outcome run_magrains(const std::vector<std::string>& args) {
-  const fs::path err = fs::temp_directory_path() / ("mg_hardening_err_" + std::to_string(::getpid()));
-  Outcome o = wait_outcome(spawn_magrains(args, err), err);
-  fs::remove(err);
-  return o;
-}
+inline Outcome run_magrains(const std::vector<std::string>& args) { return outcome_of(run_child(magrains_command(args))); }
 
 // A tmpfs mounted on `dir` for the lifetime of the object (needs root or CAP_SYS_ADMIN);
 // `error` says why not when mounting fails.

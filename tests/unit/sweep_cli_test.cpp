@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 struct BadCase {
   const char* name;
   const char* text;
-  const char* args;
+  std::vector<std::string> args;
   const char* message;  // the one stderr line, after "magrains: "
 };
 
@@ -21,20 +21,22 @@ struct BadCase {
 TEST(SweepCli, BadSweepFilesGiveOneClearLineAndExit2) {
   const fs::path dir = test::fresh_dir("sweep-cli-bad");
   const BadCase cases[] = {
-      {"empty", "[sweep]\nmixture = [\"DD\"]\ndipole_ratio = []\n", "", ":3: sweep.dipole_ratio: empty axis (give at least one value)"},
-      {"mixture", "[sweep]\nmixture = [\"DD\", \"DX\"]\n", "", ":2: sweep.mixture: unknown mixture DX (allowed: DD, TT, DT, TD)"},
-      {"key", "[sweep]\nseeds = 2\n\"physics.frobnicate\" = [1, 2]\n", "", ":3: physics.frobnicate: unknown key (allowed in [physics]: "},
-      {"shard", test::kTinySweep, "--shard 3/2", "--shard 3/2: I must be between 1 and N = 2 (got 3)"},
-      {"jobs", test::kTinySweep, "--jobs 0", "--jobs: Value 0 not in range 1 to 1024"},
+      {"empty", "[sweep]\nmixture = [\"DD\"]\ndipole_ratio = []\n", {}, ":3: sweep.dipole_ratio: empty axis (give at least one value)"},
+      {"mixture", "[sweep]\nmixture = [\"DD\", \"DX\"]\n", {}, ":2: sweep.mixture: unknown mixture DX (allowed: DD, TT, DT, TD)"},
+      {"key", "[sweep]\nseeds = 2\n\"physics.frobnicate\" = [1, 2]\n", {}, ":3: physics.frobnicate: unknown key (allowed in [physics]: "},
+      {"shard", test::kTinySweep, {"--shard", "3/2"}, "--shard 3/2: I must be between 1 and N = 2 (got 3)"},
+      {"jobs", test::kTinySweep, {"--jobs", "0"}, "--jobs: Value 0 not in range 1 to 1024"},
   };
   for (const BadCase& c : cases) {
     const fs::path file = dir / (std::string(c.name) + ".toml");
     test::write_text(file, c.text);
-    const auto e = test::run_binary("sweep '" + file.string() + "' --out '" + (dir / "out").string() + "' " + c.args);
+    std::vector<std::string> args = {"sweep", file.string(), "--out", (dir / "out").string()};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto e = test::run_binary(args);
     EXPECT_EQ(e.status, 2) << c.name << ": " << e.err;
     EXPECT_EQ(test::count_lines(e.err), 1) << c.name << ": " << e.err;
     EXPECT_NE(e.err.find(c.message), std::string::npos) << c.name << ": " << e.err;
-    if (std::string(c.args).empty()) {
+    if (c.args.empty()) {
       EXPECT_EQ(e.err.rfind("magrains: " + file.string() + ":", 0), 0u) << e.err;
     }
   }
@@ -50,13 +52,13 @@ TEST(SweepCli, ShardsMergedByCollectEqualTheWholeSweep) {
   test::write_text(file, test::kTinySweep);
   for (const char* s : {"1/2", "2/2"}) {
     const std::string out = (dir / (std::string("shard") + s[0])).string();
-    const auto e = test::run_binary("sweep '" + file.string() + "' -j 2 --shard " + s + " --out '" + out + "'");
+    const auto e = test::run_binary({"sweep", file.string(), "-j", "2", "--shard", s, "--out", out});
     ASSERT_EQ(e.status, 0) << e.err;
   }
-  auto e = test::run_binary("collect '" + (dir / "shard1").string() + "' '" + (dir / "shard2").string() + "' --out '" +
-                            (dir / "merged").string() + "'");
+  auto e = test::run_binary(
+      {"collect", (dir / "shard1").string(), (dir / "shard2").string(), "--out", (dir / "merged").string()});
   ASSERT_EQ(e.status, 0) << e.err;
-  e = test::run_binary("sweep '" + file.string() + "' -j 2 --out '" + (dir / "whole").string() + "'");
+  e = test::run_binary({"sweep", file.string(), "-j", "2", "--out", (dir / "whole").string()});
   ASSERT_EQ(e.status, 0) << e.err;
   const CsvTable merged = load_csv((dir / "merged" / "results.csv").string());
   const CsvTable whole = load_csv((dir / "whole" / "results.csv").string());

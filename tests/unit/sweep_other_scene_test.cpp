@@ -107,13 +107,16 @@ namespace {
 // one's (render --time refuses one the manifest does not list).
 TEST(SweepOtherScene, TrajectoryIsInTheManifestAndAnEarlierRunsIsRemoved) {
   const fs::path dir = test::fresh_dir("trajectory-manifest") / "run";
-  const std::string fast = " --set scene.n_grains=12 --set stop.t_max_s=0.2 --set propulsion.t_off_s=0.1 --out '" +
-                           dir.string() + "'";
-  ASSERT_EQ(test::run_binary("run --set output.trajectory_every_steps=20" + fast).status, 0);
+  const std::vector<std::string> fast = {"--set", "scene.n_grains=12", "--set", "stop.t_max_s=0.2",
+                                         "--set", "propulsion.t_off_s=0.1", "--out", dir.string()};
+  std::vector<std::string> with_trajectory = {"run", "--set", "output.trajectory_every_steps=20"}, without = {"run"};
+  with_trajectory.insert(with_trajectory.end(), fast.begin(), fast.end());
+  without.insert(without.end(), fast.begin(), fast.end());
+  ASSERT_EQ(test::run_binary(with_trajectory).status, 0);
   ASSERT_TRUE(fs::exists(dir / "trajectory.xyz"));
   EXPECT_NE(test::read_text(dir / "summary.json").find("\"trajectory.xyz\": \""), std::string::npos);
   EXPECT_FALSE(run::unlisted_reason(dir, run::kTrajectoryFile));
-  ASSERT_EQ(test::run_binary("run" + fast).status, 0);  // no trajectory this time
+  ASSERT_EQ(test::run_binary(without).status, 0);  // no trajectory this time
   EXPECT_FALSE(fs::exists(dir / "trajectory.xyz")) << "the earlier run's trajectory was left beside this run's files";
   test::write_text(dir / "trajectory.xyz", "put there\n");
   const auto why = run::unlisted_reason(dir, run::kTrajectoryFile);

@@ -2,13 +2,13 @@
 // Helpers for the sweep tests: tiny sweep files (6 grains, 0.05 s of propulsion: a run
 // takes about a millisecond) in a fresh temporary folder, and running the binary.
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_spec.hpp"
 
@@ -50,23 +50,15 @@ inline std::vector<SweepPoint> tiny_points(const std::string& extra = "") {
   return expand_points(parse_sweep(std::string(kTinySweep) + extra, "tiny.toml", "."));
 }
 
-struct Exec {
-  int status = -1;
-  std::string err;  // stderr
-};
+using Exec = ChildResult;  // status, and stderr in err
 
-// Runs MAGRAINS_BINARY with `args` (shell words), capturing stderr; `env` (shell words
-// such as "NAME='value'") is set for that one command.
-inline Exec run_binary(const std::string& args, const std::string& env = "") {
-  Exec e;
-  const std::string cmd = env + (env.empty() ? "" : " ") + "'" + MAGRAINS_BINARY + "' " + args + " 2>&1 >/dev/null";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return e;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) e.err += buf;
-  const int st = ::pclose(p);
-  e.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return e;
+// Runs MAGRAINS_BINARY with `args`, capturing stderr; `env` (name, value) is set for that one
+// command.
+inline Exec run_binary(const std::vector<std::string>& args,
+                       const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  ChildCommand c = cli_test::magrains_command(args);
+  c.env = env;
+  return run_child(c);
 }
 
 inline int count_lines(const std::string& s) {
