@@ -1,6 +1,6 @@
-# magrains bench: draws .pareto.png.tmp, which the bench renames to pareto.png; paths are relative to where it ran
+# magrains bench: draws pareto.png; paths are relative to where it ran
 set terminal pngcairo size 1400,620 font 'DejaVu Sans,11'
-set output 'docs/bench/.pareto.png.tmp'
+set output 'docs/bench/pareto.png'
 set multiplot layout 1,2 title 'magrains bench: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, {/Symbol f}_1/{/Symbol f}_2 = 1, 20 seeds per variant'
 set key off
 set grid

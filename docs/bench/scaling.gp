@@ -1,6 +1,6 @@
-# magrains bench-scaling: draws .scaling.png.tmp, which the bench renames to scaling.png
+# magrains bench-scaling: draws scaling.png
 set terminal pngcairo size 900,620 font 'DejaVu Sans,11'
-set output 'docs/bench/.scaling.png.tmp'
+set output 'docs/bench/scaling.png'
 set title 'magrains bench-scaling: cost of a step against N (DD, {/Symbol m}_1/{/Symbol m}_2 = 5, packing of the paper)'
 set logscale xy
 set grid

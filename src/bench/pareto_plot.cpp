@@ -36,25 +36,26 @@ bool draw_pareto_plot(const std::filesystem::path& dir, const std::vector<Pareto
   write_file_atomically(dir / "pareto.dat", dat.str());
 
   const std::string data = sweep::gnuplot_string((dir / "pareto.dat").string());
-  std::ostringstream gp;
-  gp << "# magrains bench: draws .pareto.png.tmp, which the bench renames to pareto.png; paths are relative to where it ran\n"
-     << "set terminal pngcairo size 1400,620 font 'DejaVu Sans,11'\n"
-     << "set output " << sweep::gnuplot_string((dir / ".pareto.png.tmp").string()) << "\n"
-     << "set multiplot layout 1,2 title 'magrains bench: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, "
-     << "{/Symbol f}_1/{/Symbol f}_2 = 1, " << seeds << " seeds per variant'\n"
-     << "set key off\nset grid\nset logscale x\nset xlabel 'CPU seconds per simulated second (median, one core)'\n"
-     << "set title '(a) worst probe error (force sum, two-body contact time, sliding distance); line: Pareto front'\n"
-     << "set logscale y\nset ylabel 'relative error'\n"
-     << "plot " << data << " using 1:($6 > 0 ? $2 : 1/0) smooth unique with lines lw 2 lc rgb '#D55E00', "
-     << data << " using 1:2 with points pt 7 ps 1.2 lc rgb '#0072B2', "
-     << data << " using 1:($6 > 0 ? $2 : 1/0):8 with labels offset 0.8,0.6 left font ',9'\n"
-     << "set title '(b) final <k_1> against the reference (bars: standard error); named: p < 0.05'\n"
-     << "unset logscale y\nset yrange [0:*]\nset ylabel '|<k_1> - <k_1>_{ref}|'\n"
-     << "plot " << data << " using 1:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '#0072B2', "
-     << data << " using 1:($7 > 0 ? $3 : 1/0):8 with labels offset 0.8,0.6 left font ',9'\n"
-     << "unset multiplot\n";
-  write_file_atomically(dir / "pareto.gp", gp.str());
-  return run_gnuplot_figure(dir, "pareto");
+  return run_gnuplot_figure(dir, "pareto", [&](const std::string& png) {
+    std::ostringstream gp;
+    gp << "# magrains bench: draws pareto.png; paths are relative to where it ran\n"
+       << "set terminal pngcairo size 1400,620 font 'DejaVu Sans,11'\n"
+       << "set output " << sweep::gnuplot_string(png) << "\n"
+       << "set multiplot layout 1,2 title 'magrains bench: speed against error, DD, {/Symbol m}_1/{/Symbol m}_2 = 5, "
+       << "{/Symbol f}_1/{/Symbol f}_2 = 1, " << seeds << " seeds per variant'\n"
+       << "set key off\nset grid\nset logscale x\nset xlabel 'CPU seconds per simulated second (median, one core)'\n"
+       << "set title '(a) worst probe error (force sum, two-body contact time, sliding distance); line: Pareto front'\n"
+       << "set logscale y\nset ylabel 'relative error'\n"
+       << "plot " << data << " using 1:($6 > 0 ? $2 : 1/0) smooth unique with lines lw 2 lc rgb '#D55E00', "
+       << data << " using 1:2 with points pt 7 ps 1.2 lc rgb '#0072B2', "
+       << data << " using 1:($6 > 0 ? $2 : 1/0):8 with labels offset 0.8,0.6 left font ',9'\n"
+       << "set title '(b) final <k_1> against the reference (bars: standard error); named: p < 0.05'\n"
+       << "unset logscale y\nset yrange [0:*]\nset ylabel '|<k_1> - <k_1>_{ref}|'\n"
+       << "plot " << data << " using 1:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '#0072B2', "
+       << data << " using 1:($7 > 0 ? $3 : 1/0):8 with labels offset 0.8,0.6 left font ',9'\n"
+       << "unset multiplot\n";
+    return gp.str();
+  });
 }
 
 }  // namespace mg::bench

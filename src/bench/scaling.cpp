@@ -118,29 +118,30 @@ bool draw_scaling_plot(const std::filesystem::path& dir, const std::vector<Scali
   }
   write_file_atomically(dir / "scaling.dat", dat.str());
   const std::string data = "'" + (dir / "scaling.dat").string() + "'";
-  std::ostringstream gp;
-  gp << "# magrains bench-scaling: draws .scaling.png.tmp, which the bench renames to scaling.png\n"
-     << "set terminal pngcairo size 900,620 font 'DejaVu Sans,11'\n"
-     << "set output '" << (dir / ".scaling.png.tmp").string() << "'\n"
-     << "set title 'magrains bench-scaling: cost of a step against N (DD, {/Symbol m}_1/{/Symbol m}_2 = 5, packing of the paper)'\n"
-     << "set logscale xy\nset grid\nset key top left font ',9'\n"
-     << "set xlabel 'grains N'\nset ylabel 'CPU microseconds per step'\n"
-     << "set xrange [200:15000]\n"
-     << "lin(x) = " << (rows.empty() ? 1.0 : rows.front().cpu_us) << " * x / " << (rows.empty() ? 300 : rows.front().grains)
-     << "\n"
-     << "plot " << data << " index 0 using 1:2 with linespoints pt 7 lw 2 lc rgb '#0072B2' title 'exact sum: step', "
-     << data << " index 0 using 1:4 with linespoints pt 6 dt 2 lc rgb '#0072B2' title 'exact sum: dipole part'";
-  const char* colours[] = {"#D55E00", "#009E73", "#CC79A7", "#E69F00"};
-  for (int b = 1; b < blocks; ++b) {
-    const std::string c = colours[(b - 1) % 4], name = "cutoff " + fmt_g(block_cutoff_d[b]) + " d + cell list";
-    gp << ", " << data << " index " << b << " using 1:2 with linespoints pt 5 lw 2 lc rgb '" << c << "' title '" << name
-       << ": step', " << data << " index " << b << " using 1:4 with linespoints pt 4 dt 2 lc rgb '" << c << "' title '"
-       << name << ": dipole part', " << data << " index " << b << " using 1:3 with linespoints pt 3 dt 3 lc rgb '" << c
-       << "' title '" << name << ": Box2D part'";
-  }
-  gp << ", lin(x) with lines dt 4 lc rgb '#777777' title 'linear from the 300-grain step'\n";
-  write_file_atomically(dir / "scaling.gp", gp.str());
-  return run_gnuplot_figure(dir, "scaling");
+  return run_gnuplot_figure(dir, "scaling", [&](const std::string& png) {
+    std::ostringstream gp;
+    gp << "# magrains bench-scaling: draws scaling.png\n"
+       << "set terminal pngcairo size 900,620 font 'DejaVu Sans,11'\n"
+       << "set output '" << png << "'\n"
+       << "set title 'magrains bench-scaling: cost of a step against N (DD, {/Symbol m}_1/{/Symbol m}_2 = 5, packing of the paper)'\n"
+       << "set logscale xy\nset grid\nset key top left font ',9'\n"
+       << "set xlabel 'grains N'\nset ylabel 'CPU microseconds per step'\n"
+       << "set xrange [200:15000]\n"
+       << "lin(x) = " << (rows.empty() ? 1.0 : rows.front().cpu_us) << " * x / " << (rows.empty() ? 300 : rows.front().grains)
+       << "\n"
+       << "plot " << data << " index 0 using 1:2 with linespoints pt 7 lw 2 lc rgb '#0072B2' title 'exact sum: step', "
+       << data << " index 0 using 1:4 with linespoints pt 6 dt 2 lc rgb '#0072B2' title 'exact sum: dipole part'";
+    const char* colours[] = {"#D55E00", "#009E73", "#CC79A7", "#E69F00"};
+    for (int b = 1; b < blocks; ++b) {
+      const std::string c = colours[(b - 1) % 4], name = "cutoff " + fmt_g(block_cutoff_d[b]) + " d + cell list";
+      gp << ", " << data << " index " << b << " using 1:2 with linespoints pt 5 lw 2 lc rgb '" << c << "' title '" << name
+         << ": step', " << data << " index " << b << " using 1:4 with linespoints pt 4 dt 2 lc rgb '" << c << "' title '"
+         << name << ": dipole part', " << data << " index " << b << " using 1:3 with linespoints pt 3 dt 3 lc rgb '" << c
+         << "' title '" << name << ": Box2D part'";
+    }
+    gp << ", lin(x) with lines dt 4 lc rgb '#777777' title 'linear from the 300-grain step'\n";
+    return gp.str();
+  });
 }
 
 }  // namespace mg::bench

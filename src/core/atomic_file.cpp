@@ -70,14 +70,24 @@ void TemporaryFile::write(std::string_view bytes) {
 void TemporaryFile::close(bool sync) {
   if (fd_ < 0) return;
   if (sync && ::fsync(fd_) != 0 && errno != EINVAL) fail(errno);
+  synced_ = sync;
   const int r = ::close(fd_);
   fd_ = -1;
   if (r != 0) fail(errno);
 }
 
-void TemporaryFile::commit(bool sync) {
-  close(sync);
+void TemporaryFile::commit() {
   if (done_) fail(EBADF);
+  if (fd_ >= 0) {
+    close(/*sync=*/true);
+  } else if (!synced_) {  // written by another opener of path()
+    const int fd = ::open(path_.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) fail(errno);
+    const int err = ::fsync(fd) != 0 && errno != EINVAL ? errno : 0;
+    ::close(fd);
+    if (err) fail(err);
+    synced_ = true;
+  }
   std::error_code ec;
   fs::rename(path_, target_, ec);
   if (ec) {
@@ -107,7 +117,7 @@ void produce_file_atomically(const fs::path& target,
 void write_file_atomically(const fs::path& target, std::string_view content) {
   TemporaryFile tmp(target);
   tmp.write(content);
-  tmp.commit(/*sync=*/true);
+  tmp.commit();
 }
 
 void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files) {
@@ -115,7 +125,7 @@ void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>&
   for (const auto& [target, content] : files) {
     tmps.push_back(std::make_unique<TemporaryFile>(target));
     tmps.back()->write(content);
-    tmps.back()->close(/*sync=*/true);
+    tmps.back()->close(/*sync=*/true);  // every one on disk before the first rename
   }
   for (auto& t : tmps) t->commit();
 }

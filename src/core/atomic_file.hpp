@@ -13,11 +13,13 @@
 
 namespace mg {
 
-// A file created exclusively under an unpredictable hidden name beside `target`
-// ("dir/.NAME.tmp.XXXXXXXXXX", ten random letters and digits; a new name is drawn when one is
-// taken). Removed again by the destructor unless commit() renamed it onto the target. Every
-// failure throws RuntimeFailure "cannot write SHOWN: <the system's reason>" (SHOWN: the
-// target unless given).
+// The streaming form, for a file written piece by piece (a trajectory, a PDF from Cairo) or
+// by a library that opens a path itself (libavformat, gnuplot): a file created exclusively
+// under an unpredictable hidden name beside `target` ("dir/.NAME.tmp.XXXXXXXXXX", ten random
+// letters and digits; a new name is drawn when one is taken). commit() syncs it to disk and
+// renames it onto the target; the destructor (or discard()) removes it unless committed.
+// Every failure throws RuntimeFailure "cannot write SHOWN: <the system's reason>" (SHOWN:
+// the target unless given).
 class TemporaryFile {
  public:
   explicit TemporaryFile(const std::filesystem::path& target, const std::filesystem::path& shown = {});
@@ -31,8 +33,9 @@ class TemporaryFile {
   void write(std::string_view bytes);
   // Closes the file, after an fsync when `sync`; for a writer that opens path() itself.
   void close(bool sync = false);
-  // Closes the file (fsync when `sync`) and renames it onto the target.
-  void commit(bool sync = false);
+  // Syncs the file (when close() did not: reopened for that when a writer closed it), then
+  // renames it onto the target: a crash leaves the old content or the new, never an empty file.
+  void commit();
   // Closes and removes the temporary file (nothing when committed).
   void discard() noexcept;
 
@@ -40,8 +43,10 @@ class TemporaryFile {
   [[noreturn]] void fail(int err);
   std::filesystem::path target_, shown_, path_;
   int fd_ = -1;
-  bool done_ = false;
+  bool synced_ = false, done_ = false;
 };
+
+// The whole-content forms, built on TemporaryFile.
 
 // Writes `content` to `target` atomically. Throws RuntimeFailure with the path and the
 // system's reason (e.g. "No space left on device") on any failure, leaving nothing behind.
@@ -53,7 +58,7 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 // Calls `write(tmp_path)` to produce the file under a temporary name (a TemporaryFile, created
-// empty and closed: `write` opens it itself, e.g. a library that takes a path), then renames
+// empty and closed: `write` opens it itself, e.g. a library that takes a path), then commits
 // it to `target`. If `write` throws, the temporary file is removed and the exception rethrown.
 void produce_file_atomically(const std::filesystem::path& target,
                              const std::function<void(const std::filesystem::path&)>& write);

@@ -168,7 +168,7 @@ void write_pdf(const std::filesystem::path& path, const DrawList& list, int widt
   if (!sink.error.empty()) throw RuntimeFailure(sink.error);  // "cannot write PATH: No space left on device"
   if (error.empty() && status != CAIRO_STATUS_SUCCESS) error = cairo_status_to_string(status);
   if (!error.empty()) throw RuntimeFailure(path.string() + ": cannot write the PDF (" + error + ")");
-  sink.file.commit(/*sync=*/true);
+  sink.file.commit();
 }
 
 Image rasterise_with_cairo(const DrawList& list, int width, int height, const Rgba& background,
