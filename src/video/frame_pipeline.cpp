@@ -13,7 +13,8 @@ FramePipeline::FramePipeline(std::unique_ptr<Mp4Encoder> encoder, ConvertOn conv
       convert_on_(convert_on),
       capacity_(capacity < 1 ? 1 : static_cast<std::size_t>(capacity)),
       producer_converter_(encoder_->width(), encoder_->height()),
-      consumer_converter_(encoder_->width(), encoder_->height()) {
+      consumer_converter_(encoder_->width(), encoder_->height()),
+      queue_(capacity_) {
   consumer_ = std::thread([this] { consume(); });
 }
 
@@ -63,17 +64,11 @@ void FramePipeline::push(const std::uint8_t* rgba) {
 }
 
 void FramePipeline::enqueue(Item item) {
-  {
-    std::unique_lock lock(mutex_);
-    const auto t0 = WallClock::now();
-    not_full_.wait(lock, [&] { return queue_.size() < capacity_ || error_ || stop_now_; });
-    stats_.producer_wait_s += seconds_since(t0);
-    if (error_) std::rethrow_exception(error_);
-    if (stop_now_ || closing_) throw RuntimeFailure("movie " + encoder_->path().string() + ": pipeline closed");
-    queue_.push_back(std::move(item));
-    ++pushed_;
+  if (!queue_.push(std::move(item))) {  // blocks while the queue is full
+    rethrow_consumer_error();
+    throw RuntimeFailure("movie " + encoder_->path().string() + ": pipeline closed");
   }
-  not_empty_.notify_one();
+  ++pushed_;
 }
 
 void FramePipeline::consume() {
@@ -84,18 +79,9 @@ void FramePipeline::consume() {
       p->stats_.consumer_cpu_s = thread_cpu_s();
     }
   } cpu_on_exit{this};
-  for (;;) {
-    Item item;
-    {
-      std::unique_lock lock(mutex_);
-      const auto t0 = WallClock::now();
-      not_empty_.wait(lock, [&] { return !queue_.empty() || closing_ || stop_now_; });
-      stats_.consumer_wait_s += seconds_since(t0);
-      if (stop_now_ || queue_.empty()) return;  // aborted, or closing with nothing left
-      item = std::move(queue_.front());
-      queue_.pop_front();
-    }
-    not_full_.notify_one();
+  // Ends when aborted, or when closed with nothing left.
+  while (std::optional<Item> next = queue_.pop()) {
+    Item& item = *next;
     try {
       double convert_s = 0;
       if (convert_on_ == ConvertOn::Consumer) {
@@ -117,25 +103,20 @@ void FramePipeline::consume() {
         std::lock_guard lock(mutex_);
         error_ = std::current_exception();
       }
-      not_full_.notify_all();
+      queue_.abort();  // a producer blocked on a full queue wakes and rethrows the error
       return;
     }
   }
 }
 
-void FramePipeline::stop_consumer() noexcept {
-  not_empty_.notify_all();
-  not_full_.notify_all();
+void FramePipeline::join_consumer() noexcept {
   if (consumer_.joinable()) consumer_.join();
 }
 
 void FramePipeline::finish() {
   if (done_) return;
-  {
-    std::lock_guard lock(mutex_);
-    closing_ = true;
-  }
-  stop_consumer();
+  queue_.close();
+  join_consumer();
   try {
     rethrow_consumer_error();
     const auto t0 = WallClock::now();
@@ -151,19 +132,21 @@ void FramePipeline::finish() {
 }
 
 void FramePipeline::abort() noexcept {
-  {
-    std::lock_guard lock(mutex_);
-    stop_now_ = true;
-    queue_.clear();
-  }
-  stop_consumer();
+  queue_.abort();
+  join_consumer();
   encoder_->abort();
   done_ = true;
 }
 
 PipelineStats FramePipeline::stats() const {
-  std::lock_guard lock(mutex_);
-  return stats_;
+  PipelineStats s;
+  {
+    std::lock_guard lock(mutex_);
+    s = stats_;
+  }
+  s.producer_wait_s = queue_.push_wait_s();
+  s.consumer_wait_s = queue_.pop_wait_s();
+  return s;
 }
 
 }  // namespace mg::video

@@ -11,15 +11,14 @@
 // finish(); the file then holds every frame pushed so far and is playable.
 // Errors on the consumer thread are rethrown by the next push() or by finish().
 
-#include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "core/bounded_queue.hpp"
 #include "video/color_convert.hpp"
 #include "video/mp4_encoder.hpp"
 
@@ -67,7 +66,7 @@ class FramePipeline {
   };
   void enqueue(Item item);
   void consume();
-  void stop_consumer() noexcept;
+  void join_consumer() noexcept;
   void rethrow_consumer_error();
 
   std::unique_ptr<Mp4Encoder> encoder_;
@@ -76,13 +75,12 @@ class FramePipeline {
   RgbaToYuv420 producer_converter_, consumer_converter_;
   Yuv420Image consumer_yuv_;
 
-  mutable std::mutex mutex_;
-  std::condition_variable not_full_, not_empty_;
-  std::deque<Item> queue_;
+  BoundedQueue<Item> queue_;  // closed by finish(), aborted by abort() or a consumer error
+  bool done_ = false;
+  mutable std::mutex mutex_;  // guards the three that follow
   std::vector<Yuv420Image> spare_yuv_;  // recycled planes, no allocation per frame
-  bool closing_ = false, stop_now_ = false, done_ = false;
   std::exception_ptr error_;
-  PipelineStats stats_;
+  PipelineStats stats_;  // but for the wait times, which queue_ sums
   int pushed_ = 0;
   std::thread consumer_;
 };
