@@ -10,7 +10,6 @@
 #include "physics/simulation.hpp"
 #include "run/run_folder.hpp"
 #include "scene/config.hpp"
-#include "sweep/config_hash.hpp"
 
 namespace mg::sweep {
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "run/config_hash.hpp"
 #include "scene/placement.hpp"
-#include "sweep/config_hash.hpp"
 
 namespace mg::sweep {
 namespace {
@@ -114,11 +114,11 @@ std::vector<SweepPoint> expand_points(const SweepSpec& spec) {
           if (located) throw;
           throw InputError(spec.source + ": " + msg);
         }
-        group_hashes.push_back(config_hash(group_configs.back()));
+        group_hashes.push_back(run::config_hash(group_configs.back()));
       }
       p.config = group_configs[c];
       p.config.seed = p.seed;
-      p.hash = config_hash(p.config);
+      p.hash = run::config_hash(p.config);
       p.group_hash = group_hashes[c];
       std::string group;
       for (std::size_t a = 0; a < spec.axes.size(); ++a) {

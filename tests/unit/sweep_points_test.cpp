@@ -3,7 +3,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "sweep/config_hash.hpp"
+#include "run/config_hash.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_spec.hpp"
 #include "sweep_support.hpp"
@@ -56,7 +56,7 @@ min_time_s = 2.5
   EXPECT_EQ(pts[1].config.base_friction, BaseFriction::Seed);
   EXPECT_EQ(pts[1].config.period_steps, 5);
   EXPECT_EQ(pts[1].config.min_time_s, 2.5);
-  EXPECT_EQ(pts[1].hash, config_hash(pts[1].config));
+  EXPECT_EQ(pts[1].hash, run::config_hash(pts[1].config));
 }
 
 // Sharding law: over I = 1..N the shards hold every point exactly once, for N = 1..7
