@@ -2,6 +2,11 @@
 paper-claims.py): mean and standard error, Welch's t with its two-sided p value (Student t
 with the Welch-Satterthwaite degrees of freedom, through the regularised incomplete beta
 function), the paired t of matched samples, and Holm's family-wise correction. Plain Python: no numpy needed.
+
+Welch's test is also in C++ (src/bench/stats.cpp, for `magrains bench`): these scripts read CSVs
+offline and link nothing of the tool, and the tool cannot call Python, so both stay;
+tests/unit/bench_stats_test.cpp (Stats.WelchEqualsTheScriptsTwoSampleWelch) holds them to the same
+t and p, to 1e-12 relative.
 """
 import math
 

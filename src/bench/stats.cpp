@@ -1,13 +1,13 @@
 #include "bench/stats.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sweep/statistics.hpp"
 
 namespace mg::stats {
 
-// The sweep's sample statistics, with 0 instead of NaN for sd and se below two samples.
+// The sweep's sample statistics, with 0 instead of NaN below two samples (one: sd and se; none: all).
 Summary summarize(const std::vector<double>& x) {
   const sweep::SampleStats st = sweep::sample_stats(x);
   Summary s;
@@ -18,12 +18,7 @@ Summary summarize(const std::vector<double>& x) {
   return s;
 }
 
-double median(std::vector<double> x) {
-  if (x.empty()) return 0;
-  std::sort(x.begin(), x.end());
-  const std::size_t m = x.size() / 2;
-  return x.size() % 2 ? x[m] : 0.5 * (x[m - 1] + x[m]);
-}
+double median(std::vector<double> x) { return x.empty() ? 0 : sweep::median(std::move(x)); }
 
 namespace {
 // Continued fraction for the incomplete beta function (modified Lentz).

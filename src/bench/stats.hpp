@@ -1,6 +1,8 @@
 #pragma once
-// Small statistics for comparing runs: mean, standard deviation, standard error, the median,
-// and Welch's two-sample t-test.
+// Small statistics for comparing runs: mean, standard deviation, standard error, the median
+// (those of sweep/statistics.hpp, with 0 for what an empty sample lacks), and Welch's
+// two-sample t-test. scripts/two_sample.py computes Welch's t and p again in Python, for the
+// offline scripts; tests/unit/bench_stats_test.cpp holds the two to the same values.
 
 #include <vector>
 

@@ -9,6 +9,7 @@
 #include "core/fnv_hash.hpp"
 #include "core/text_file.hpp"
 #include "run/run_folder.hpp"
+#include "sweep/statistics.hpp"
 
 namespace mg::panel {
 namespace fs = std::filesystem;
@@ -58,12 +59,9 @@ RunFigures read_run_figures(const fs::path& dir) {
 }
 
 std::size_t representative_index(const std::vector<double>& k1) {
-  std::vector<double> sorted = k1;
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  const double median = sweep::median(k1);
   std::size_t best = 0;
-  for (std::size_t i = 1; i < n; ++i)
+  for (std::size_t i = 1; i < k1.size(); ++i)
     if (std::abs(k1[i] - median) < std::abs(k1[best] - median)) best = i;
   return best;
 }

@@ -1,6 +1,8 @@
 #pragma once
-// Sample statistics of a metric over the seeds of one sweep point (pure functions).
+// Sample statistics of a metric over the seeds of one sweep point (pure functions), the one
+// implementation of each in C++ (bench/stats.hpp and panel/run_index.cpp use them).
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +31,15 @@ inline SampleStats sample_stats(const std::vector<double>& x) {
   s.sd = std::sqrt(ss / (s.n - 1));
   s.se = s.sd / std::sqrt(static_cast<double>(s.n));
   return s;
+}
+
+// The median: the middle value, or the mean of the middle two for an even count (NaN when
+// `x` is empty).
+inline double median(std::vector<double> x) {
+  if (x.empty()) return NAN;
+  std::sort(x.begin(), x.end());
+  const std::size_t m = x.size() / 2;
+  return x.size() % 2 ? x[m] : 0.5 * (x[m - 1] + x[m]);
 }
 
 }  // namespace mg::sweep
