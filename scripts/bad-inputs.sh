@@ -456,9 +456,9 @@ try 2 "sw_nosweep.toml: sweep: missing [sweep] table" "sweep file without [sweep
 file sw_key.toml '[sweep]\nmixtures = ["DD"]\n'
 try 2 "sw_key.toml:2: sweep.mixtures: unknown key" "unknown sweep key" sweep sw_key.toml --dry-run
 file sw_mix.toml '[sweep]\nmixture = ["DD", "XX"]\n'
-try 2 "sw_mix.toml:2: sweep.mixture: unknown mixture XX" "unknown mixture on an axis" sweep sw_mix.toml --dry-run
+try 2 "sw_mix.toml:2: sweep.mixture: must be one of" "unknown mixture on an axis" sweep sw_mix.toml --dry-run
 file sw_mixnum.toml '[sweep]\nmixture = [1]\n'
-try 2 "sw_mixnum.toml:2: sweep.mixture: unknown mixture 1" "a number as a mixture" sweep sw_mixnum.toml --dry-run
+try 2 "sw_mixnum.toml:2: sweep.mixture: must be one of" "a number as a mixture" sweep sw_mixnum.toml --dry-run
 file sw_empty.toml '[sweep]\ndipole_ratio = []\n'
 try 2 "sw_empty.toml:2: sweep.dipole_ratio: empty axis" "empty axis" sweep sw_empty.toml --dry-run
 file sw_dup.toml '[sweep]\ndipole_ratio = [1, 1]\n'
@@ -566,7 +566,7 @@ try 2 "a_folder: no scene config" "check: folder without scenes" check a_folder
 mkdir -p ck_key ck_range ck_syntax ck_scene
 printf '[stop]\nt_max_s = 0.3\n' > ck_key/a.toml; cp ck_key/a.toml ck_range/a.toml; cp ck_key/a.toml ck_syntax/a.toml
 file ck_key/check.toml 'yiq = 0.1\n'
-try 2 "ck_key/check.toml:1: yiq: not a tolerance" "check.toml: unknown key" check ck_key
+try 2 "ck_key/check.toml:1: yiq: unknown key" "check.toml: unknown key" check ck_key
 file ck_range/check.toml 'max_diff_fraction = 2.0\n'
 try 2 "ck_range/check.toml:1: max_diff_fraction" "check.toml: value out of range" check ck_range
 file ck_syntax/check.toml 'k1_abs = \n'
@@ -600,7 +600,7 @@ try 2 "p_pages.toml:4: pages: scene.mix_ratio: already on the columns" "panel: t
 file p_dup.toml "${rows}"'columns = { key = "scene.dipole_ratio", values = [1, 1] }\n'
 try 2 "p_dup.toml:2: columns: scene.dipole_ratio: value 1 listed twice" "panel: a value listed twice" panel p_dup.toml --out p.png
 file p_axis_form.toml "${rows}"'columns = [1, 2]\n'
-try 2 "p_axis_form.toml:2: columns: expected a table" "panel: an axis that is a bare list" panel p_axis_form.toml --out p.png
+try 2 "p_axis_form.toml:2: columns: must be a table" "panel: an axis that is a bare list" panel p_axis_form.toml --out p.png
 file p_axis_extra.toml "${rows}"'columns = { key = "scene.dipole_ratio", values = [1], label = "x" }\n'
 try 2 "p_axis_extra.toml:2: columns.label: unknown key" "panel: an unknown key in an axis" panel p_axis_extra.toml --out p.png
 file p_seedkey.toml "${rows}"'columns = { key = "scene.seed", values = [1, 2] }\n'
@@ -628,7 +628,7 @@ try 2 "p_cell.toml:4: cell_px" "panel: cell_px 5" panel p_cell.toml --out p.png
 file p_huge.toml 'rows = { key = "scene.dipole_ratio", values = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10] }\ncolumns = { key = "scene.mix_ratio", values = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0] }\nseed = 1\ncell_px = 2000\n'
 try 2 "p_huge.toml: cell_px 2000 and 100 cells: canvas 20800x20501 exceeds the GL limit" "panel: a canvas too large for GL, found before any cell is simulated (was after 170 cells, blamed on --out)" panel p_huge.toml --out p.png
 file p_dpi.toml "${grid}dpi = 0\n"
-try 2 "p_dpi.toml:4: dpi: expected a number 10..10000" "panel: dpi 0" panel p_dpi.toml --out p.png
+try 2 "p_dpi.toml:4: dpi: must be >= 10 and <= 10000" "panel: dpi 0" panel p_dpi.toml --out p.png
 file p_seed.toml "${grid}seed = -1\n"
 try 2 "p_seed.toml:4: seed" "panel: negative seed" panel p_seed.toml --out p.png
 file p_rep.toml "${grid}seed = \"representative\"\n"

@@ -1,50 +1,30 @@
 #include "check/check_tolerances.hpp"
 
-#include <cmath>
 #include <functional>
-#include <sstream>
 #include <vector>
 
-#include "core/error.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_file.hpp"
+#include "core/toml_schema.hpp"
 
 namespace mg::check {
 namespace {
 
-std::string at(const std::string& source, const toml::node& n) { return toml_at(source, n); }
-
-[[noreturn]] void fail(const std::string& source, const toml::node& n, std::string_view key,
-                       const std::string& what) {
-  throw InputError(at(source, n) + ": " + std::string(key) + ": " + what);
+TomlValue value(const std::string& source, const toml::node& n, std::string_view key) {
+  return {toml_at(source, n), std::string(key), n};
 }
 
 double read_number(const std::string& source, const toml::node& n, std::string_view key, double lo,
                    double hi) {
-  std::optional<double> v;
-  if (n.is_floating_point()) v = n.as_floating_point()->get();
-  if (n.is_integer()) v = static_cast<double>(n.as_integer()->get());
-  if (!v) fail(source, n, key, "expected a number");
-  if (!std::isfinite(*v) || *v < lo || *v > hi) {
-    std::ostringstream os;
-    os << "must be in [" << lo << ", " << hi << "], got " << *v;
-    fail(source, n, key, os.str());
-  }
-  return *v;
+  return value(source, n, key).number(lo, hi);
 }
 
 int read_int(const std::string& source, const toml::node& n, std::string_view key, int lo, int hi) {
-  if (!n.is_integer()) fail(source, n, key, "expected an integer");
-  const auto v = n.as_integer()->get();
-  if (v < lo || v > hi)
-    fail(source, n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                             std::to_string(v));
-  return static_cast<int>(v);
+  return static_cast<int>(value(source, n, key).integer(lo, hi));
 }
 
 bool read_bool(const std::string& source, const toml::node& n, std::string_view key) {
-  if (!n.is_boolean()) fail(source, n, key, "expected true or false");
-  return n.as_boolean()->get();
+  return value(source, n, key).boolean();
 }
 
 struct Key {
@@ -93,7 +73,7 @@ Tolerances parse_tolerances(std::string_view text, const std::string& source) {
     const Key* key = nullptr;
     for (const Key& k : keys())
       if (k.name == name.str()) key = &k;
-    if (!key) fail(source, node, name.str(), "not a tolerance of magrains check (known: " + known_keys() + ")");
+    if (!key) toml_unknown_key(toml_at(source, node), name.str(), known_keys());
     key->read(t, source, node);
   }
   return t;

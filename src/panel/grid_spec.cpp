@@ -1,20 +1,24 @@
 #include "panel/grid_spec.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 #include "core/embedded.hpp"
 #include "core/error.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_file.hpp"
+#include "core/toml_schema.hpp"
 
 namespace mg::panel {
 namespace fs = std::filesystem;
 namespace {
 
+// "<file>:<line>: <key>: <what>", or "<file>: ..." for a key that is not there.
 [[noreturn]] void bad(const std::string& file, const toml::node* n, const std::string& key, const std::string& what) {
-  throw InputError(one_line((n ? toml_at(file, *n) : file) + ": " + key + ": " + what));
+  toml_fail(n ? toml_at(file, *n) : file, key, what);
+}
+TomlValue value(const std::string& file, const toml::node& n, const std::string& key) {
+  return {toml_at(file, n), key, n};
 }
 
 // A scene key as an axis or a fixed key: section.name (its name and value are checked
@@ -28,14 +32,15 @@ void check_key(const std::string& file, const toml::node& n, const std::string& 
 
 GridAxis read_grid_axis(const std::string& file, const std::string& role, const toml::node& n) {
   const auto* t = n.as_table();
-  if (!t) bad(file, &n, role, "expected a table { key = \"section.name\", values = [...] }");
+  if (!t) value(file, n, role).fail_got("must be a table { key = \"section.name\", values = [...] }");
   for (auto&& [k, v] : *t)
-    if (k.str() != "key" && k.str() != "values") bad(file, &v, role + "." + std::string(k.str()), "unknown key (allowed: key, values)");
+    if (k.str() != "key" && k.str() != "values")
+      toml_unknown_key(toml_at(file, v), role + "." + std::string(k.str()), "key, values");
   const toml::node* key = t->get("key");
-  if (!key || !key->is_string()) bad(file, key ? key : &n, role + ".key", "expected a scene key as a string, e.g. \"scene.mix_ratio\"");
+  if (!key) bad(file, &n, role + ".key", "missing (a scene key as a string, e.g. \"scene.mix_ratio\")");
   GridAxis a;
   a.role = role;
-  a.key = key->as_string()->get();
+  a.key = value(file, *key, role + ".key").string();
   check_key(file, *key, role, a.key);
   const toml::node* values = t->get("values");
   if (!values) bad(file, &n, role + ": " + a.key, "values: missing (give at least one value)");
@@ -74,12 +79,15 @@ GridSpec parse_grid_file(const fs::path& path) {
     if (std::find(std::begin(legacy), std::end(legacy), key) != std::end(legacy))
       bad(file, &v, key, "the grid format changed: give rows = { key = ..., values = [...] }, columns and fix "
                          "(docs/rendering.md, \"Panels\"; configs/panels/fig1.toml)");
-    if (std::find(std::begin(known), std::end(known), key) == std::end(known)) bad(file, &v, key, "unknown key");
+    if (std::find(std::begin(known), std::end(known), key) == std::end(known)) {
+      std::string allowed;
+      for (const char* k : known) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+      toml_unknown_key(toml_at(file, v), key, allowed);
+    }
   }
   auto str = [&](const char* key, std::string& into) {
     if (const toml::node* n = t.get(key)) {
-      if (!n->is_string()) bad(file, n, key, "expected a string");
-      into = n->as_string()->get();
+      into = value(file, *n, key).string();
       // A title goes into SVG and PDF text, where a control character is not well-formed XML.
       if (has_control_character(into)) bad(file, n, key, "string " + toml_value_text(*n) + " holds a control character");
     }
@@ -100,7 +108,7 @@ GridSpec parse_grid_file(const fs::path& path) {
   std::vector<std::pair<std::string, std::string>> fixed_at;
   if (const toml::node* n = t.get("fix")) {
     const auto* ft = n->as_table();
-    if (!ft) bad(file, n, "fix", "expected a table of scene keys, e.g. fix = { \"propulsion.period_steps\" = 5 }");
+    if (!ft) value(file, *n, "fix").fail_got("must be a table of scene keys, e.g. fix = { \"propulsion.period_steps\" = 5 }");
     std::vector<std::pair<std::string, const toml::node*>> entries;
     sweep::collect_extra(file, "", *ft, entries);
     for (const auto& [key, v] : entries) {
@@ -117,7 +125,7 @@ GridSpec parse_grid_file(const fs::path& path) {
   if (const toml::node* n = t.get("seed")) {
     if (n->value_exact<std::string>() == std::optional<std::string>("representative")) g.seed.reset();
     else if (!n->is_integer() || *n->value<std::int64_t>() < 0)
-      bad(file, n, "seed", "expected an integer >= 0 or \"representative\" (got " + toml_value_text(*n) + ")");
+      value(file, *n, "seed").fail_got("must be an integer >= 0 or \"representative\"");
     else g.seed = static_cast<std::uint64_t>(*n->value<std::int64_t>());
   }
   if (const toml::node* n = t.get("seeds")) g.seeds = sweep::read_seeds(file, "seeds", *n);
@@ -125,33 +133,15 @@ GridSpec parse_grid_file(const fs::path& path) {
     bad(file, t.get("seed"), "seed", "\"representative\" needs seeds = N or a list (the seeds of the median <k_1>)");
 
   if (const toml::node* n = t.get("reuse")) {
-    if (!n->is_array()) bad(file, n, "reuse", "expected an array of folder names");
-    for (auto&& e : *n->as_array()) {
-      if (!e.is_string()) bad(file, &e, "reuse", "expected folder names");
-      g.reuse.emplace_back(e.as_string()->get());
-    }
+    if (!n->is_array()) value(file, *n, "reuse").fail_got("must be an array of folder names");
+    for (auto&& e : *n->as_array()) g.reuse.emplace_back(value(file, e, "reuse").string());
   }
   for (auto [key, into] : {std::pair{"contacts", &g.style.contacts}, std::pair{"headings", &g.style.headings},
                            std::pair{"figures", &g.style.figures}})
-    if (const toml::node* n = t.get(key)) {
-      if (!n->is_boolean()) bad(file, n, key, "expected true or false");
-      *into = n->value<bool>().value();
-    }
-  if (const toml::node* n = t.get("font_scale")) {
-    const double v = n->value<double>().value_or(-1);
-    if (!n->is_number() || !std::isfinite(v) || v < 0.5 || v > 4) bad(file, n, "font_scale", "expected a number 0.5..4");
-    g.style.font_scale = v;
-  }
-  if (const toml::node* n = t.get("dpi")) {
-    const double v = n->value<double>().value_or(-1);
-    if (!n->is_number() || !std::isfinite(v) || v < 10 || v > 10000) bad(file, n, "dpi", "expected a number 10..10000");
-    g.style.dpi = v;
-  }
-  if (const toml::node* n = t.get("cell_px")) {
-    if (!n->is_integer() || *n->value<std::int64_t>() < 100 || *n->value<std::int64_t>() > 2000)
-      bad(file, n, "cell_px", "expected an integer 100..2000");
-    g.style.cell_px = static_cast<int>(*n->value<std::int64_t>());
-  }
+    if (const toml::node* n = t.get(key)) *into = value(file, *n, key).boolean();
+  if (const toml::node* n = t.get("font_scale")) g.style.font_scale = value(file, *n, "font_scale").number(0.5, 4);
+  if (const toml::node* n = t.get("dpi")) g.style.dpi = value(file, *n, "dpi").number(10, 10000);
+  if (const toml::node* n = t.get("cell_px")) g.style.cell_px = static_cast<int>(value(file, *n, "cell_px").integer(100, 2000));
   std::string runs = "out/panels/" + path.stem().string(), out;
   str("runs", runs);
   str("out", out);

@@ -13,6 +13,7 @@
 #include "core/number_text.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_file.hpp"
+#include "core/toml_schema.hpp"
 #include "scene/limits.hpp"
 
 namespace mg {
@@ -88,18 +89,11 @@ struct Origin {
     if (it != overridden->end()) return it->second;
     return toml_at(source, n);
   }
+  TomlValue value(const std::string& key, const toml::node& n) const { return {at(key, n), key, n}; }
 };
 
 [[noreturn]] void fail(const Origin& o, const std::string& key, const toml::node& n, const std::string& what) {
-  throw InputError(one_line(o.at(key, n) + ": " + key + ": " + what));
-}
-
-std::string node_text(const toml::node& n) { return toml_value_text(n); }
-
-double read_number(const Origin& o, const std::string& key, const toml::node& n) {
-  if (auto v = n.value_exact<double>()) return *v;
-  if (auto v = n.value_exact<std::int64_t>()) return static_cast<double>(*v);
-  fail(o, key, n, "must be a number (got " + node_text(n) + ")");
+  o.value(key, n).fail(what);
 }
 
 // One TOML key of the scene: how to read it into the config and how to write it back.
@@ -109,15 +103,10 @@ struct Field {
   std::function<std::string(const SceneConfig&)> write;
 };
 
-// A number within `b`: every number of a scene reaches Box2D as a float (limits.hpp).
+// A number within `b`: every number of a scene reaches Box2D as a float (limits.hpp; a finite
+// double within a bound is finite as a float, every bound being far below FLT_MAX).
 double read_bounded(const Origin& o, const std::string& key, const toml::node& n, const limits::Bound& b) {
-  const double v = read_number(o, key, n);
-  if (!limits::within(v, b)) {
-    std::ostringstream os;
-    os << limits::must_be(b) << " (got " << v << ")";
-    fail(o, key, n, os.str());
-  }
-  return v;
+  return o.value(key, n).number(b.lo, b.hi, b.lo_open);
 }
 
 Field real(std::string key, double SceneConfig::*m, limits::Bound b) {
@@ -132,23 +121,14 @@ template <class Int>
 Field integer(std::string key, Int SceneConfig::*m, std::int64_t lo, std::int64_t hi) {
   return {key,
           [=](SceneConfig& c, const toml::node& n, const Origin& o) {
-            auto v = n.value_exact<std::int64_t>();
-            if (!v) fail(o, key, n, "must be an integer (got " + node_text(n) + ")");
-            if (*v < lo || *v > hi)
-              fail(o, key, n, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
-                                  " (got " + std::to_string(*v) + ")");
-            c.*m = static_cast<Int>(*v);
+            c.*m = static_cast<Int>(o.value(key, n).integer(lo, hi));
           },
           [=](const SceneConfig& c) { return std::to_string(c.*m); }};
 }
 
 Field boolean(std::string key, bool SceneConfig::*m) {
   return {key,
-          [=](SceneConfig& c, const toml::node& n, const Origin& o) {
-            auto v = n.value_exact<bool>();
-            if (!v) fail(o, key, n, "must be true or false (got " + node_text(n) + ")");
-            c.*m = *v;
-          },
+          [=](SceneConfig& c, const toml::node& n, const Origin& o) { c.*m = o.value(key, n).boolean(); },
           [=](const SceneConfig& c) { return std::string(c.*m ? "true" : "false"); }};
 }
 
@@ -156,13 +136,11 @@ template <class Enum>
 Field choice(std::string key, Enum SceneConfig::*m, std::vector<std::pair<std::string, Enum>> names) {
   return {key,
           [=](SceneConfig& c, const toml::node& n, const Origin& o) {
-            std::string allowed;
-            for (auto& [s, e] : names) allowed += (allowed.empty() ? "" : ", ") + quote(s);
-            auto v = n.value_exact<std::string>();
-            if (v)
-              for (auto& [s, e] : names)
-                if (*v == s) { c.*m = e; return; }
-            fail(o, key, n, "must be one of " + allowed + " (got " + node_text(n) + ")");
+            std::vector<std::string> allowed;
+            for (auto& [s, e] : names) allowed.push_back(s);
+            const std::string v = o.value(key, n).one_of(allowed);
+            for (auto& [s, e] : names)
+              if (v == s) c.*m = e;
           },
           [=](const SceneConfig& c) {
             for (auto& [s, e] : names)
@@ -177,10 +155,8 @@ const std::vector<Field>& fields() {
     std::vector<Field> f;
     f.push_back({"scene.mixture",
                  [](C& c, const toml::node& n, const Origin& o) {
-                   auto v = n.value_exact<std::string>();
-                   if (!v || !is_mixture(*v))
-                     fail(o, "scene.mixture", n, "must be one of " + mixture_list() + " (got " + node_text(n) + ")");
-                   c.mixture = *v;
+                   const std::vector<std::string> mixtures(kMixtures.begin(), kMixtures.end());
+                   c.mixture = o.value("scene.mixture", n).one_of(mixtures);
                  },
                  [](const C& c) { return quote(c.mixture); }});
     Field n_grains = integer("scene.n_grains", &C::n_grains, static_cast<std::int64_t>(limits::kGrainCount.lo),
@@ -256,7 +232,7 @@ const GrainKey kGrainKeys[] = {
 
 void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
   const auto* arr = n.as_array();
-  if (!arr || !arr->is_array_of_tables()) fail(o, "grains", n, "must be an array of tables ([[grains]])");
+  if (!arr || !arr->is_array_of_tables()) o.value("grains", n).fail_got("must be an array of tables ([[grains]])");
   if (static_cast<double>(arr->size()) > limits::kGrainCount.hi)
     fail(o, "grains", n, "lists " + std::to_string(arr->size()) + " grains; at most " +
                              std::to_string(static_cast<int>(limits::kGrainCount.hi)) + " (as scene.n_grains)");
@@ -270,7 +246,7 @@ void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
       const std::string_view name = k.str();
       if (name == "type") {
         auto ty = v.value_exact<std::int64_t>();
-        if (!ty || (*ty != 1 && *ty != 2)) fail(o, key, v, "must be 1 or 2 (got " + node_text(v) + ")");
+        if (!ty || (*ty != 1 && *ty != 2)) o.value(key, v).fail_got("must be 1 or 2");
         g.type = static_cast<int>(*ty);
         continue;
       }
@@ -280,7 +256,7 @@ void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
       if (!gk) {
         std::string allowed = "type";
         for (const GrainKey& a : kGrainKeys) allowed += ", " + std::string(a.name);
-        fail(o, key, v, "unknown key (allowed: " + allowed + ")");
+        toml_unknown_key(o.at(key, v), key, allowed);
       }
       g.*(gk->member) = read_bounded(o, key, v, gk->bound);
     }
@@ -356,10 +332,10 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
       continue;
     }
     if (!sections.count(section)) {
-      fail(origin, section, sv, "unknown section (allowed: scene, physics, propulsion, stop, output, [[grains]])");
+      toml_unknown_section(origin.at(section, sv), section, "scene, physics, propulsion, stop, output, [[grains]]");
     }
     const auto* table = sv.as_table();
-    if (!table) fail(origin, section, sv, "must be a table");
+    if (!table) origin.value(section, sv).fail_got("must be a table");
     for (auto&& [k, v] : *table) {
       const std::string key = section + "." + std::string(k.str());
       auto it = by_key.find(key);
@@ -367,7 +343,7 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
         std::string allowed;
         for (const Field& f : fields())
           if (f.key.rfind(section + ".", 0) == 0) allowed += (allowed.empty() ? "" : ", ") + f.key.substr(section.size() + 1);
-        fail(origin, key, v, "unknown key (allowed in [" + section + "]: " + allowed + ")");
+        toml_unknown_key(origin.at(key, v), key, allowed, section);
       }
       it->second->read(c, v, origin);
       if (key == "scene.n_grains") n_grains_node = &v;

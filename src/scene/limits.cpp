@@ -1,7 +1,8 @@
 #include "scene/limits.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "core/toml_schema.hpp"
 
 namespace mg::limits {
 
@@ -10,10 +11,6 @@ bool within(double v, const Bound& b) {
   return (b.lo_open ? v > b.lo : v >= b.lo) && v <= b.hi;
 }
 
-std::string must_be(const Bound& b) {
-  std::ostringstream os;
-  os << "must be " << (b.lo_open ? "> " : ">= ") << b.lo << " and <= " << b.hi;
-  return os.str();
-}
+std::string must_be(const Bound& b) { return range_text(b.lo, b.hi, b.lo_open); }
 
 }  // namespace mg::limits

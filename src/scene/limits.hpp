@@ -29,7 +29,7 @@ inline constexpr Bound kStep{0, 1e13};                // XYZ step= (t_max / dt a
 
 // Finite (as a double and as a float) and within b.
 bool within(double v, const Bound& b);
-// "must be >= lo and <= hi" (or "> lo").
+// "must be >= lo and <= hi" (or "> lo"): core's range_text, the wording of every reader.
 std::string must_be(const Bound& b);
 
 }  // namespace mg::limits

@@ -10,6 +10,7 @@
 #include "core/number_text.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_file.hpp"
+#include "core/toml_schema.hpp"
 #include "scene/config.hpp"
 
 namespace mg::sweep {
@@ -17,10 +18,13 @@ namespace {
 
 const std::set<std::string> kSceneSections = {"scene", "physics", "propulsion", "stop", "output"};
 std::string at(const std::string& source, const toml::node& n) { return toml_at(source, n); }
+TomlValue value(const std::string& source, const toml::node& n, const std::string& key) {
+  return {at(source, n), key, n};
+}
 
 [[noreturn]] void fail(const std::string& source, const toml::node& n, const std::string& key,
                        const std::string& what) {
-  throw InputError(one_line(at(source, n) + ": " + key + ": " + what));
+  value(source, n, key).fail(what);
 }
 
 // A scalar TOML value as TOML text and as a label; arrays and tables are refused.
@@ -32,11 +36,11 @@ AxisValue scalar(const std::string& source, const std::string& key, const toml::
   }
   if (auto i = n.value_exact<std::int64_t>()) return {std::to_string(*i), std::to_string(*i)};
   if (auto d = n.value_exact<double>()) {
-    if (!std::isfinite(*d)) fail(source, n, key, "must be finite");
+    if (!std::isfinite(*d)) value(source, n, key).fail_got("must be finite");
     return {toml_float_text(*d), short_number_text(*d)};
   }
   if (auto b = n.value_exact<bool>()) return {*b ? "true" : "false", *b ? "true" : "false"};
-  fail(source, n, key, "must be a string, number or boolean");
+  value(source, n, key).fail_got("must be a string, number or boolean");
 }
 
 Axis default_axis(const std::string& key, const std::vector<std::string>& values, bool strings) {
@@ -49,8 +53,9 @@ void check_scene_key(const std::string& source, const toml::node& n, const std::
   const auto dot = key.find('.');
   if (dot == std::string::npos || key.find('.', dot + 1) != std::string::npos ||
       !kSceneSections.count(key.substr(0, dot)))
-    fail(source, n, key, "unknown key (an extra axis is a scene key section.name, section one of scene, physics, "
-                         "propulsion, stop, output)");
+    toml_unknown_key(at(source, n), key,
+                     "as an extra axis, a scene key section.name, section one of scene, physics, propulsion, stop, "
+                     "output");
   if (key == "scene.seed") fail(source, n, key, "give seeds as sweep.seeds");
 }
 
@@ -58,18 +63,18 @@ void check_scene_key(const std::string& source, const toml::node& n, const std::
 
 std::vector<std::uint64_t> read_seeds(const std::string& source, const std::string& key, const toml::node& n) {
   std::vector<std::uint64_t> seeds;
-  if (auto count = n.value_exact<std::int64_t>()) {
-    if (*count < 1 || *count > 1000000) fail(source, n, key, "seed count must be between 1 and 1000000 (got " + std::to_string(*count) + ")");
-    for (std::int64_t s = 1; s <= *count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+  if (n.is_integer()) {  // a count: seeds 1..N
+    const std::int64_t count = value(source, n, key).integer(1, 1000000);
+    for (std::int64_t s = 1; s <= count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
     return seeds;
   }
   const auto* arr = n.as_array();
-  if (!arr) fail(source, n, key, "must be a seed count or a list of seeds");
+  if (!arr) value(source, n, key).fail_got("must be a seed count or a list of seeds");
   if (arr->empty()) fail(source, n, key, "empty axis (give a count or at least one seed)");
   std::set<std::int64_t> seen;
   for (const toml::node& v : *arr) {
     auto s = v.value_exact<std::int64_t>();
-    if (!s || *s < 0) fail(source, v, key, "seeds must be non-negative integers");
+    if (!s || *s < 0) value(source, v, key).fail_got("must be a non-negative integer");
     if (!seen.insert(*s).second) fail(source, v, key, "seed " + std::to_string(*s) + " listed twice");
     seeds.push_back(static_cast<std::uint64_t>(*s));
   }
@@ -112,7 +117,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
   const toml::node* sweep_node = root.get("sweep");
   if (!sweep_node) throw InputError(source + ": sweep: missing [sweep] table (it lists the axes)");
   const auto* sweep = sweep_node->as_table();
-  if (!sweep) fail(source, *sweep_node, "sweep", "must be a table");
+  if (!sweep) value(source, *sweep_node, "sweep").fail_got("must be a table");
 
   Axis mixture = default_axis("scene.mixture", std::vector<std::string>(kMixtures.begin(), kMixtures.end()), true);
   Axis dipole = default_axis("scene.dipole_ratio", {"1", "2", "3", "4", "5"}, false);
@@ -129,7 +134,7 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
     const toml::node& n = *node;
     if (name == "base") {
       auto p = n.value_exact<std::string>();
-      if (!p || p->empty()) fail(source, n, key, "must be a config path (relative to the sweep file)");
+      if (!p || p->empty()) value(source, n, key).fail_got("must be a config path (relative to the sweep file)");
       std::filesystem::path path = *p;
       if (path.is_relative()) path = dir / path;
       try {
@@ -140,12 +145,9 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
       spec.base_source = path.string();
     } else if (name == "mixture") {
       mixture = read_axis(source, key, n);
-      for (std::size_t i = 0; i < mixture.values.size(); ++i) {
-        const auto& v = mixture.values[i];
-        const toml::node& value_node = n.as_array() ? *n.as_array()->get(i) : n;
-        const bool known = value_node.is_string() && is_mixture(v.label);
-        if (!known) fail(source, value_node, key, "unknown mixture " + excerpt(v.label) + " (allowed: " + mixture_list("") + ")");
-      }
+      const std::vector<std::string> mixtures(kMixtures.begin(), kMixtures.end());
+      for (std::size_t i = 0; i < mixture.values.size(); ++i)
+        value(source, n.as_array() ? *n.as_array()->get(i) : n, key).one_of(mixtures);
       mixture.key = "scene.mixture";
     } else if (name == "dipole_ratio") {
       dipole = read_axis(source, key, n);
@@ -163,9 +165,10 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
       Axis a = read_axis(source, name, n);
       extras.push_back(a);
     } else {
-      fail(source, n, key,
-           "unknown key (allowed in [sweep]: base, mixture, dipole_ratio, mix_ratio, seeds, or a scene key "
-           "\"section.name\" as an extra axis)");
+      toml_unknown_key(at(source, n), key,
+                       "base, mixture, dipole_ratio, mix_ratio, seeds, or a scene key \"section.name\" as an extra "
+                       "axis",
+                       "sweep");
     }
   }
   spec.axes = {mixture, dipole, mix};
@@ -177,9 +180,9 @@ SweepSpec parse_sweep(std::string_view text, const std::string& source, const st
     if (section == "sweep") continue;
     if (section == "grains") fail(source, sv, "grains", "[[grains]] belongs in the base config, not in a sweep file");
     if (!kSceneSections.count(section))
-      fail(source, sv, section, "unknown section (allowed: sweep, scene, physics, propulsion, stop, output)");
+      toml_unknown_section(at(source, sv), section, "sweep, scene, physics, propulsion, stop, output");
     const auto* table = sv.as_table();
-    if (!table) fail(source, sv, section, "must be a table");
+    if (!table) value(source, sv, section).fail_got("must be a table");
     for (auto&& [k, v] : *table) {
       const std::string key = section + "." + std::string(k.str());
       if (key == "scene.seed") fail(source, v, key, "give seeds as sweep.seeds");

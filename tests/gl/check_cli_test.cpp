@@ -74,7 +74,7 @@ TEST(CheckCli, BadInputIsOneLineAndExitStatusTwo) {
   expect_one_line({(tmp.path() / "nowhere").string()}, "nowhere: not a folder of scene configs");
   expect_one_line({dir.string(), "--report", "r.pdf"}, "--report r.pdf: the report must end in .html");
   testing::write_text(dir / "check.toml", "yiq_threshold = 2\n");
-  expect_one_line({dir.string()}, "check.toml:1: yiq_threshold: must be in [0, 1], got 2");
+  expect_one_line({dir.string()}, "check.toml:1: yiq_threshold: must be >= 0 and <= 1 (got 2)");
   std::filesystem::remove(dir / "check.toml");
   testing::write_text(dir / "bad.toml", "[scene]\nmixture = \"XX\"\n");
   expect_one_line({dir.string()}, "bad.toml:2");

@@ -67,7 +67,7 @@ TEST(RenderPanelCli, SvgCellsCarryTheirFiguresAndABadFontScaleIsRefused) {
   EXPECT_NE(slurp(dir / "panel.svg").find(">⟨k₁⟩ = 0.00 · 0 clusters · seed 3</text>"), std::string::npos);
   const fs::path bad = reusable_grid(dir, "font_scale = 9\n");
   EXPECT_EQ(run_panel({bad.string()}, dir / "bad.png", dir / "err.txt"), 2);
-  EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:8: font_scale: expected a number 0.5..4"), std::string::npos)
+  EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:8: font_scale: must be >= 0.5 and <= 4 (got 9)"), std::string::npos)
       << slurp(dir / "err.txt");
   EXPECT_FALSE(fs::exists(dir / "bad.png"));
 }

@@ -59,15 +59,15 @@ TEST(CheckTolerances, UnknownKeyIsOneLineNamingFileLineAndKey) {
 }
 
 TEST(CheckTolerances, WrongTypesAndRangesAreRejected) {
-  EXPECT_NE(error_of("yiq_threshold = \"big\"").find("check.toml:1: yiq_threshold: expected a number"),
+  EXPECT_NE(error_of("yiq_threshold = \"big\"").find("check.toml:1: yiq_threshold: must be a number (got \"big\")"),
             std::string::npos);
-  EXPECT_NE(error_of("yiq_threshold = 1.5").find("yiq_threshold: must be in [0, 1]"), std::string::npos);
-  EXPECT_NE(error_of("max_diff_fraction = -0.1").find("max_diff_fraction: must be in"), std::string::npos);
-  EXPECT_NE(error_of("cluster_count_abs = 1.5").find("cluster_count_abs: expected an integer"),
+  EXPECT_NE(error_of("yiq_threshold = 1.5").find("yiq_threshold: must be >= 0 and <= 1 (got 1.5)"), std::string::npos);
+  EXPECT_NE(error_of("max_diff_fraction = -0.1").find("max_diff_fraction: must be >="), std::string::npos);
+  EXPECT_NE(error_of("cluster_count_abs = 1.5").find("cluster_count_abs: must be an integer (got 1.5)"),
             std::string::npos);
-  EXPECT_NE(error_of("image_size_px = 8").find("image_size_px: must be in [64, 4096]"), std::string::npos);
-  EXPECT_NE(error_of("include_antialiasing = 1").find("expected true or false"), std::string::npos);
-  EXPECT_NE(error_of("[image]\nsize = 3").find("image: not a tolerance"), std::string::npos);
+  EXPECT_NE(error_of("image_size_px = 8").find("image_size_px: must be >= 64 and <= 4096 (got 8)"), std::string::npos);
+  EXPECT_NE(error_of("include_antialiasing = 1").find("must be true or false (got 1)"), std::string::npos);
+  EXPECT_NE(error_of("[image]\nsize = 3").find("image: unknown key (allowed: "), std::string::npos);
 }
 
 TEST(CheckTolerances, SyntaxErrorNamesTheLine) {

@@ -68,7 +68,7 @@ TEST(CliRun, SameConfigAndSeedGiveIdenticalResults) {
 TEST(CliRun, BadInputGivesOneLineExitTwoAndNoOutput) {
   const fs::path bad = fs::temp_directory_path() / "mg_cli_bad.toml";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"[scene]\nn_grains = 0\n", "scene.n_grains: must be between 1 and 5000 (got 0)"},
+      {"[scene]\nn_grains = 0\n", "scene.n_grains: must be >= 1 and <= 5000 (got 0)"},
       {"[scene]\nunknown = 1\n", "scene.unknown: unknown key"},
       {"[physics]\ndt_s = \"fast\"\n", "physics.dt_s: must be a number"},
       {"[scene]\nn_grains = 2000\n", "cannot place 2000 grains"},

@@ -105,7 +105,7 @@ TEST(PanelGrid, BadGridFilesAreRefusedNamingFileLineAndKey) {
   EXPECT_EQ(parse(rows + "columns = { key = \"scene.mixture\", values = [\"TT\"] }\n"),
             f + ":2: columns: scene.mixture: already on the rows (" + f + ":1); a key goes on one axis");
   EXPECT_EQ(parse("mixtures = [\"DD\"]\n").rfind(f + ":1: mixtures: the grid format changed", 0), 0u);
-  EXPECT_EQ(parse(rows + cols + "colour = \"type\"\n"), f + ":3: colour: unknown key");
+  EXPECT_EQ(parse(rows + cols + "colour = \"type\"\n").rfind(f + ":3: colour: unknown key (allowed: title, ", 0), 0u);
 }
 
 // A grid over a sweep: an axis of several values must be placed or fixed; a cell that is a

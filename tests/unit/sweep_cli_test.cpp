@@ -22,7 +22,7 @@ TEST(SweepCli, BadSweepFilesGiveOneClearLineAndExit2) {
   const fs::path dir = test::fresh_dir("sweep-cli-bad");
   const BadCase cases[] = {
       {"empty", "[sweep]\nmixture = [\"DD\"]\ndipole_ratio = []\n", {}, ":3: sweep.dipole_ratio: empty axis (give at least one value)"},
-      {"mixture", "[sweep]\nmixture = [\"DD\", \"DX\"]\n", {}, ":2: sweep.mixture: unknown mixture DX (allowed: DD, TT, DT, TD)"},
+      {"mixture", "[sweep]\nmixture = [\"DD\", \"DX\"]\n", {}, ":2: sweep.mixture: must be one of \"DD\", \"TT\", \"DT\", \"TD\" (got \"DX\")"},
       {"key", "[sweep]\nseeds = 2\n\"physics.frobnicate\" = [1, 2]\n", {}, ":3: physics.frobnicate: unknown key (allowed in [physics]: "},
       {"shard", test::kTinySweep, {"--shard", "3/2"}, "--shard 3/2: I must be between 1 and N = 2 (got 3)"},
       {"jobs", test::kTinySweep, {"--jobs", "0"}, "--jobs: Value 0 not in range 1 to 1024"},

@@ -95,7 +95,7 @@ std::string error_of(const std::string& text) {
 TEST(SweepSpecErrors, OneLineNamingFileLineAndKey) {
   EXPECT_EQ(error_of("[sweep]\ndipole_ratio = []\n"), "test.toml:2: sweep.dipole_ratio: empty axis (give at least one value)");
   EXPECT_EQ(error_of("[sweep]\nmixture = [\"DD\", \"XY\"]\n"),
-            "test.toml:2: sweep.mixture: unknown mixture XY (allowed: DD, TT, DT, TD)");
+            "test.toml:2: sweep.mixture: must be one of \"DD\", \"TT\", \"DT\", \"TD\" (got \"XY\")");
   EXPECT_EQ(error_of("[sweep]\nseeds = []\n"), "test.toml:2: sweep.seeds: empty axis (give a count or at least one seed)");
   EXPECT_EQ(error_of("[sweep]\nsteps = 3\n").substr(0, 31), "test.toml:2: sweep.steps: unkno");
   EXPECT_EQ(error_of("[sweep]\ndipole_ratio = [1, -2]\n"), "test.toml:2: scene.dipole_ratio: must be >= 0 and <= 100 (got -2)");
