@@ -1,10 +1,9 @@
 #include "panel/make_panel.hpp"
 
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 
 #include "analysis/analysis.hpp"
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "io/xyz.hpp"
 #include "panel/grid_cells.hpp"
@@ -59,8 +58,6 @@ GridSpec grid_of(const PanelRequest& a) {
   if (a.dpi > 0) g.style.dpi = a.dpi;
   return g;
 }
-
-double process_cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Points every run at a finished folder: its own, else one under the roots.
 int find_runs(std::vector<GridPage>& pages, const GridSpec& g) {
@@ -232,7 +229,7 @@ PanelOutcome make_panel(const PanelRequest& a) {
     simulate_missing(pages, a.jobs, a.interrupt, a.before_simulating, cpu_now);
   }
 
-  const auto wall0 = std::chrono::steady_clock::now();
+  const auto wall0 = WallClock::now();
   const double cpu0 = process_cpu_s();
   double sim_cpu = 0;
   int empty = 0, partial = 0;
@@ -241,7 +238,7 @@ PanelOutcome make_panel(const PanelRequest& a) {
     empty += c.empty, partial += c.partial;
   }
   const double draw_cpu = process_cpu_s() - cpu0;
-  const double draw_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double draw_wall = seconds_since(wall0);
   std::fprintf(stderr,
                "panel: drawing took %.2f s CPU (%.2f s wall: reading states, analysis, layout, pixels, file); "
                "the runs drawn cost %.1f s CPU to simulate (%.1f s of it now)\n",

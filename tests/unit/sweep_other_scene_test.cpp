@@ -8,6 +8,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/clock.hpp"
 #include "core/error.hpp"
 #include "run/batch.hpp"
 #include "run/folder_lock.hpp"
@@ -77,7 +78,6 @@ TEST(SweepOtherScene, RunFolderThatIsASymlinkIsRefusedBeforeAnythingRuns) {
 
 TEST(SweepOtherScene, LockedRunFolderMakesASecondLockWaitUntilReleased) {
   const fs::path dir = test::fresh_dir("folder-lock") / "run";
-  using Clock = std::chrono::steady_clock;
   {
     run::FolderLock first(dir, [] { return false; });
     EXPECT_FALSE(first.waited());
@@ -86,9 +86,9 @@ TEST(SweepOtherScene, LockedRunFolderMakesASecondLockWaitUntilReleased) {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
       stop = true;
     });
-    const auto t0 = Clock::now();
+    const auto t0 = WallClock::now();
     run::FolderLock second(dir, [&] { return stop.load(); });  // gives up when `stop` is set
-    const double waited_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double waited_s = seconds_since(t0);
     giver.join();
     EXPECT_TRUE(second.waited());
     EXPECT_GE(waited_s, 0.25);
@@ -107,13 +107,16 @@ namespace {
 // one's (render --time refuses one the manifest does not list).
 TEST(SweepOtherScene, TrajectoryIsInTheManifestAndAnEarlierRunsIsRemoved) {
   const fs::path dir = test::fresh_dir("trajectory-manifest") / "run";
-  const std::string fast = " --set scene.n_grains=12 --set stop.t_max_s=0.2 --set propulsion.t_off_s=0.1 --out '" +
-                           dir.string() + "'";
-  ASSERT_EQ(test::run_binary("run --set output.trajectory_every_steps=20" + fast).status, 0);
+  const std::vector<std::string> fast = {"--set", "scene.n_grains=12", "--set", "stop.t_max_s=0.2",
+                                         "--set", "propulsion.t_off_s=0.1", "--out", dir.string()};
+  std::vector<std::string> with_trajectory = {"run", "--set", "output.trajectory_every_steps=20"}, without = {"run"};
+  with_trajectory.insert(with_trajectory.end(), fast.begin(), fast.end());
+  without.insert(without.end(), fast.begin(), fast.end());
+  ASSERT_EQ(test::run_binary(with_trajectory).status, 0);
   ASSERT_TRUE(fs::exists(dir / "trajectory.xyz"));
   EXPECT_NE(test::read_text(dir / "summary.json").find("\"trajectory.xyz\": \""), std::string::npos);
   EXPECT_FALSE(run::unlisted_reason(dir, run::kTrajectoryFile));
-  ASSERT_EQ(test::run_binary("run" + fast).status, 0);  // no trajectory this time
+  ASSERT_EQ(test::run_binary(without).status, 0);  // no trajectory this time
   EXPECT_FALSE(fs::exists(dir / "trajectory.xyz")) << "the earlier run's trajectory was left beside this run's files";
   test::write_text(dir / "trajectory.xyz", "put there\n");
   const auto why = run::unlisted_reason(dir, run::kTrajectoryFile);

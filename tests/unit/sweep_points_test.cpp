@@ -3,7 +3,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "sweep/config_hash.hpp"
+#include "run/config_hash.hpp"
 #include "sweep/sweep_points.hpp"
 #include "sweep/sweep_spec.hpp"
 #include "sweep_support.hpp"
@@ -56,7 +56,7 @@ min_time_s = 2.5
   EXPECT_EQ(pts[1].config.base_friction, BaseFriction::Seed);
   EXPECT_EQ(pts[1].config.period_steps, 5);
   EXPECT_EQ(pts[1].config.min_time_s, 2.5);
-  EXPECT_EQ(pts[1].hash, config_hash(pts[1].config));
+  EXPECT_EQ(pts[1].hash, run::config_hash(pts[1].config));
 }
 
 // Sharding law: over I = 1..N the shards hold every point exactly once, for N = 1..7
@@ -95,7 +95,7 @@ std::string error_of(const std::string& text) {
 TEST(SweepSpecErrors, OneLineNamingFileLineAndKey) {
   EXPECT_EQ(error_of("[sweep]\ndipole_ratio = []\n"), "test.toml:2: sweep.dipole_ratio: empty axis (give at least one value)");
   EXPECT_EQ(error_of("[sweep]\nmixture = [\"DD\", \"XY\"]\n"),
-            "test.toml:2: sweep.mixture: unknown mixture XY (allowed: DD, TT, DT, TD)");
+            "test.toml:2: sweep.mixture: must be one of \"DD\", \"TT\", \"DT\", \"TD\" (got \"XY\")");
   EXPECT_EQ(error_of("[sweep]\nseeds = []\n"), "test.toml:2: sweep.seeds: empty axis (give a count or at least one seed)");
   EXPECT_EQ(error_of("[sweep]\nsteps = 3\n").substr(0, 31), "test.toml:2: sweep.steps: unkno");
   EXPECT_EQ(error_of("[sweep]\ndipole_ratio = [1, -2]\n"), "test.toml:2: scene.dipole_ratio: must be >= 0 and <= 100 (got -2)");
