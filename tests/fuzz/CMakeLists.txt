@@ -18,7 +18,7 @@ add_custom_command(
 set(FUZZ_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/core/atomic_file.cpp ${CMAKE_SOURCE_DIR}/src/core/embedded.cpp ${CMAKE_SOURCE_DIR}/src/core/error.cpp
   ${CMAKE_SOURCE_DIR}/src/core/fnv_hash.cpp ${CMAKE_SOURCE_DIR}/src/core/number_text.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/text_file.cpp ${CMAKE_SOURCE_DIR}/src/core/toml_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/text_file.cpp ${CMAKE_SOURCE_DIR}/src/core/toml_file.cpp ${CMAKE_SOURCE_DIR}/src/core/toml_schema.cpp
   ${CMAKE_SOURCE_DIR}/src/scene/geometry.cpp ${CMAKE_SOURCE_DIR}/src/scene/limits.cpp ${CMAKE_SOURCE_DIR}/src/scene/state.cpp
   ${FUZZ_EMBED_CPP})
 set(FUZZ_FLAGS -O1 -gline-tables-only -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
