@@ -39,7 +39,7 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
   const int cols = std::max(1, std::min(spec.columns, static_cast<int>(items.size())));
   const int rows = (static_cast<int>(items.size()) + cols - 1) / cols;
   const float cell = static_cast<float>(spec.cell_px);
-  const float label_px = std::max(12.0f, 0.05f * cell) * static_cast<float>(spec.cell_options.font_scale);
+  const float label_px = page_label_px(spec.cell_px, spec.cell_options.font_scale);
   const float pad = std::round(0.8f * label_px);
   TextStyle title;
   title.size_px = 1.35f * label_px;

@@ -14,6 +14,10 @@ constexpr float kFill = 0.9f;       // the most of a cell's width a label or cap
 constexpr float kMinTextPx = 8.0f;  // labels shrink to fit their cell, not below this
 }  // namespace
 
+float page_label_px(int cell_px, double font_scale) {
+  return std::max(12.0f, 0.05f * static_cast<float>(cell_px)) * static_cast<float>(font_scale);
+}
+
 Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<PanelCell>& cells) {
   const int rows = static_cast<int>(spec.row_labels.size());
   const int cols = static_cast<int>(spec.column_labels.size());
@@ -21,7 +25,7 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
     throw InputError("panel: " + std::to_string(cells.size()) + " cells for " + std::to_string(rows) +
                      " rows x " + std::to_string(cols) + " columns");
   const float cell = static_cast<float>(spec.cell_px);
-  const float label_px = std::max(12.0f, 0.05f * cell) * static_cast<float>(spec.cell_options.font_scale);
+  const float label_px = page_label_px(spec.cell_px, spec.cell_options.font_scale);
   const float pad = std::round(0.6f * label_px);
 
   TextStyle title;

@@ -30,6 +30,10 @@ struct PanelCell {
   std::string caption;                      // bottom right of the cell, e.g. "t = 600 s"
 };
 
+// Text size of a page's labels (panel and gallery): 5 % of a cell's side, at least 12 px,
+// times font_scale; titles are 1.35 times it.
+float page_label_px(int cell_px, double font_scale);
+
 struct Canvas {
   DrawList list;
   int width = 0, height = 0;
