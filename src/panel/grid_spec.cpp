@@ -141,7 +141,8 @@ GridSpec parse_grid_file(const fs::path& path) {
     if (const toml::node* n = t.get(key)) *into = value(file, *n, key).boolean();
   if (const toml::node* n = t.get("font_scale")) g.style.font_scale = value(file, *n, "font_scale").number(0.5, 4);
   if (const toml::node* n = t.get("dpi")) g.style.dpi = value(file, *n, "dpi").number(10, 10000);
-  if (const toml::node* n = t.get("cell_px")) g.style.cell_px = static_cast<int>(value(file, *n, "cell_px").integer(100, 2000));
+  if (const toml::node* n = t.get("cell_px"))
+    g.style.cell_px = static_cast<int>(value(file, *n, "cell_px").integer(100, 2000));
   std::string runs = "out/panels/" + path.stem().string(), out;
   str("runs", runs);
   str("out", out);

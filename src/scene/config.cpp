@@ -18,17 +18,6 @@
 
 namespace mg {
 
-bool is_mixture(std::string_view s) {
-  for (std::string_view m : kMixtures)
-    if (s == m) return true;
-  return false;
-}
-std::string mixture_list(std::string_view quote) {
-  std::string out;
-  for (std::string_view m : kMixtures) out += (out.empty() ? "" : ", ") + std::string(quote) + std::string(m) + std::string(quote);
-  return out;
-}
-
 std::string_view base_friction_name(BaseFriction m) {
   switch (m) {
     case BaseFriction::Coulomb: return "coulomb";

@@ -17,8 +17,6 @@ namespace mg {
 
 // The four mixtures (type-1 shape, type-2 shape; D disk, T triangle), in the paper's order.
 inline constexpr std::array<std::string_view, 4> kMixtures = {"DD", "TT", "DT", "TD"};
-bool is_mixture(std::string_view s);
-std::string mixture_list(std::string_view quote = "\"");  // "\"DD\", \"TT\", \"DT\", \"TD\""
 
 enum class BaseFriction { Coulomb, Seed, None };
 enum class ForcePrecision { Double, Float };
