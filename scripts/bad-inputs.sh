@@ -289,6 +289,9 @@ try 2 "--out: empty path" "--out '' (was found after the whole run)" run "${fast
 try 2 "b.toml" "two configs" run a.toml b.toml
 try 2 "A subcommand is required" "no subcommand"
 try 2 "unknown command 'simulate'" "unknown subcommand (was 'A subcommand is required')" simulate
+try 2 "RUN_DIR is required" "gallery without a run (said 'runs is required')" gallery --out g.png
+try 2 "STATE_OR_RUN is required" "analyse without an input" analyse
+try 2 "--out .png: no file name before the extension .png" "render --out .png (said the name must end in .png)" render run1 --out .png
 try 2 "unknown command 'Run'" "subcommand in the wrong case" Run
 try 2 "unknown command 'runn'" "misspelt subcommand with arguments" runn --seed 3
 
@@ -342,6 +345,10 @@ state angle_huge.xyz "angle_huge.xyz:3: column 19 (angle, rad)" "angle 1e300" "1
 state cluster_big.xyz "cluster_big.xyz:3: column 13 is not an integer" "cluster beyond int (was undefined behaviour)" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 1e300 0 0 0 0 0 0"
 state degree_frac.xyz "degree_frac.xyz:3: column 14 is not an integer" "degree not an integer" "1" "$comment" "0 type1 0.25 -1 0 0 0 0 1 0.5 disk 1 0 2.5 0 0 0 0 0"
 state long_word.xyz "long_word.xyz:3: species" "a 100 kB word: quoted short" "1" "$comment" "${grain/type1/$(head -c 100000 /dev/zero | tr '\0' 't')}"
+printf '%s\n' 1 "$comment" "${grain/0.25 -1/4.9 4.9}" > outside.xyz
+try 0 "outside.xyz:3: the grain at (4.9, 4.9) d lies outside the arena" "a grain beyond the wall of the file's own arena (was drawn and analysed silently; the authors' program lets grains escape, so read as given)" analyse outside.xyz
+state no_props.xyz "no_props.xyz:2: the comment line has no Properties=" "no Properties= at all (was called an empty value)" "1" "${comment/$props /}" "$grain"
+state denormal.xyz "denormal.xyz:3: column 3 is outside the range of a double" "a position of 1e-320 (finite: was called not finite)" "1" "$comment" "${grain/0.25/1e-320}"
 try 2 "no_such_state.xyz: no such file" "missing state file" render no_such_state.xyz --out x.png
 try 2 "/dev/zero: not a regular file" "a device as the state (no endless read)" analyse /dev/zero
 try 2 "a_folder: not a finished run folder (no summary.json)" "folder that is not a run folder" render a_folder --out x.png

@@ -21,7 +21,7 @@ void add_analyse_command(CLI::App& app, int& exit_code) {
     bool json = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("inputs", a->inputs, "STATE.xyz files or run folders")->required();
+  cmd->add_option("STATE_OR_RUN", a->inputs, "STATE.xyz files or run folders")->required();
   cmd->add_flag("--json", a->json, "Print the whole analysis of one input as JSON instead of a CSV row per input");
   cmd->callback([a, &exit_code] {
     if (a->json && a->inputs.size() != 1) throw InputError("--json: takes exactly one input (got " + std::to_string(a->inputs.size()) + ")");

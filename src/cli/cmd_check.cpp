@@ -17,7 +17,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>();
   auto report = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
-  cmd->add_option("dir", *dir, "Folder of scene configs (NAME.toml beside NAME.golden.png, NAME.golden.json)")
+  cmd->add_option("DIR", *dir, "Folder of scene configs (NAME.toml beside NAME.golden.png, NAME.golden.json)")
       ->required();
   cmd->add_flag("--update", o->update, "Write goldens that are missing or differ, and say which changed");
   cmd->add_option("--out", *out, "Folder for the evidence of failures (default: DIR/check-out)")->check(non_empty_path());

@@ -17,7 +17,7 @@ void add_collect_command(CLI::App& app, int& exit_code) {
     std::string out;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("dirs", a->dirs, "Sweep output folders (searched recursively for run folders)")->required();
+  cmd->add_option("SWEEP_DIR", a->dirs, "Sweep output folders (searched recursively for run folders)")->required();
   cmd->add_option("--out", a->out, "Where to write the tables (default: the first folder)")->check(non_empty_path());
   cmd->callback([a, &exit_code] {
     std::vector<std::filesystem::path> dirs(a->dirs.begin(), a->dirs.end());

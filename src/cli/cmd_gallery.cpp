@@ -30,7 +30,7 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
   auto font_scale = std::make_shared<double>(1.0);
   auto dpi = std::make_shared<double>(0.0);
   auto title = std::make_shared<std::string>("Cluster structures");
-  cmd->add_option("runs", *inputs, "Run folders (or .xyz states)")->required();
+  cmd->add_option("RUN_DIR", *inputs, "Run folders (or .xyz states)")->required();
   cmd->add_option("--out", *out, "Output .png, .svg or .pdf")->capture_default_str()->check(non_empty_path());
   cmd->add_option("--color", *color, "Colour mode: type, cluster or degree")->capture_default_str();
   cmd->add_flag("--no-contacts", *no_contacts, "Leave out the contact network");

@@ -18,7 +18,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     bool dry_run = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("sweep", a->file, "Sweep file (TOML, docs/sweeps.md)")->required();
+  cmd->add_option("SWEEP_FILE", a->file, "Sweep file (TOML, docs/sweeps.md)")->required();
   cmd->add_option("--out", a->out, "Output folder: one run folder per point, results.csv, aggregate.csv")
       ->capture_default_str()->check(non_empty_path());
   cmd->add_option("--jobs,-j", a->jobs, "Runs in parallel (default: the number of cores)")->check(CLI::Range(1, 1024));

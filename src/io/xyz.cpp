@@ -39,7 +39,11 @@ std::vector<Column> parse_properties(const std::string& value, std::string* erro
   }
   std::vector<Column> cols;
   int first = 0;
-  if (value.empty() || f.size() % 3 != 0) {
+  if (value.empty()) {  // no key at all reads as an empty value: say which it is
+    *error = "the comment line has no Properties= (extended XYZ's column list)";
+    return {};
+  }
+  if (f.size() % 3 != 0) {
     *error = "Properties= must be name:type:count triples, got \"" + value.substr(0, 80) + "\"";
     return {};
   }
@@ -180,6 +184,8 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
     return InputError(source + ":" + std::to_string(line_no) + ": " + what);
   };
   bool any = false;
+  std::string outside;  // the first grain beyond its arena's wall, said once
+  bool outside_said = false;
   while (read_line(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -197,6 +203,7 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
                 " (as scene.n_grains)");
     if (!read_line(in, line)) throw bad("missing the comment line after the grain count");
     ++line_no;
+    const std::string header = line;
     std::string layout_error;
     const auto columns = parse_properties(comment_value(line, "Properties"), &layout_error);
     const Layout lay = layout_error.empty() ? layout_of(columns, &layout_error) : Layout{};
@@ -247,6 +254,9 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
           const double v = std::stod(col[c], &used);
           if (used != col[c].size() || !std::isfinite(v)) throw std::invalid_argument("");
           return v;
+        } catch (const std::out_of_range&) {  // 1e-320 is finite: its fault is its size
+          throw bad("column " + std::to_string(c + 1) + " is outside the range of a double (magnitude 0 or 2.2e-308 to " +
+                    "1.8e308): \"" + excerpt(col[c], 40) + "\"");
         } catch (const std::exception&) {
           throw bad("column " + std::to_string(c + 1) + " is not a finite number: \"" + excerpt(col[c], 40) + "\"");
         }
@@ -261,6 +271,14 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       };
       g.x_d = bounded(lay.pos, limits::kPosition_d, "x, d");
       g.y_d = bounded(lay.pos + 1, limits::kPosition_d, "y, d");
+      // A centroid beyond the wall: a grain that escaped (the authors' program lets some
+      // through its wall) or a file whose arena does not fit its grains. Read as given, and
+      // said once per file, since it is drawn and analysed as it stands.
+      if (s.arena.distance_inside_d(g.x_d, g.y_d) < 0 && outside.empty())
+        outside = source + ":" + std::to_string(line_no) + ": the grain at (" + excerpt(col[lay.pos], 24) + ", " +
+                  excerpt(col[lay.pos + 1], 24) + ") d lies outside the arena of its comment line (arena_sides=" +
+                  std::to_string(s.arena.sides) + ", arena_circumradius_d=" +
+                  comment_value(header, "arena_circumradius_d") + ")";
       g.mu = bounded(lay.mu, limits::kDipole, "mu");
       if (lay.velo >= 0)
         g.vx_dps = bounded(lay.velo, limits::kVelocity_dps, "vx, d/s"),
@@ -279,6 +297,10 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       lab.cluster.push_back(lay.cluster < 0 ? -1 : integer(lay.cluster));
       lab.degree.push_back(lay.degree < 0 ? 0 : integer(lay.degree));
       s.grains.push_back(g);
+    }
+    if (!outside.empty() && !outside_said) {
+      std::fprintf(stderr, "magrains: warning: %s; read as given\n", one_line(outside).c_str());
+      outside_said = true;
     }
     on_frame(std::move(s), std::move(lab));
     any = true;

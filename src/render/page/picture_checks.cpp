@@ -19,6 +19,15 @@ void check_output_extension(const std::filesystem::path& out, const std::string&
 }
 
 namespace {
+// "--out .png" names a hidden file with no extension, not a PNG: say so rather than that
+// the name does not end in .png.
+void check_named(const std::filesystem::path& out, const std::string& option) {
+  if (out.empty()) throw InputError(option + ": empty path");
+  const std::string name = out.filename().string();
+  if (!name.empty() && name.front() == '.' && out.extension().empty() && name.find('.', 1) == std::string::npos)
+    throw InputError(option + " " + out.string() + ": no file name before the extension " + name);
+}
+
 // The checks of check_output_path that do not depend on the format.
 void check_output_location(const std::filesystem::path& out, const std::string& option) {
   if (std::filesystem::is_directory(out))
@@ -32,13 +41,13 @@ void check_output_location(const std::filesystem::path& out, const std::string& 
 }  // namespace
 
 void check_output_path(const std::filesystem::path& out, const std::string& extension, const std::string& option) {
-  if (out.empty()) throw InputError(option + ": empty path");
+  check_named(out, option);
   check_output_extension(out, extension, option);
   check_output_location(out, option);
 }
 
 void check_picture_output(const std::filesystem::path& out, const std::string& option) {
-  if (out.empty()) throw InputError(option + ": empty path");
+  check_named(out, option);
   if (!picture_format(out))
     throw InputError(option + " " + out.string() + ": the file name must end in .png, .svg or .pdf");
   check_output_location(out, option);
