@@ -1,54 +1,54 @@
 # magrains plot: time series of sweep points over their seeds (regenerate with `gnuplot <this file>`)
-set terminal pngcairo size 1200,860 enhanced font 'DejaVu Sans,11'
+set terminal pngcairo size 2067,1541 enhanced font 'DejaVu Sans,9' fontscale 3.125 linewidth 3.125 pointscale 3.125
 set output 'series-mu5.png'
-set multiplot layout 2,2 title 'Measured over time: mean of 8 seeds per point (shaded: ± 1 standard error)'
+set multiplot layout 2,2 title 'Measured over time: mean of 8 seeds per point (shaded: ± 1 standard error of the mean)'
 set grid
 set xlabel 't (s)'
 set style fill transparent solid 0.15 noborder
 set title 'Mean contacts of a type-1 grain ⟨k_1⟩'
 set ylabel '⟨k_1⟩'
-set key bottom right font ',9' opaque
+set key bottom right opaque
 plot 'series-mu5.dat' index 0 using 1:3:4 with filledcurves lc rgb '#000000' notitle, \
-     'series-mu5.dat' index 0 using 1:2 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#000000' pt 7 dt 1 title 'DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 1 using 1:3:4 with filledcurves lc rgb '#BB5566' notitle, \
-     'series-mu5.dat' index 1 using 1:2 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#BB5566' pt 5 dt (10,5) title 'DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
+     'series-mu5.dat' index 0 using 1:2 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#000000' pt 7 dt 1 title "DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 1 using 1:3:4 with filledcurves lc rgb '#228833' notitle, \
+     'series-mu5.dat' index 1 using 1:2 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#228833' pt 9 dt (2,4) title "DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
      'series-mu5.dat' index 2 using 1:3:4 with filledcurves lc rgb '#DDAA33' notitle, \
-     'series-mu5.dat' index 2 using 1:2 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#DDAA33' pt 9 dt (2,4) title 'TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 3 using 1:3:4 with filledcurves lc rgb '#004488' notitle, \
-     'series-mu5.dat' index 3 using 1:2 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#004488' pt 13 dt (10,4,2,4) title 'TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00'
+     'series-mu5.dat' index 2 using 1:2 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#DDAA33' pt 13 dt (10,4,2,4) title "TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 3 using 1:3:4 with filledcurves lc rgb '#882255' notitle, \
+     'series-mu5.dat' index 3 using 1:2 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#882255' pt 5 dt (10,5) title "TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1"
 set title 'Clusters of two or more'
 set ylabel 'count'
 set key off
 plot 'series-mu5.dat' index 0 using 1:6:7 with filledcurves lc rgb '#000000' notitle, \
-     'series-mu5.dat' index 0 using 1:5 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#000000' pt 7 dt 1 title 'DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 1 using 1:6:7 with filledcurves lc rgb '#BB5566' notitle, \
-     'series-mu5.dat' index 1 using 1:5 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#BB5566' pt 5 dt (10,5) title 'DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
+     'series-mu5.dat' index 0 using 1:5 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#000000' pt 7 dt 1 title "DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 1 using 1:6:7 with filledcurves lc rgb '#228833' notitle, \
+     'series-mu5.dat' index 1 using 1:5 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#228833' pt 9 dt (2,4) title "DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
      'series-mu5.dat' index 2 using 1:6:7 with filledcurves lc rgb '#DDAA33' notitle, \
-     'series-mu5.dat' index 2 using 1:5 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#DDAA33' pt 9 dt (2,4) title 'TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 3 using 1:6:7 with filledcurves lc rgb '#004488' notitle, \
-     'series-mu5.dat' index 3 using 1:5 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#004488' pt 13 dt (10,4,2,4) title 'TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00'
+     'series-mu5.dat' index 2 using 1:5 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#DDAA33' pt 13 dt (10,4,2,4) title "TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 3 using 1:6:7 with filledcurves lc rgb '#882255' notitle, \
+     'series-mu5.dat' index 3 using 1:5 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#882255' pt 5 dt (10,5) title "TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1"
 set title 'Largest cluster'
 set ylabel 'grains'
 set key off
 plot 'series-mu5.dat' index 0 using 1:9:10 with filledcurves lc rgb '#000000' notitle, \
-     'series-mu5.dat' index 0 using 1:8 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#000000' pt 7 dt 1 title 'DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 1 using 1:9:10 with filledcurves lc rgb '#BB5566' notitle, \
-     'series-mu5.dat' index 1 using 1:8 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#BB5566' pt 5 dt (10,5) title 'DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
+     'series-mu5.dat' index 0 using 1:8 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#000000' pt 7 dt 1 title "DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 1 using 1:9:10 with filledcurves lc rgb '#228833' notitle, \
+     'series-mu5.dat' index 1 using 1:8 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#228833' pt 9 dt (2,4) title "DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
      'series-mu5.dat' index 2 using 1:9:10 with filledcurves lc rgb '#DDAA33' notitle, \
-     'series-mu5.dat' index 2 using 1:8 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#DDAA33' pt 9 dt (2,4) title 'TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 3 using 1:9:10 with filledcurves lc rgb '#004488' notitle, \
-     'series-mu5.dat' index 3 using 1:8 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#004488' pt 13 dt (10,4,2,4) title 'TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00'
+     'series-mu5.dat' index 2 using 1:8 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#DDAA33' pt 13 dt (10,4,2,4) title "TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 3 using 1:9:10 with filledcurves lc rgb '#882255' notitle, \
+     'series-mu5.dat' index 3 using 1:8 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#882255' pt 5 dt (10,5) title "TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1"
 set title 'Kinetic energy'
 set ylabel 'E_{kin} (J)'
 set key off
 set logscale y
 set format y '10^{%L}'
 plot 'series-mu5.dat' index 0 using 1:12:13 with filledcurves lc rgb '#000000' notitle, \
-     'series-mu5.dat' index 0 using 1:11 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#000000' pt 7 dt 1 title 'DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 1 using 1:12:13 with filledcurves lc rgb '#BB5566' notitle, \
-     'series-mu5.dat' index 1 using 1:11 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#BB5566' pt 5 dt (10,5) title 'DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
+     'series-mu5.dat' index 0 using 1:11 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#000000' pt 7 dt 1 title "DD (disk + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 1 using 1:12:13 with filledcurves lc rgb '#228833' notitle, \
+     'series-mu5.dat' index 1 using 1:11 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#228833' pt 9 dt (2,4) title "DT (disk + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
      'series-mu5.dat' index 2 using 1:12:13 with filledcurves lc rgb '#DDAA33' notitle, \
-     'series-mu5.dat' index 2 using 1:11 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#DDAA33' pt 9 dt (2,4) title 'TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00', \
-     'series-mu5.dat' index 3 using 1:12:13 with filledcurves lc rgb '#004488' notitle, \
-     'series-mu5.dat' index 3 using 1:11 with linespoints pointinterval 20 ps 0.7 lw 2 lc rgb '#004488' pt 13 dt (10,4,2,4) title 'TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1.00'
+     'series-mu5.dat' index 2 using 1:11 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#DDAA33' pt 13 dt (10,4,2,4) title "TD (triangle + disk), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1", \
+     'series-mu5.dat' index 3 using 1:12:13 with filledcurves lc rgb '#882255' notitle, \
+     'series-mu5.dat' index 3 using 1:11 with linespoints pointinterval 20 ps 0.4 lw 1.5 lc rgb '#882255' pt 5 dt (10,5) title "TT (triangle + triangle), μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1"
 unset multiplot

@@ -7,10 +7,10 @@ each by the command recorded here (docs/figures.md, "Where the media come from")
 MAGRAINS is the binary (build/magrains). Without --out the files are written into media/;
 with --out DIR into DIR (the test `media_fresh` does that and compares DIR with media/:
 pictures within the check tolerances, data and scripts byte for byte). Every command runs
-in a scratch folder, so that no run folder of an earlier build is reused. The entries marked
-"sweep" need a sweep's tables that are not committed: they are remade when the sweep's
-folder (under out/ of the repository) exists, and listed as skipped otherwise. --list prints
-the entries and exits.
+in a scratch folder, so that no run folder of an earlier build is reused. Every entry is made
+from committed inputs (the tables of sweeps in media/, configs), never from a folder under
+out/, so what it makes depends on the repository and the build alone. --list prints the
+entries and exits.
 """
 import glob
 import os
@@ -21,39 +21,37 @@ import tempfile
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# (name, files written into the output folder, needs, command). `needs`: None for an entry
-# made from committed inputs alone (checked by the test), else the sweep folder it reads.
+# (name, files written into the output folder, command).
 # In commands, {out} is the output folder, {repo} the repository, {work} the scratch folder.
 ENTRIES = [
     ("Figure 3, the clean model", ["fig3.png", "fig3.dat", "fig3.png.gp", "cluster-sizes.png", "cluster-sizes.dat",
-                                   "cluster-sizes.png.gp"], None,
+                                   "cluster-sizes.png.gp"],
      ["plot", "{repo}/media/fig3-aggregate.csv", "--out", "{out}/fig3.png", "--sizes",
       "{repo}/media/cluster-sizes-aggregate.csv", "--clusters", "{out}/cluster-sizes.png", "--heading", "The clean model"]),
     ("Figure 3, the authors' model at P = 10", ["fig3-authors.png", "fig3-authors.dat", "fig3-authors.png.gp",
                                                 "cluster-sizes-authors.png", "cluster-sizes-authors.dat",
-                                                "cluster-sizes-authors.png.gp"], None,
+                                                "cluster-sizes-authors.png.gp"],
      ["plot", "{repo}/media/fig3-authors-aggregate.csv", "--out", "{out}/fig3-authors.png", "--sizes",
       "{repo}/media/cluster-sizes-authors-aggregate.csv", "--clusters", "{out}/cluster-sizes-authors.png",
       "--heading", "The authors' model, P = 10"]),
-    ("the style sheet", ["style-sheet.png", "style-sheet.dat", "style-sheet.png.gp"], None,
+    ("the style sheet", ["style-sheet.png", "style-sheet.dat", "style-sheet.png.gp"],
      ["plot", "--style-sheet", "{out}/style-sheet.png"]),
-    ("the panel at mu_1/mu_2 = 1 (12 runs)", ["panel-mu1.png"], None,
+    ("the panel at mu_1/mu_2 = 1 (12 runs)", ["panel-mu1.png"],
      ["panel", "{repo}/configs/panels/fig1.toml", "--out", "{out}/panel-mu1.png", "--runs", "{work}/fig1"]),
-    ("the panel at mu_1/mu_2 = 5 (12 runs)", ["panel-mu5.png"], None,
+    ("the panel at mu_1/mu_2 = 5 (12 runs)", ["panel-mu5.png"],
      ["panel", "{repo}/configs/panels/fig2.toml", "--out", "{out}/panel-mu5.png", "--runs", "{work}/fig2"]),
-    ("the gallery of the panels' runs", ["gallery.png"], None,
+    ("the gallery of the panels' runs", ["gallery.png"],
      ["gallery", "{work}/fig1/*", "{work}/fig2/*", "--out", "{out}/gallery.png"]),
-    ("the movie of the default scene and its poster", ["assembly.mp4", "assembly-poster.png"], None,
+    ("the movie of the default scene and its poster", ["assembly.mp4", "assembly-poster.png"],
      ["movie", "--color", "cluster", "--out", "{out}/assembly.mp4", "--poster", "{out}/assembly-poster.png"]),
-    ("the four mixtures over time", ["series-mu5.png", "series-mu5.dat", "series-mu5.png.gp"], "out/series-mu5",
-     ["plot", "{repo}/out/series-mu5/series_aggregate.csv", "--out", "{out}/series-mu5.png"]),
+    ("the four mixtures over time", ["series-mu5.png", "series-mu5.dat", "series-mu5.png.gp"],
+     ["plot", "{repo}/media/series-mu5-series-aggregate.csv", "--out", "{out}/series-mu5.png"]),
     ("Figure 3 over P", ["fig3-calib-period.png", "fig3-calib-period.dat", "fig3-calib-period.png.gp"],
-     "out/calib-period",
-     ["plot", "{repo}/out/calib-period/aggregate.csv", "--out", "{out}/fig3-calib-period.png", "--no-clusters"]),
+     ["plot", "{repo}/media/calib-period-aggregate.csv", "--out", "{out}/fig3-calib-period.png", "--no-clusters"]),
 ]
 # Files of media/ that are inputs or results of sweeps, not remade by a command here.
 INPUTS = ["fig3-aggregate.csv", "fig3-authors-aggregate.csv", "cluster-sizes-aggregate.csv",
-          "cluster-sizes-authors-aggregate.csv", "fig3-authors-claims.csv", "fig3-clean-claims.csv",
+          "cluster-sizes-authors-aggregate.csv", "series-mu5-series-aggregate.csv", "calib-period-aggregate.csv", "fig3-authors-claims.csv", "fig3-clean-claims.csv",
           "calib-aggregate.csv", "authors-program-runs.csv", "authors-preset-results.csv",
           "authors-program-box2d24-wall.csv", "polygon-skin-aggregate.csv", "panel-calib-period.png"]
 
@@ -75,8 +73,8 @@ def main(argv):
     out = os.path.join(REPO, "media")
     rest = argv[1:]
     if "--list" in rest:
-        for name, files, needs, _ in ENTRIES:
-            print(f"{name}: {', '.join(files)}" + (f" (needs {needs})" if needs else ""))
+        for name, files, _ in ENTRIES:
+            print(f"{name}: {', '.join(files)}")
         return 0
     if rest[:1] == ["--out"] and len(rest) == 2:
         out = os.path.abspath(rest[1])
@@ -85,13 +83,8 @@ def main(argv):
     if not os.access(magrains, os.X_OK):
         fail(f"{magrains}: not an executable")
     os.makedirs(out, exist_ok=True)
-    skipped = 0
     with tempfile.TemporaryDirectory(prefix="remake-media-") as work:
-        for name, files, needs, command in ENTRIES:
-            if needs and not os.path.isdir(os.path.join(REPO, needs)):
-                print(f"remake-media: skipped {name}: needs {needs} (run its sweep, docs/figures.md)", file=sys.stderr)
-                skipped += 1
-                continue
+        for name, files, command in ENTRIES:
             args = [a for arg in command for a in expand(arg, out, work)]
             print(f"remake-media: {name}: magrains {' '.join(args)}", file=sys.stderr)
             r = subprocess.run([magrains] + args, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -100,7 +93,7 @@ def main(argv):
             missing = [f for f in files if not os.path.isfile(os.path.join(out, f))]
             if missing:
                 fail(f"{name}: did not write {', '.join(missing)}")
-    print(f"remake-media: wrote {out} ({len(ENTRIES) - skipped} of {len(ENTRIES)} entries; {skipped} skipped)",
+    print(f"remake-media: wrote {out} ({len(ENTRIES)} entries)",
           file=sys.stderr)
     return 0
 

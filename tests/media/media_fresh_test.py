@@ -26,9 +26,7 @@ with tempfile.TemporaryDirectory(prefix="media-fresh-") as out:
     if r.returncode != 0:
         sys.exit(f"media_fresh_test: FAIL: remake-media.py exited {r.returncode}: {r.stderr.strip()}")
     checked = 0
-    for name, files, needs, _ in remake.ENTRIES:
-        if needs:
-            continue
+    for name, files, _ in remake.ENTRIES:
         for f in files:
             made, committed = os.path.join(out, f), os.path.join(source, "media", f)
             if f.endswith(".mp4"):
