@@ -164,7 +164,7 @@ std::string cluster_sizes_csv(const std::vector<RunRecord>& records) {
   return os.str();
 }
 
-std::vector<RunRecord> find_run_records(const std::vector<fs::path>& dirs, int* duplicates) {
+std::vector<RunRecord> find_run_records(const std::vector<fs::path>& dirs, int* duplicates, bool reanalyse) {
   std::vector<RunRecord> records;
   std::set<std::string> seen;
   int dup = 0;
@@ -181,11 +181,15 @@ std::vector<RunRecord> find_run_records(const std::vector<fs::path>& dirs, int* 
     std::sort(run_dirs.begin(), run_dirs.end());
     for (const auto& rd : run_dirs) {
       auto r = read_run_record(rd);
-      if (!r) continue;
+      if (!r) {
+        if (reanalyse) refuse_unreadable_final_state(rd);
+        continue;
+      }
       if (!seen.insert(r->hash).second) {
         ++dup;
         continue;
       }
+      if (reanalyse) reanalyse_run_record(*r);
       records.push_back(std::move(*r));
     }
   }

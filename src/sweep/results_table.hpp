@@ -36,7 +36,10 @@ std::string cluster_sizes_csv(const std::vector<RunRecord>& records);
 
 // Every finished run folder under `dirs` (searched recursively). Two folders with the
 // same config hash (a run present in two shard outputs) count once; the second is reported.
-std::vector<RunRecord> find_run_records(const std::vector<std::filesystem::path>& dirs, int* duplicates = nullptr);
+// With `reanalyse`, each run's analysis figures are this build's analysis of its final.xyz
+// (reanalyse_run_record), and a folder with a summary but no readable final.xyz is refused.
+std::vector<RunRecord> find_run_records(const std::vector<std::filesystem::path>& dirs, int* duplicates = nullptr,
+                                        bool reanalyse = false);
 
 // Writes the four tables into `out_dir` atomically.
 void write_tables(const std::filesystem::path& out_dir, std::vector<RunRecord> records);

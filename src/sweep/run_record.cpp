@@ -7,8 +7,10 @@
 #include "core/error.hpp"
 #include "core/fnv_hash.hpp"
 #include "core/text_file.hpp"
+#include "analysis/analysis.hpp"
 #include "physics/simulation.hpp"
 #include "run/run_folder.hpp"
+#include "run/saved_state.hpp"
 #include "scene/config.hpp"
 
 namespace mg::sweep {
@@ -110,6 +112,52 @@ std::optional<RunRecord> read_run_record(const fs::path& dir) {
     if (has_control_character(key) || has_control_character(label))
       refuse(kPointFile, "axes", key + " = " + label, "a one-line key and label");
   return r;
+}
+
+namespace {
+
+[[noreturn]] void refuse_final_state(const fs::path& dir, const std::string& what, const std::string& got) {
+  throw InputError(one_line((dir / "final.xyz").string() + ": --reanalyse: " + what + " (got " + got + ")"));
+}
+
+}  // namespace
+
+void refuse_unreadable_final_state(const fs::path& dir) {
+  if (!fs::exists(dir / kPointFile) || !fs::exists(dir / run::kSummaryFile)) return;
+  if (const auto why = run::unfinished_reason(dir); why && why->find("final.xyz") != std::string::npos)
+    refuse_final_state(dir, "not the run's final state", *why);
+}
+
+void reanalyse_run_record(RunRecord& r) {
+  const run::LoadedState loaded = run::load_saved_state(r.dir);  // final.xyz, config.toml
+  const State& s = loaded.state;
+  const analysis::Analysis a = analysis::analyse(s);
+  if (static_cast<int>(s.grains.size()) != r.n_grains)
+    refuse_final_state(r.dir, "grain count is not summary.json's n_grains = " + std::to_string(r.n_grains),
+                       std::to_string(s.grains.size()));
+  if (loaded.config && loaded.config->total_grains() != r.n_grains)
+    refuse_final_state(r.dir, "grain count is not config.toml's " + std::to_string(loaded.config->total_grains()),
+                       std::to_string(r.n_grains));
+  if (a.n_type1 != r.n_type1)
+    refuse_final_state(r.dir, "type-1 grains are not summary.json's n_type1 = " + std::to_string(r.n_type1),
+                       std::to_string(a.n_type1));
+  // The fields read_run_record takes from summary.json's "analysis", from the same Analysis
+  // that run/run_scene.cpp writes there (to_json), so an unchanged analysis gives equal bytes.
+  r.k = a.mean_degree;
+  r.k1 = a.mean_degree_type1;
+  r.k2 = a.mean_degree_type2;
+  r.contacts = static_cast<int>(a.graph.edges.size());
+  r.mixed_contacts = a.mixed_contacts;
+  r.cluster_count = a.cluster_count;
+  r.largest_cluster = a.largest_cluster;
+  r.monomer_fraction = a.monomer_fraction;
+  r.dimer_fraction = a.dimer_fraction;
+  for (int c = 0; c < 5; ++c) r.shape_counts[c] = a.shape_counts[c];
+  r.psi4 = a.psi4;
+  r.psi6 = a.psi6;
+  r.psi4_local = a.psi4_local;
+  r.psi6_local = a.psi6_local;
+  r.size_histogram = a.size_histogram;
 }
 
 }  // namespace mg::sweep

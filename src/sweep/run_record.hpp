@@ -54,4 +54,15 @@ inline const char* const kShapeNames[5] = {"monomer", "dimer", "globular", "line
 // Returns nullopt for an unfinished or foreign folder; throws InputError for a corrupt one.
 std::optional<RunRecord> read_run_record(const std::filesystem::path& dir);
 
+// Replaces the analysis figures of `r` (k, contacts, clusters, shape counts, psi_n, the size
+// histogram) by this build's analysis of its folder's final.xyz, read with its config.toml,
+// instead of the figures summary.json holds (docs/sweeps.md, "collect --reanalyse"). Throws
+// InputError when final.xyz is missing, unreadable or not this run's (its grain or type-1
+// count differs from summary.json's).
+void reanalyse_run_record(RunRecord& r);
+// The same check for a folder read_run_record skipped: throws InputError when `dir` holds
+// point.json and summary.json but its final.xyz is missing or not the one summary.json names
+// (a run --reanalyse cannot remake, rather than a run still under way, which has no summary).
+void refuse_unreadable_final_state(const std::filesystem::path& dir);
+
 }  // namespace mg::sweep
