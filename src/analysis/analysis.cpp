@@ -40,7 +40,7 @@ Cluster describe_cluster(const State& s, const Adjacency& adj, std::vector<int> 
   c.n_long_arms = count_long_arms(adj, members, arm);
   c.n_side_branches = count_side_branches(adj, members, backbone, arm, kBranchMaxAttachSpan);
   c.shape = classify_shape({static_cast<int>(members.size()), c.n_contacts, c.n_long_arms,
-                            c.backbone_grains, c.asphericity, c.n_side_branches});
+                            c.backbone_grains, c.asphericity, c.n_side_branches, c.radius_of_gyration_d});
   const BondOrder b4 = average_bond_order(psi4, adj, members);
   const BondOrder b6 = average_bond_order(psi6, adj, members);
   c.psi4 = b4.coherent;

@@ -30,10 +30,13 @@ ShapeClass classify_shape(const ShapeFeatures& f) {
   const double eps = 1e-9;  // so that exact boundary values count as documented
   const double cycles_per_grain = static_cast<double>(f.contacts - f.size + 1) / f.size;
   const bool thin = cycles_per_grain < kThinMaxCyclesPerGrain - eps;
-  const double chain_backbone =
-      std::min(kChainBackboneFraction * f.size, kCompactBackbonePerSqrtN * std::sqrt(f.size));
-  if (thin && f.backbone_grains >= chain_backbone - eps) return ShapeClass::Linear;
+  const double by_fraction = kChainBackboneFraction * f.size;
+  const double past_patch = kCompactBackbonePerSqrtN * std::sqrt(f.size);
+  // Thin: either bound makes a chain; thick: both (shape_class.hpp).
+  const double chain_backbone = thin ? std::min(by_fraction, past_patch) : std::max(by_fraction, past_patch);
+  if (f.backbone_grains >= chain_backbone - eps) return ShapeClass::Linear;
   if (f.asphericity >= kElongatedAsphericity) return ShapeClass::Linear;
+  if (f.radius_of_gyration_d > kCompactMaxGyrationPerSqrtN * std::sqrt(f.size) + eps) return ShapeClass::Linear;
   return ShapeClass::Globular;
 }
 

@@ -32,11 +32,20 @@ inline constexpr double kThinMaxCyclesPerGrain = 0.25;
 // with a few side grains), or at least kCompactBackbonePerSqrtN sqrt(N) grains: more than the
 // longest path through a compact patch of N grains (2 n - 1 for an n x n square patch, fewer
 // for a hexagonal one), which for large N admits chains with many side grains and loops.
+// A thick cluster is a chain (with small compact lobes or thick stretches along it) when its
+// backbone holds both: 2/3 of its grains, and more than a compact patch's longest path,
+// which keeps the small patches whose few grains nearly all lie on one path (a triangle, a
+// 2 x 2 square, a rhombus of 4, a 2 x 3 block) globular.
 inline constexpr double kChainBackboneFraction = 2.0 / 3.0;
 inline constexpr double kCompactBackbonePerSqrtN = 2.0;
 // Gyration ellipse aspect ratio sqrt(l1 / l2) >= 3, i.e. asphericity ((9 - 1)/(9 + 1))^2,
 // makes any other cluster (a ribbon several grains thick, a chain with stubs) linear.
 inline constexpr double kElongatedAsphericity = 0.64;
+// A cluster is compact only with a radius of gyration of at most this many d times sqrt(N):
+// 1.5 times a square patch's (sqrt((n^2 - 1) / 6) d for n x n, about 0.41 d sqrt(N)), 1.6
+// times a hexagonal patch's (about 0.37 d sqrt(N)). Above it, any other cluster is linear
+// (a chain bent or folded, with lobes too big for the backbone rule).
+inline constexpr double kCompactMaxGyrationPerSqrtN = 0.6;
 
 struct ShapeFeatures {
   int size = 0;             // grains
@@ -45,6 +54,7 @@ struct ShapeFeatures {
   int backbone_grains = 0;  // grains on the longest path (exact for trees, else a lower bound)
   double asphericity = 0;
   int side_branches = 0;    // count_side_branches(.., min_arm_grains(backbone), kBranchMaxAttachSpan)
+  double radius_of_gyration_d = 0;  // of the grain centroids (gyration.hpp), in d
 };
 
 ShapeClass classify_shape(const ShapeFeatures& f);

@@ -179,7 +179,13 @@ TEST(AnalysisShapes, ClassifierAppliesDocumentedThresholdsAtTheirBoundaries) {
   EXPECT_EQ(classify_shape({6, 5, 2, 4, 0.1}), ShapeClass::Linear);     // tree, backbone 4 = 2/3 of 6
   EXPECT_EQ(classify_shape({6, 5, 0, 3, 0.1}), ShapeClass::Globular);   // tree, backbone 3 < 4
   EXPECT_EQ(classify_shape({9, 10, 0, 6, 0.1}), ShapeClass::Linear);    // 2 cycles / 9 grains: thin
-  EXPECT_EQ(classify_shape({8, 9, 0, 8, 0.1}), ShapeClass::Globular);   // 2 cycles / 8 grains: not thin
+  EXPECT_EQ(classify_shape({8, 9, 0, 5, 0.1}), ShapeClass::Globular);   // 2 cycles / 8 grains: not thin
+  EXPECT_EQ(classify_shape({8, 9, 0, 6, 0.1}), ShapeClass::Linear);     // thick, 6 >= max(2/3 of 8, 2 sqrt 8)
+  EXPECT_EQ(classify_shape({9, 12, 0, 6, 0.1}), ShapeClass::Linear);    // thick, 6 = 2/3 of 9 = 2 sqrt 9
+  EXPECT_EQ(classify_shape({9, 12, 0, 5, 0.1}), ShapeClass::Globular);  // thick, 5 < 6
+  EXPECT_EQ(classify_shape({17, 21, 0, 12, 0.6}), ShapeClass::Linear);  // thick, 12 >= 2/3 of 17
+  EXPECT_EQ(classify_shape({17, 21, 0, 11, 0.6}), ShapeClass::Globular);  // thick, 11 < 11.33
+  EXPECT_EQ(classify_shape({4, 5, 0, 3, 0.1}), ShapeClass::Globular);   // a rhombus: 3 < 2 sqrt 4
   EXPECT_EQ(classify_shape({3, 2, 2, 3, 0.5}), ShapeClass::Linear);     // a bent chain of 3
   EXPECT_EQ(classify_shape({3, 3, 0, 2, 0.0}), ShapeClass::Globular);   // three grains in a triangle
   EXPECT_EQ(classify_shape({4, 4, 0, 3, 0.0}), ShapeClass::Globular);   // 2 x 2 square
@@ -187,6 +193,10 @@ TEST(AnalysisShapes, ClassifierAppliesDocumentedThresholdsAtTheirBoundaries) {
   EXPECT_EQ(classify_shape({19, 18, 0, 11, 0.3, 0}), ShapeClass::Linear);    // the same without it
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity}), ShapeClass::Linear);
   EXPECT_EQ(classify_shape({6, 7, 0, 4, kElongatedAsphericity - 1e-6}), ShapeClass::Globular);
+  // Compact: R_g at most 0.6 d sqrt(N) (a 19-grain patch whose backbone is short).
+  const double rg_19 = kCompactMaxGyrationPerSqrtN * std::sqrt(19.0);
+  EXPECT_EQ(classify_shape({19, 42, 0, 5, 0.0, 0, rg_19}), ShapeClass::Globular);
+  EXPECT_EQ(classify_shape({19, 42, 0, 5, 0.0, 0, rg_19 + 1e-6}), ShapeClass::Linear);
   EXPECT_EQ(shape_class_name(ShapeClass::Branched), "branched");
 }
 
@@ -317,6 +327,129 @@ TEST(AnalysisShapeLaws, RingIsAClosedChainNotBranched) {
   EXPECT_EQ(c.backbone_grains, n / 2 + 1);
   EXPECT_EQ(c.n_side_branches, 0);
   EXPECT_EQ(c.shape, ShapeClass::Linear);
+}
+
+// Law: a chain with a small compact lobe at each end is a chain (a thick cluster whose
+// backbone holds at least 2/3 of its grains and more than 2 sqrt(N) is linear; so is a
+// cluster with R_g above 0.6 d sqrt(N), no compact patch). The cluster a mu_1/mu_2 = 5
+// default run ended with (analysis_states.hpp), which the rules before these called
+// globular: 17 disks, 21 contacts (5 cycles: thick), backbone 12 >= max(2/3 x 17, 2 sqrt 17)
+// = 11.3, asphericity 0.631 (under the elongation threshold), R_g 2.83 d > 0.6 d sqrt 17 =
+// 2.47 d. Either rule alone makes it linear; without both it would still be globular.
+TEST(AnalysisShapeLaws, LobedChainOfAMu5RunIsLinear) {
+  const Cluster c = only_cluster(lobed_chain_of_a_mu5_run());
+  EXPECT_EQ(c.members.size(), 17u);
+  EXPECT_EQ(c.n_contacts, 21);
+  EXPECT_EQ(c.backbone_grains, 12);
+  EXPECT_EQ(c.n_side_branches, 0);
+  EXPECT_LT(c.n_long_arms, kBranchedMinArms);
+  EXPECT_NEAR(c.asphericity, 0.631, 5e-4);
+  EXPECT_NEAR(c.radius_of_gyration_d, 2.83, 5e-3);
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+  ShapeFeatures f{17, 21, c.n_long_arms, 12, c.asphericity, 0, 0.0};
+  EXPECT_EQ(classify_shape(f), ShapeClass::Linear);  // by its backbone alone
+  f.backbone_grains = 11;
+  f.radius_of_gyration_d = c.radius_of_gyration_d;
+  EXPECT_EQ(classify_shape(f), ShapeClass::Linear);  // by its R_g alone
+  f.radius_of_gyration_d = 0;
+  EXPECT_EQ(classify_shape(f), ShapeClass::Globular);  // by neither: the old class
+}
+
+// A 7-disk hexagonal lobe whose nearest grain touches the chain end p, lying along u (a
+// unit vector pointing away from the chain); a 3-grain triangular lobe: p, one grain
+// beyond it along u and one touching both.
+std::vector<Grain> hex_lobe(double px, double py, double ux, double uy) {
+  const double cx = px + 2 * ux, cy = py + 2 * uy, a = std::atan2(uy, ux) + kPi;
+  std::vector<Grain> g{disk(cx, cy, 2)};
+  for (int k = 0; k < 6; ++k) g.push_back(along(cx, cy, a + k * kPi / 3, 1));
+  return g;
+}
+std::vector<Grain> triangle_lobe(double px, double py, double ux, double uy) {
+  const double a = std::atan2(uy, ux);
+  return {along(px, py, a, 1), along(px, py, a + kPi / 3, 1)};
+}
+// A chain on a square lattice: `along_x` grains from the origin along +x, then `up` along
+// +y, then `back` along -x.
+std::vector<Grain> bent_chain(int along_x, int up, int back) {
+  std::vector<Grain> g;
+  for (int i = 0; i < along_x; ++i) g.push_back(disk(i, 0));
+  for (int j = 1; j <= up; ++j) g.push_back(disk(along_x - 1, j));
+  for (int i = 1; i <= back; ++i) g.push_back(disk(along_x - 1 - i, up));
+  return g;
+}
+State joined(std::vector<Grain> a, const std::vector<Grain>& b, const std::vector<Grain>& c) {
+  a.insert(a.end(), b.begin(), b.end());
+  a.insert(a.end(), c.begin(), c.end());
+  return state_of(a);
+}
+
+// Law: lobes of other sizes and longer chains are chains too, each new rule on its own
+// (a thick cluster with backbone >= max(2/3 N, 2 sqrt N), or R_g > 0.6 d sqrt N, is linear).
+// (a) A U of 9 (3 along, 4 up, 2 back) with a hexagonal lobe of 7 at one end and a
+// triangle at the other: 18 grains, thick, backbone 13 >= 12, but bent (A 0.18) and
+// compact enough (R_g 2.46 d <= 2.55 d): linear by its backbone alone. (b) An L of 8 (4
+// along, 4 up) with a hexagonal lobe at each end: 22 grains, backbone 14 < 14.7, A 0.49,
+// R_g 3.59 d > 2.81 d: linear by its R_g alone. (c) A longer U of 18 (7, 5, 6) with two
+// hexagonal lobes: 32 grains, backbone 24 >= 21.3, R_g 4.07 d > 3.39 d: linear by both.
+TEST(AnalysisShapeLaws, ChainsWithLobesOfOtherSizesAreLinear) {
+  const auto bound = [](const Cluster& c) { return kCompactMaxGyrationPerSqrtN * std::sqrt(double(c.members.size())); };
+  const auto thick = [](const Cluster& c) {
+    return (c.n_contacts - double(c.members.size()) + 1) / double(c.members.size()) >= kThinMaxCyclesPerGrain;
+  };
+  // (a) the U's ends both point along -x, at (0, 0) and (0, 4).
+  const Cluster a = only_cluster(joined(bent_chain(3, 4, 2), hex_lobe(0, 0, -1, 0), triangle_lobe(0, 4, -1, 0)));
+  EXPECT_EQ(a.members.size(), 18u);
+  EXPECT_TRUE(thick(a));
+  EXPECT_EQ(a.backbone_grains, 13);
+  EXPECT_LT(a.asphericity, kElongatedAsphericity);
+  EXPECT_LE(a.radius_of_gyration_d, bound(a));
+  EXPECT_EQ(a.shape, ShapeClass::Linear);
+  // (b) the L's ends: (0, 0) pointing along -x, (3, 4) along +y.
+  const Cluster b = only_cluster(joined(bent_chain(4, 4, 0), hex_lobe(0, 0, -1, 0), hex_lobe(3, 4, 0, 1)));
+  EXPECT_EQ(b.members.size(), 22u);
+  EXPECT_TRUE(thick(b));
+  EXPECT_EQ(b.backbone_grains, 14);
+  EXPECT_LT(b.backbone_grains, kChainBackboneFraction * 22);
+  EXPECT_LT(b.asphericity, kElongatedAsphericity);
+  EXPECT_GT(b.radius_of_gyration_d, bound(b));
+  EXPECT_EQ(b.shape, ShapeClass::Linear);
+  // (c) the U's ends at (0, 0) and (0, 5), both pointing along -x.
+  const Cluster c = only_cluster(joined(bent_chain(7, 5, 6), hex_lobe(0, 0, -1, 0), hex_lobe(0, 5, -1, 0)));
+  EXPECT_EQ(c.members.size(), 32u);
+  EXPECT_TRUE(thick(c));
+  EXPECT_EQ(c.backbone_grains, 24);
+  EXPECT_GT(c.radius_of_gyration_d, bound(c));
+  EXPECT_EQ(c.shape, ShapeClass::Linear);
+  for (const Cluster* x : {&a, &b, &c}) EXPECT_EQ(x->n_side_branches, 0) << x->members.size();
+}
+
+// Law: compact patches stay globular under the lobed-chain rules: their backbone is short
+// (at most 2 sqrt(N) - 1 grains, so never both 2/3 of N and more than 2 sqrt(N)) and their
+// R_g at most about 0.41 d sqrt(N), under the 0.6 d sqrt(N) of a compact cluster. Hexagonal
+// patches of 7, 19 and 37 disks; square patches 2 x 2 to 6 x 6 and 5 x 8 (40); three disks
+// in a triangle and four in a rhombus, whose few grains nearly all lie on their backbone;
+// rings of 8 and 11 (thin, as the known limits say).
+TEST(AnalysisShapeLaws, CompactPatchesStayGlobular) {
+  std::vector<std::pair<std::string, State>> patches;
+  for (int r : {1, 2, 3}) patches.emplace_back("hex " + std::to_string(r), hex_patch(r));
+  for (int n : {2, 3, 4, 5, 6}) patches.emplace_back("square " + std::to_string(n), square_patch(n, n));
+  patches.emplace_back("5 x 8", square_patch(5, 8));
+  const double h = std::sqrt(0.75);
+  patches.emplace_back("triangle", state_of({disk(0, 0), disk(1, 0), disk(0.5, h)}));
+  patches.emplace_back("rhombus", state_of({disk(0, 0), disk(1, 0), disk(0.5, h), disk(1.5, h)}));
+  for (int n : {8, 11}) {
+    const double R = 0.5 / std::sin(kPi / n);
+    std::vector<Grain> g;
+    for (int i = 0; i < n; ++i) g.push_back(disk(R * std::cos(2 * kPi * i / n), R * std::sin(2 * kPi * i / n)));
+    patches.emplace_back("ring " + std::to_string(n), state_of(g));
+  }
+  for (const auto& [name, s] : patches) {
+    const Cluster c = only_cluster(s);
+    const double n = static_cast<double>(c.members.size());
+    EXPECT_LE(c.radius_of_gyration_d, kCompactMaxGyrationPerSqrtN * std::sqrt(n)) << name;
+    EXPECT_EQ(c.shape, ShapeClass::Globular) << name << ": " << c.members.size() << " grains, backbone "
+                                             << c.backbone_grains << ", A " << c.asphericity;
+  }
 }
 
 }  // namespace

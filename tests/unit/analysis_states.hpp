@@ -68,6 +68,40 @@ inline std::vector<Grain> arms(double x0, double y0, const std::vector<double>& 
   return g;
 }
 
+// The cluster the classifier once called globular: 17 disks of the final state of a
+// mu_1/mu_2 = 5 run of the default scene (DD, seed 1, 300 grains, the clean start of 0.02 d
+// then in use), as written to its final.xyz: a chain of 12 on its backbone with a small
+// compact lobe at each end (21 contacts, 5 independent cycles, asphericity 0.631, R_g 2.83 d).
+// Shared by the shape tests (docs/analysis.md) and the gallery's (docs/rendering.md).
+inline State lobed_chain_of_a_mu5_run() {
+  struct At {
+    double x_d, y_d;
+    int type;
+  };
+  const At at[] = {
+      {15.583532333374023, 15.506899833679199, 1},
+      {13.107425689697266, 14.958985328674316, 1},
+      {13.603294372558594, 13.023895263671875, 1},
+      {13.870439529418945, 16.5076904296875, 1},
+      {13.287873268127441, 11.086031913757324, 1},
+      {15.207944869995117, 10.801342964172363, 1},
+      {15.628830909729004, 9.1221246719360352, 1},
+      {13.257929801940918, 12.085440635681152, 2},
+      {15.902727127075195, 10.083844184875488, 2},
+      {13.037777900695801, 15.953937530517578, 2},
+      {13.314127922058105, 13.980606079101562, 2},
+      {13.23176383972168, 17.271337509155273, 2},
+      {12.135502815246582, 15.193398475646973, 2},
+      {14.932864189147949, 9.8401594161987305, 2},
+      {14.212646484375, 10.705587387084961, 2},
+      {14.781618118286133, 16.100521087646484, 2},
+      {13.937768936157227, 15.510128021240234, 2},
+  };
+  std::vector<Grain> g;
+  for (const At& a : at) g.push_back(disk(a.x_d, a.y_d, a.type));
+  return state_of(g);
+}
+
 inline State rotated(State s, double angle) {
   const double c = std::cos(angle), sn = std::sin(angle);
   for (Grain& g : s.grains) {

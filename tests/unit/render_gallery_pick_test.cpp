@@ -93,31 +93,33 @@ TEST(RenderGalleryPick, EveryPickMeetsTheCriteriaOfItsLabel) {
                                              "triangular arrangement", "TD triangle"}));
 }
 
-// A globular pick is compact. The failing cluster of a mu_1/mu_2 = 5 default run (seed 1),
-// 17 grains: a chain with a small lobe at each end, 21 contacts (thick: 5 cycles), A = 0.631
-// (under 0.64), backbone 12 of 17, R_g = 2.83 d: classified globular, and shown as the
-// gallery's "globular" example. With 12 of 17 grains on one path and R_g above 0.6 d sqrt(17)
-// = 2.47 d it is no clear example; a hexagonal patch of 19 (R_g 1.58 d, backbone 5) is.
+// A globular pick is compact, now by the class itself (docs/analysis.md: a thick cluster
+// with backbone >= max(2/3 N, 2 sqrt N), or R_g > 0.6 d sqrt N, is linear). The cluster of a
+// mu_1/mu_2 = 5 default run that was shown as the gallery's "globular" example, a chain of
+// 12 with a small lobe at each end (17 disks, R_g 2.83 d; analysis_states.hpp), beside a
+// hexagonal patch of 19: the patch is the globular pick, and the lobed chain, classified
+// linear with 12 of 17 grains on its backbone, is the linear one.
 TEST(RenderGalleryPick, AChainWithALobeAtEachEndIsNoGlobularExample) {
-  analysis::Cluster dumbbell;
-  dumbbell.shape = analysis::ShapeClass::Globular;
-  dumbbell.members.resize(17);
-  dumbbell.n_contacts = 21;
-  dumbbell.asphericity = 0.631;
-  dumbbell.backbone_grains = 12;
-  dumbbell.radius_of_gyration_d = 2.83;
-  EXPECT_TRUE(thick(dumbbell));
-  EXPECT_FALSE(clear_example(dumbbell));
-  analysis::Cluster patch;  // 1 + 6 + 12 disks in hexagonal order
-  patch.shape = analysis::ShapeClass::Globular;
-  patch.members.resize(19);
-  patch.n_contacts = 42;
-  patch.asphericity = 0.0;
-  patch.backbone_grains = 5;
-  patch.radius_of_gyration_d = 1.58;
+  State s = analysis::test::lobed_chain_of_a_mu5_run();
+  for (Grain g : analysis::test::hex_patch(2).grains) {
+    g.x_d -= 15, g.y_d -= 15;
+    s.grains.push_back(g);
+  }
+  const analysis::Analysis a = analysis::analyse(s);
+  ASSERT_EQ(a.clusters.size(), 2u);
+  const analysis::Cluster& chain = a.clusters[static_cast<std::size_t>(a.cluster[0])];
+  const analysis::Cluster& patch = a.clusters[static_cast<std::size_t>(a.cluster[17])];
+  ASSERT_EQ(chain.members.size(), 17u);
+  ASSERT_EQ(patch.members.size(), 19u);
+  EXPECT_EQ(chain.shape, analysis::ShapeClass::Linear);
+  EXPECT_TRUE(thick(chain)) << "a lobe at each end";
+  EXPECT_TRUE(clear_example(chain));
   EXPECT_TRUE(clear_example(patch));
-  dumbbell.backbone_grains = 10;  // off the backbone rule, still not compact
-  EXPECT_FALSE(clear_example(dumbbell));
+  const auto picks = pick_gallery_clusters({{&s, &a, "test"}});
+  ASSERT_EQ(picks[0].category, "globular");
+  EXPECT_EQ(picks[0].cluster, patch.id) << picks[0].detail;
+  ASSERT_EQ(picks[1].category, "linear");
+  EXPECT_EQ(picks[1].cluster, chain.id) << picks[1].detail;
 }
 
 // The paper's TD structure: disks around a triangle, each touching it, none touching

@@ -1,7 +1,6 @@
 #include "render/page/gallery_pick.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <optional>
@@ -57,9 +56,7 @@ bool clear_example(const analysis::Cluster& c) {
   const double n = static_cast<double>(c.members.size());
   switch (c.shape) {
     case analysis::ShapeClass::Globular:
-      return thick(c) && c.asphericity < analysis::kElongatedAsphericity &&
-             c.backbone_grains < analysis::kChainBackboneFraction * n - 1e-9 &&
-             c.radius_of_gyration_d <= kCompactGyrationPerSqrtN * std::sqrt(n);
+      return thick(c);
     case analysis::ShapeClass::Linear:
       return c.backbone_grains >= analysis::kChainBackboneFraction * n - 1e-9;
     case analysis::ShapeClass::Branched:

@@ -25,14 +25,12 @@ namespace mg::render {
 // At least 1/4 independent cycles per grain (docs/analysis.md: what "thin" is not): a
 // patch, not a chain or a tree.
 bool thick(const analysis::Cluster& c);
-// A cluster a reader would name by its class at a glance: globular and thick and not
-// elongated (A < 0.64) and compact: no chain backbone (under 2/3 of its grains on it) and a
-// radius of gyration of at most kCompactGyrationPerSqrtN d sqrt(N) (1.5 times a square
-// patch's, 0.399 d sqrt(N); a 17-grain chain with a lobe at each end, R_g 2.83 d, backbone
-// 12, was shown as "globular"); linear with a chain backbone of at least 2/3 of its grains
-// (not only by the 2 sqrt(N) allowance or the elongation, which also admit ribbons and
-// chains carrying many single side grains); branched as classified (a third arm).
-inline constexpr double kCompactGyrationPerSqrtN = 0.6;
+// A cluster a reader would name by its class at a glance: globular and thick (a patch, not
+// one grain surrounded by single grains or a small ring: the classifier's globular clusters
+// are already compact, docs/analysis.md); linear with a chain backbone of at least 2/3 of its
+// grains (not only by the 2 sqrt(N) allowance, the elongation or the radius of gyration,
+// which also admit ribbons and chains carrying many single side grains); branched as
+// classified (a third arm).
 bool clear_example(const analysis::Cluster& c);
 
 struct GallerySource {
