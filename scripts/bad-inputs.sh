@@ -838,6 +838,18 @@ try 2 'gz.xyz:1: expected the number of grains, got "\x1f\x8b' "render: a gzip f
 
 awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "inf" } { print }' sw_done/aggregate.csv > inf_agg.csv
 try 2 "inf_agg.csv:2: k1_mean: not a finite number (inf)" "plot: an inf in aggregate.csv (was drawn)" plot inf_agg.csv --out fig.png
+
+heading "collect --reanalyse: a run whose final state cannot be analysed again (a plain collect leaves it out)"
+cp -r sw_done rz_missing; rm "rz_missing/$point/final.xyz"
+try 2 "rz_missing/$point/final.xyz: --reanalyse: not the run's final state (got no final.xyz" "collect --reanalyse: final.xyz missing" collect rz_missing --out rz_tables --reanalyse
+cp -r sw_done rz_other; printf '2\n\n0 type1 0 0 0 0 0 0 1 0.5 disk 1 0 0 0 0 0 0 0\n' > "rz_other/$point/final.xyz"
+try 2 "rz_other/$point/final.xyz: --reanalyse: not the run's final state (got final.xyz does not match summary.json" "collect --reanalyse: final.xyz replaced (not the one summary.json names)" collect rz_other --out rz_tables --reanalyse
+cp -r sw_done rz_old
+python3 -c "import json,sys; p=sys.argv[1]; j=json.load(open(p)); del j['files']; open(p,'w').write(json.dumps(j))" "rz_old/$point/summary.json"
+printf '20\nnot a state\n0 type1 x\n' > "rz_old/$point/final.xyz"
+try 2 "rz_old/$point/final.xyz:2: Properties=" "collect --reanalyse: an unreadable final.xyz in a folder of a version before the manifest" collect rz_old --out rz_tables --reanalyse
+cp -r rz_old rz_count; { echo 2; sed -n 2,4p "sw_done/$point/final.xyz"; } > "rz_count/$point/final.xyz"
+try 2 "rz_count/$point/final.xyz: --reanalyse: grain count is not summary.json's n_grains = 20 (got 2)" "collect --reanalyse: a final.xyz of 2 grains for a run of 20 (no manifest to tell)" collect rz_count --out rz_tables --reanalyse
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2

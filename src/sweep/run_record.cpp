@@ -4,10 +4,10 @@
 
 #include <algorithm>
 
+#include "analysis/analysis.hpp"
 #include "core/error.hpp"
 #include "core/fnv_hash.hpp"
 #include "core/text_file.hpp"
-#include "analysis/analysis.hpp"
 #include "physics/simulation.hpp"
 #include "run/run_folder.hpp"
 #include "run/saved_state.hpp"
@@ -131,13 +131,13 @@ void refuse_unreadable_final_state(const fs::path& dir) {
 void reanalyse_run_record(RunRecord& r) {
   const run::LoadedState loaded = run::load_saved_state(r.dir);  // final.xyz, config.toml
   const State& s = loaded.state;
-  const analysis::Analysis a = analysis::analyse(s);
+  const std::string grains = std::to_string(s.grains.size());
   if (static_cast<int>(s.grains.size()) != r.n_grains)
-    refuse_final_state(r.dir, "grain count is not summary.json's n_grains = " + std::to_string(r.n_grains),
-                       std::to_string(s.grains.size()));
+    refuse_final_state(r.dir, "grain count is not summary.json's n_grains = " + std::to_string(r.n_grains), grains);
   if (loaded.config && loaded.config->total_grains() != r.n_grains)
     refuse_final_state(r.dir, "grain count is not config.toml's " + std::to_string(loaded.config->total_grains()),
-                       std::to_string(r.n_grains));
+                       grains);
+  const analysis::Analysis a = analysis::analyse(s);
   if (a.n_type1 != r.n_type1)
     refuse_final_state(r.dir, "type-1 grains are not summary.json's n_type1 = " + std::to_string(r.n_type1),
                        std::to_string(a.n_type1));
