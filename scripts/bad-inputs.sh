@@ -329,7 +329,7 @@ state radius_huge.xyz "radius_huge.xyz:2: arena_circumradius_d=1e9" "arena radiu
 state few_cols.xyz "few_cols.xyz:3: expected 19 columns, got 5" "grain line with too few columns" "1" "$comment" "0 type1 0.25 -1 0"
 state extra_col.xyz "extra_col.xyz:3: expected 19 columns, got 20" "grain line with an extra column" "1" "$comment" "$grain 7"
 state species.xyz "species.xyz:3: species" "species not type1/type2" "1" "$comment" "${grain/type1/type9}"
-state shape.xyz "shape.xyz:3: shape" "unknown shape" "1" "$comment" "${grain/disk/square}"
+state shape.xyz "shape.xyz:3: shape" "unknown shape" "1" "$comment" "${grain/disk/star}"
 state nan_word.xyz "nan_word.xyz:3: column 3" "position not a number" "1" "$comment" "${grain/0.25/abc}"
 state pos_nan.xyz "pos_nan.xyz:3: column 3" "position nan" "1" "$comment" "${grain/0.25/nan}"
 state junk.xyz "junk.xyz:3: column 3" "position with trailing junk" "1" "$comment" "${grain/0.25/0.25x}"
@@ -838,6 +838,38 @@ try 2 'gz.xyz:1: expected the number of grains, got "\x1f\x8b' "render: a gzip f
 
 awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "inf" } { print }' sw_done/aggregate.csv > inf_agg.csv
 try 2 "inf_agg.csv:2: k1_mean: not a finite number (inf)" "plot: an inf in aggregate.csv (was drawn)" plot inf_agg.csv --out fig.png
+
+heading "Grain types ([[types]]): shapes, sizes, counts, the arena, the colours"
+file t_sides.toml '[[types]]\ncount = 10\nsides = 9\n'
+try 2 "t_sides.toml:3: types[0].sides: must be >= 3 and <= 8 (got 9)" "a regular polygon of 9 sides" run t_sides.toml
+file t_concave.toml '[[types]]\ncount = 10\nvertices = [[0, 0], [2, 0], [0.5, 0.5], [0, 2]]\n'
+try 2 "t_concave.toml:3: types[0].vertices: are not convex" "non-convex vertices" run t_concave.toml
+file t_cw.toml '[[types]]\ncount = 10\nshape = "disk"\n[[types]]\ncount = 10\nvertices = [[0, 0], [0, 1], [1, 0]]\n'
+try 2 "t_cw.toml:6: types[1].vertices: are clockwise" "clockwise vertices" run t_cw.toml
+file t_repeat.toml '[[types]]\ncount = 10\nvertices = [[0, 0], [1, 0], [1, 0], [0, 1]]\n'
+try 2 "t_repeat.toml:3: types[0].vertices: vertices 1 and 2 are the same point" "a repeated vertex" run t_repeat.toml
+file t_nine.toml '[[types]]\ncount = 10\nvertices = [[0,0],[1,0],[2,0.1],[3,0.3],[4,0.6],[5,1],[5,2],[4,3],[0,3]]\n'
+try 2 "t_nine.toml:3: types[0].vertices: must list 3 to 8 vertices" "9 vertices (Box2D's limit is 8)" run t_nine.toml
+file t_size.toml '[[types]]\ncount = 10\ndiameter_d = 0\n'
+try 2 "t_size.toml:3: types[0].diameter_d: must be > 0" "a size of zero" run t_size.toml
+file t_radius.toml '[[types]]\ncount = 10\nsides = 5\ncircumradius_d = -1\n'
+try 2 "t_radius.toml:4: types[0].circumradius_d: must be > 0" "a negative circumradius" run t_radius.toml
+file t_count.toml '[[types]]\ncount = 10\n[[types]]\ncount = 0\n'
+try 2 "t_count.toml:4: types[1].count: must be >= 1" "a count of 0" run t_count.toml
+file t_frac.toml '[scene]\nn_grains = 10\n[[types]]\nfraction = 0.99\n[[types]]\nfraction = 0.01\n'
+try 2 "t_frac.toml:6: types[1].fraction: gives no grain of N = 10" "a fraction that gives no grain" run t_frac.toml
+file t_cover.toml '[[types]]\ncount = 2000\nshape = "square"\n'
+try 2 "t_cover.toml: types: the grains cover" "more grains than the arena holds" run t_cover.toml
+file t_big.toml '[[types]]\ncount = 1\nsides = 6\ncircumradius_d = 30\n'
+try 2 "t_big.toml:4: types[0].circumradius_d: a grain of circumradius 30 d does not fit in the arena" "a grain larger than the arena" run t_big.toml
+file t_dense.toml '[scene]\narena_diameter_d = 12\n[[types]]\ncount = 80\nshape = "hexagon"\n'
+try 2 "scene.n_grains: cannot place 80 grains without overlap" "too dense to place" run t_dense.toml
+file t_many.toml "$(for i in 1 2 3 4 5 6 7 8 9; do printf '[[types]]\\ncount = 2\\n'; done)"
+try 2 "t_many.toml:1: types: lists 9 types; at most 8 (one colour each from the colour-blind-safe set)" "more types than distinguishable colours" run t_many.toml
+file t_paper.toml '[scene]\nmixture = "TT"\n[[types]]\ncount = 10\n'
+try 2 "t_paper.toml: scene.mixture: has no meaning beside [[types]]" "a paper key beside [[types]]" run t_paper.toml
+file t_grain.toml '[[types]]\nshape = "disk"\n[[grains]]\ntype = 2\nx_d = 0\ny_d = 0\n'
+try 2 "grains[0].type: must be >= 1 and <= 1" "a listed grain of a type not in [[types]]" run t_grain.toml
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2

@@ -19,8 +19,9 @@ double mean_or_zero(long sum, int count) { return count > 0 ? static_cast<double
 // Composition, shape and order of one connected component.
 Cluster describe_cluster(const State& s, const Adjacency& adj, std::vector<int> members,
                          const std::vector<std::complex<double>>& psi4,
-                         const std::vector<std::complex<double>>& psi6) {
+                         const std::vector<std::complex<double>>& psi6, int n_types) {
   Cluster c;
+  c.n_by_type.assign(static_cast<std::size_t>(n_types), 0);
   int degree_sum = 0;
   for (int m : members) {
     const int k = static_cast<int>(adj[m].size());
@@ -29,6 +30,7 @@ Cluster describe_cluster(const State& s, const Adjacency& adj, std::vector<int> 
     if (k >= 3) ++c.n_branch_points;
     if (s.grains[m].type == 1) ++c.n_type1;
     if (s.grains[m].type == 2) ++c.n_type2;
+    ++c.n_by_type[static_cast<std::size_t>(s.grains[m].type - 1)];
   }
   c.n_contacts = degree_sum / 2;
   const Gyration gy = gyration(s, members);
@@ -59,6 +61,10 @@ Analysis analyse(const State& s, const ContactGraph& g) {
     throw InputError("contact graph has " + std::to_string(g.n) + " nodes but the state has " +
                      std::to_string(n) + " grains");
   }
+  for (int i = 0; i < n; ++i)
+    if (s.grains[i].type < 1 || s.grains[i].type > 8)
+      throw InputError("grain " + std::to_string(i) + " has type " + std::to_string(s.grains[i].type) +
+                       "; types are 1 to 8");
   Analysis a;
   a.graph = g;
   const Adjacency adj = adjacency(g);
@@ -77,6 +83,25 @@ Analysis analyse(const State& s, const ContactGraph& g) {
   a.mean_degree = mean_or_zero(sum_all, n);
   a.mean_degree_type1 = mean_or_zero(sum1, a.n_type1);
   a.mean_degree_type2 = mean_or_zero(sum2, a.n_type2);
+  // Per type: 1 .. max(2, the largest type), so that the paper's scenes always show two.
+  int n_types = 2;
+  for (const Grain& gr : s.grains) n_types = std::max(n_types, gr.type);
+  const auto types = static_cast<std::size_t>(n_types);
+  a.n_by_type.assign(types, 0);
+  std::vector<long> degree_sum(types, 0);
+  for (int i = 0; i < n; ++i) {
+    const auto t = static_cast<std::size_t>(s.grains[i].type - 1);
+    ++a.n_by_type[t];
+    degree_sum[t] += a.degree[i];
+  }
+  a.mean_degree_by_type.assign(types, 0.0);
+  for (std::size_t t = 0; t < types; ++t) a.mean_degree_by_type[t] = mean_or_zero(degree_sum[t], a.n_by_type[t]);
+  a.contact_matrix.assign(types, std::vector<int>(types, 0));
+  for (const auto& [i, j] : g.edges) {
+    const auto ti = static_cast<std::size_t>(s.grains[i].type - 1), tj = static_cast<std::size_t>(s.grains[j].type - 1);
+    ++a.contact_matrix[ti][tj];
+    if (ti != tj) ++a.contact_matrix[tj][ti];
+  }
   a.degree_histogram.assign(n > 0 ? max_degree + 1 : 0, 0);
   for (int k : a.degree) ++a.degree_histogram[k];
 
@@ -93,7 +118,7 @@ Analysis analyse(const State& s, const ContactGraph& g) {
   a.cluster.assign(n, -1);
   a.clusters.reserve(comps.size());
   for (auto& comp : comps) {
-    Cluster c = describe_cluster(s, adj, std::move(comp), psi4, psi6);
+    Cluster c = describe_cluster(s, adj, std::move(comp), psi4, psi6, n_types);
     c.id = static_cast<int>(a.clusters.size());
     for (int m : c.members) a.cluster[m] = c.id;
     ++a.shape_counts[static_cast<int>(c.shape)];

@@ -15,6 +15,7 @@ struct Cluster {
   int id = 0;                  // index into Analysis::clusters; clusters sorted by size, largest first
   std::vector<int> members;    // grain indices, ascending
   int n_type1 = 0, n_type2 = 0;
+  std::vector<int> n_by_type;  // members of type t at [t - 1], for every type of the state
   double radius_of_gyration_d = 0;
   double asphericity = 0;      // (l1 - l2)^2 / (l1 + l2)^2 of the 2D gyration tensor, in [0, 1]
   ShapeClass shape = ShapeClass::Monomer;
@@ -49,6 +50,10 @@ struct Analysis {
   // Added by the analysis layer (docs/analysis.md):
   double psi4_local = 0, psi6_local = 0;  // mean |psi_n(i)| over grains with degree >= 1
   int n_type1 = 0, n_type2 = 0;           // grains of each type
+  // Per grain type t at index t - 1, for types 1 .. max(2, the largest type in the state):
+  std::vector<int> n_by_type;                    // grains of type t
+  std::vector<double> mean_degree_by_type;       // <k_t>, isolated grains counting 0
+  std::vector<std::vector<int>> contact_matrix;  // [s-1][t-1]: contacts between a type-s and a type-t grain (symmetric)
   std::vector<int> degree_histogram;      // degree_histogram[k] = grains with degree k
   // The authors' "strength": each contact weighs +1 same-type, -1 mixed; the mean over all
   // grains of the summed weights, 2 (same_type_contacts - mixed_contacts) / N.

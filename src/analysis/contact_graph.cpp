@@ -38,7 +38,7 @@ ContactGraph geometric_contacts(const State& s, double gap_tolerance_d) {
     }
     xmin = std::min(xmin, g.x_d); xmax = std::max(xmax, g.x_d);
     ymin = std::min(ymin, g.y_d); ymax = std::max(ymax, g.y_d);
-    rmax = std::max(rmax, geometry::bounding_radius_d(g.shape));
+    rmax = std::max(rmax, g.shape.circumradius_d());
   }
   // Two grains closer than the tolerance have centres less than 2 rmax + tol apart, so they
   // sit in the same or adjacent cells. The cell grows when the state is spread out, so

@@ -1,6 +1,6 @@
-// Surface-to-surface gap between two grains (contact_graph.hpp, docs/analysis.md "Gap").
-// Disks have radius 0.5 d; triangles are the equilateral triangles of
-// mg::geometry::triangle_vertices. Every length here is in units of d.
+// Surface-to-surface gap between two grains (contact_graph.hpp, docs/analysis.md "Gap"), for
+// any pair of disks and convex polygons (scene/shape.hpp: polygons wind counter-clockwise,
+// their world vertices from geometry::world_vertices). Every length here is in units of d.
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,11 @@ namespace mg::analysis {
 namespace {
 
 using geometry::Vec2;
-using Tri = std::array<Vec2, 3>;
+// A polygon's world vertices: v[0..n).
+struct Poly {
+  std::array<Vec2, kMaxPolygonVertices> v;
+  int n = 0;
+};
 
 double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 Vec2 sub(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
@@ -27,73 +31,89 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return std::sqrt(dot(q, q));
 }
 
-// Unit outward normal of edge (v[i], v[i+1]); triangle_vertices winds counter-clockwise.
-Vec2 outward_normal(const Tri& v, int i) {
-  const Vec2 e = sub(v[(i + 1) % 3], v[i]);
+// Unit outward normal of edge (v[i], v[i+1]) of a counter-clockwise polygon.
+Vec2 outward_normal(const Poly& p, int i) {
+  const Vec2 e = sub(p.v[static_cast<std::size_t>((i + 1) % p.n)], p.v[static_cast<std::size_t>(i)]);
   const double len = std::sqrt(dot(e, e));
   return {e.y / len, -e.x / len};
 }
 
-// Signed distance from p to the triangle: positive outside (Euclidean distance to the
+// Signed distance from p to the polygon: positive outside (Euclidean distance to the
 // boundary), negative inside (minus the distance to the nearest edge).
-double point_triangle_signed_distance(Vec2 p, const Tri& v) {
+double point_polygon_signed_distance(Vec2 p, const Poly& v) {
   double max_edge_offset = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) max_edge_offset = std::max(max_edge_offset, dot(outward_normal(v, i), sub(p, v[i])));
+  for (int i = 0; i < v.n; ++i)
+    max_edge_offset = std::max(max_edge_offset, dot(outward_normal(v, i), sub(p, v.v[static_cast<std::size_t>(i)])));
   if (max_edge_offset <= 0) return max_edge_offset;  // inside: nearest edge line is the boundary
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) best = std::min(best, point_segment_distance(p, v[i], v[(i + 1) % 3]));
+  for (int i = 0; i < v.n; ++i)
+    best = std::min(best, point_segment_distance(p, v.v[static_cast<std::size_t>(i)], v.v[static_cast<std::size_t>((i + 1) % v.n)]));
   return best;
 }
 
-// Separating-axis overlap of two triangles along `axis`: > 0 means the projections overlap
+// Separating-axis overlap of two polygons along `axis`: > 0 means the projections overlap
 // by that much, <= 0 that the axis separates them by minus that much.
-double projection_overlap(const Tri& a, const Tri& b, Vec2 axis) {
+double projection_overlap(const Poly& a, const Poly& b, Vec2 axis) {
   double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
-  for (const Vec2& p : a) { amin = std::min(amin, dot(p, axis)); amax = std::max(amax, dot(p, axis)); }
-  for (const Vec2& p : b) { bmin = std::min(bmin, dot(p, axis)); bmax = std::max(bmax, dot(p, axis)); }
+  for (int i = 0; i < a.n; ++i) {
+    const double d = dot(a.v[static_cast<std::size_t>(i)], axis);
+    amin = std::min(amin, d); amax = std::max(amax, d);
+  }
+  for (int i = 0; i < b.n; ++i) {
+    const double d = dot(b.v[static_cast<std::size_t>(i)], axis);
+    bmin = std::min(bmin, d); bmax = std::max(bmax, d);
+  }
   return std::min(amax - bmin, bmax - amin);
 }
 
-// Gap between two triangles: the exact Euclidean distance when they are apart; when they
-// intersect, minus the smallest overlap over the six edge normals (the penetration depth
-// of the separating-axis test, which for convex polygons is the minimum translation).
-double triangle_triangle_gap(const Tri& a, const Tri& b) {
+// Gap between two convex polygons: the exact Euclidean distance when they are apart; when
+// they intersect, minus the smallest overlap over the edge normals of both (the penetration
+// depth of the separating-axis test, which for convex polygons is the minimum translation).
+double polygon_polygon_gap(const Poly& a, const Poly& b) {
   double min_overlap = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(a, i)));
-    min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(b, i)));
+  for (int i = 0; i < std::max(a.n, b.n); ++i) {
+    if (i < a.n) min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(a, i)));
+    if (i < b.n) min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(b, i)));
   }
   if (min_overlap > 0) return -min_overlap;
   // Disjoint convex polygons: the closest pair involves a vertex of one and an edge of the other.
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      best = std::min(best, point_segment_distance(a[i], b[j], b[(j + 1) % 3]));
-      best = std::min(best, point_segment_distance(b[i], a[j], a[(j + 1) % 3]));
+  for (int i = 0; i < std::max(a.n, b.n); ++i) {
+    for (int j = 0; j < std::max(a.n, b.n); ++j) {
+      if (i < a.n && j < b.n)
+        best = std::min(best, point_segment_distance(a.v[static_cast<std::size_t>(i)], b.v[static_cast<std::size_t>(j)],
+                                                     b.v[static_cast<std::size_t>((j + 1) % b.n)]));
+      if (i < b.n && j < a.n)
+        best = std::min(best, point_segment_distance(b.v[static_cast<std::size_t>(i)], a.v[static_cast<std::size_t>(j)],
+                                                     a.v[static_cast<std::size_t>((j + 1) % a.n)]));
     }
   }
   return best;
 }
 
-Tri vertices(const Grain& g) { return geometry::triangle_vertices(g.x_d, g.y_d, g.angle_rad); }
+Poly vertices(const Grain& g) {
+  Poly p;
+  p.n = geometry::world_vertices(g.shape, g.x_d, g.y_d, g.angle_rad, p.v);
+  return p;
+}
 
 }  // namespace
 
 double surface_gap_d(const Grain& a, const Grain& b) {
-  const bool a_disk = a.shape == Shape::Disk, b_disk = b.shape == Shape::Disk;
+  const bool a_disk = a.shape.is_disk(), b_disk = b.shape.is_disk();
   if (a_disk && b_disk) {
-    return std::hypot(a.x_d - b.x_d, a.y_d - b.y_d) - 2.0 * geometry::kDiskRadius_d;
+    return std::hypot(a.x_d - b.x_d, a.y_d - b.y_d) - (a.shape.circumradius_d() + b.shape.circumradius_d());
   }
   if (a_disk != b_disk) {
     const Grain& disk = a_disk ? a : b;
-    const Grain& tri = a_disk ? b : a;
-    return point_triangle_signed_distance({disk.x_d, disk.y_d}, vertices(tri)) - geometry::kDiskRadius_d;
+    const Grain& poly = a_disk ? b : a;
+    return point_polygon_signed_distance({disk.x_d, disk.y_d}, vertices(poly)) - disk.shape.circumradius_d();
   }
-  return triangle_triangle_gap(vertices(a), vertices(b));
+  return polygon_polygon_gap(vertices(a), vertices(b));
 }
 
 bool grains_touch(const Grain& a, const Grain& b, double gap_tolerance_d) {
-  const double reach = geometry::bounding_radius_d(a.shape) + geometry::bounding_radius_d(b.shape) + gap_tolerance_d;
+  const double reach = a.shape.circumradius_d() + b.shape.circumradius_d() + gap_tolerance_d;
   const double dx = a.x_d - b.x_d, dy = a.y_d - b.y_d;
   if (dx * dx + dy * dy > reach * reach) return false;
   return surface_gap_d(a, b) <= gap_tolerance_d;

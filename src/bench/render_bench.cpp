@@ -36,7 +36,7 @@ State clustered_bench_state(int grains, std::uint64_t seed) {
       Grain g;
       g.type = rng.uniform01() < 0.5 ? 1 : 2;
       g.mu = g.type == 1 ? 1.0 : -1.0;
-      g.shape = Shape::Disk;
+      g.shape = Shape::disk();
       g.x_d = x, g.y_d = y;
       g.angle_rad = rng.uniform(0, 2 * units::kPi);
       s.grains.push_back(g);

@@ -17,6 +17,9 @@ namespace {
 constexpr const char* kProperties =
     "id:I:1:type:S:1:pos:R:3:orientation:R:4:radius:R:1:shape:S:1:mu:R:1:cluster:I:1:degree:I:1:"
     "velo:R:3:omega:R:1:angle:R:1";
+// Added when a state holds a polygon that is not regular (shape polygon<n>): its body-frame
+// vertices, x then y, padded with 0 to Box2D's 8 (OVITO and ASE read them as 8-wide arrays).
+constexpr const char* kVertexProperties = ":vertex_x:R:8:vertex_y:R:8";
 
 // One entry of Properties=name:type:count:...; `first` is its first word on a grain line.
 struct Column {
@@ -65,8 +68,8 @@ std::vector<Column> parse_properties(const std::string& value, std::string* erro
 // is the `type` column (what magrains writes: ASE reads it as a plain array and OVITO maps it
 // to Particle Type), or in files written before it, and in files of other programs, `species`.
 struct Layout {
-  int type = -1, species = -1, pos = -1, shape = -1, mu = -1, angle = -1, orientation = -1;
-  int velo = -1, omega = -1, cluster = -1, degree = -1;
+  int type = -1, species = -1, pos = -1, shape = -1, radius = -1, mu = -1, angle = -1, orientation = -1;
+  int velo = -1, omega = -1, cluster = -1, degree = -1, vertex_x = -1, vertex_y = -1;
   int words = 0;
 };
 
@@ -85,10 +88,10 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
   };
   const Want wants[] = {
       {"type", 'S', 1, &l.type},       {"species", 'S', 1, &l.species},
-      {"pos", 'R', 3, &l.pos},         {"shape", 'S', 1, &l.shape},
+      {"pos", 'R', 3, &l.pos},         {"shape", 'S', 1, &l.shape}, {"radius", 'R', 1, &l.radius},
       {"mu", 'R', 1, &l.mu},           {"angle", 'R', 1, &l.angle}, {"orientation", 'R', 4, &l.orientation},
       {"velo", 'R', 3, &l.velo},       {"omega", 'R', 1, &l.omega}, {"cluster", 'I', 1, &l.cluster},
-      {"degree", 'I', 1, &l.degree}};
+      {"degree", 'I', 1, &l.degree},   {"vertex_x", 'R', 8, &l.vertex_x}, {"vertex_y", 'R', 8, &l.vertex_y}};
   for (const Column& c : cols) {
     l.words = c.first + c.count;
     for (const Want& w : wants) {
@@ -120,6 +123,17 @@ Layout layout_of(const std::vector<Column>& cols, std::string* error) {
 
 std::string g17(double v) { return number_text(v); }
 
+// The shape column's word: 0 for a disk, the sides of a regular polygon, 100 + n for polygon<n>
+// (vertices in their own columns), -1 for any other word.
+int shape_sides(const std::string& word) {
+  static const char* const kNames[] = {"disk", "", "", "triangle", "square", "pentagon", "hexagon", "heptagon", "octagon"};
+  for (int n = 0; n <= kMaxPolygonVertices; ++n)
+    if (*kNames[n] && word == kNames[n]) return n;
+  for (int n = 3; n <= kMaxPolygonVertices; ++n)  // a polygon that is not regular: 100 + its vertex count
+    if (word == "polygon" + std::to_string(n)) return 100 + n;
+  return -1;
+}
+
 // Value of key=... in the comment line, or "" when absent.
 std::string comment_value(const std::string& line, const std::string& key) {
   const std::string k = key + "=";
@@ -141,8 +155,10 @@ std::string comment_value(const std::string& line, const std::string& key) {
 void write_xyz_frame(std::ostream& os, const State& s, const GrainLabels& labels) {
   const double R = s.arena.circumradius_d, L = 2 * R;
   os << s.grains.size() << "\n";
+  bool vertex_columns = false;
+  for (const Grain& g : s.grains) vertex_columns |= g.shape.is_polygon() && !g.shape.is_regular();
   os << "Lattice=\"" << g17(L) << " 0 0 0 " << g17(L) << " 0 0 0 1\" Origin=\"" << g17(-R) << " " << g17(-R)
-     << " -0.5\" Properties=" << kProperties << " pbc=\"F F F\" Time=" << g17(s.time_s) << " step=" << s.step
+     << " -0.5\" Properties=" << kProperties << (vertex_columns ? kVertexProperties : "") << " pbc=\"F F F\" Time=" << g17(s.time_s) << " step=" << s.step
      << " arena_sides=" << s.arena.sides << " arena_circumradius_d=" << g17(R) << "\n";
   for (std::size_t i = 0; i < s.grains.size(); ++i) {
     const Grain& g = s.grains[i];
@@ -150,9 +166,14 @@ void write_xyz_frame(std::ostream& os, const State& s, const GrainLabels& labels
     const int degree = i < labels.degree.size() ? labels.degree[i] : 0;
     os << i << " type" << g.type << " " << g17(g.x_d) << " " << g17(g.y_d) << " 0 0 0 "
        << g17(std::sin(g.angle_rad / 2)) << " " << g17(std::cos(g.angle_rad / 2)) << " "
-       << g17(geometry::bounding_radius_d(g.shape)) << " " << shape_name(g.shape) << " " << g17(g.mu) << " "
+       << g17(g.shape.circumradius_d()) << " " << shape_name(g.shape) << " " << g17(g.mu) << " "
        << cluster << " " << degree << " " << g17(g.vx_dps) << " " << g17(g.vy_dps) << " 0 " << g17(g.omega_radps)
-       << " " << g17(g.angle_rad) << "\n";
+       << " " << g17(g.angle_rad);
+    if (vertex_columns)
+      for (bool y : {false, true})
+        for (int j = 0; j < kMaxPolygonVertices; ++j)
+          os << " " << (j < g.shape.sides() && !g.shape.is_regular() ? g17(y ? g.shape.vertex_d(j).y : g.shape.vertex_d(j).x) : "0");
+    os << "\n";
   }
 }
 
@@ -234,13 +255,18 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
         throw bad("expected " + std::to_string(lay.words) + " columns, got " + std::to_string(col.size()));
       Grain g;
       const std::string& species = col[lay.species];
-      if (species == "type1") g.type = 1;
-      else if (species == "type2") g.type = 2;
-      else throw bad(std::string(lay.type >= 0 ? "type" : "species") + " must be type1 or type2, got \"" + excerpt(species, 40) + "\"");
+      if (species.size() == 5 && species.rfind("type", 0) == 0 && species[4] >= '1' && species[4] <= '8')
+        g.type = species[4] - '0';
+      else
+        throw bad(std::string(lay.type >= 0 ? "type" : "species") + " must be type1 to type8, got \"" +
+                  excerpt(species, 40) + "\"");
       const std::string& shape = col[lay.shape];
-      if (shape == "disk") g.shape = Shape::Disk;
-      else if (shape == "triangle") g.shape = Shape::Triangle;
-      else throw bad("shape must be disk or triangle, got \"" + excerpt(shape, 40) + "\"");
+      const int sides = shape_sides(shape);
+      if (sides < 0)
+        throw bad("shape must be disk, triangle, square, pentagon, hexagon, heptagon, octagon or polygon3 to polygon8, "
+                  "got \"" + excerpt(shape, 40) + "\"");
+      if (sides > 100 && (lay.vertex_x < 0 || lay.vertex_y < 0))
+        throw bad("shape " + shape + " needs the columns vertex_x:R:8 and vertex_y:R:8");
       auto num = [&](int c) {
         try {
           std::size_t used = 0;
@@ -262,6 +288,22 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       g.x_d = bounded(lay.pos, limits::kPosition_d, "x, d");
       g.y_d = bounded(lay.pos + 1, limits::kPosition_d, "y, d");
       g.mu = bounded(lay.mu, limits::kDipole, "mu");
+      // The size: the radius column (the circumradius; the paper's grains when absent).
+      if (sides > 100) {
+        std::vector<geometry::Vec2> v;
+        for (int j = 0; j < sides - 100; ++j)
+          v.push_back({bounded(lay.vertex_x + j, limits::kPosition_d, "vertex x, d"),
+                       bounded(lay.vertex_y + j, limits::kPosition_d, "vertex y, d")});
+        const std::string problem = polygon_problem(v);
+        if (!problem.empty()) throw bad("the vertices of " + shape + " " + problem);
+        g.shape = Shape::polygon(v);
+      } else {
+        g.shape = sides == 0 ? Shape::disk() : Shape::regular(sides);
+      }
+      if (lay.radius >= 0 && sides < 100) {
+        const double r = bounded(lay.radius, limits::kGrainRadius_d, "radius, d");
+        if (r != g.shape.circumradius_d()) g.shape = sides == 0 ? Shape::disk(2 * r) : Shape::regular_circumradius(sides, r);
+      }
       if (lay.velo >= 0)
         g.vx_dps = bounded(lay.velo, limits::kVelocity_dps, "vx, d/s"),
         g.vy_dps = bounded(lay.velo + 1, limits::kVelocity_dps, "vy, d/s");

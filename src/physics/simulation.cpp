@@ -2,7 +2,10 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include "core/clock.hpp"
@@ -35,7 +38,9 @@ int grain_of(const b2Fixture* f) {
 }
 
 // Box2D mixes the friction of two fixtures as sqrt(f1 f2) and restitution as the maximum;
-// this listener sets each new contact's coefficients to the configured pair values instead.
+// this listener sets each new contact's coefficients to the configured values instead: the
+// wall's for a grain-wall contact; for two grains of one type that type's, for two types
+// Box2D's own mixing of theirs (sqrt(f_a f_b), max(e_a, e_b)).
 //
 // Restitution belongs to the impact: the step in which two grains start touching. A contact
 // that was already touching the step before gets restitution 0. Otherwise a resting contact
@@ -44,18 +49,56 @@ int grain_of(const b2Fixture* f) {
 class ContactMaterials : public b2ContactListener {
  public:
   ContactMaterials(const SceneConfig& c) : c_(c) {}
+  // Each grain's type index (0-based), and each type's grain-grain friction and restitution.
+  std::vector<int> type_of_grain;
+  std::vector<double> friction, restitution;
   void BeginContact(b2Contact* contact) override {
-    contact->SetFriction(static_cast<float>(is_wall(contact) ? c_.wall_friction : c_.grain_friction));
-    contact->SetRestitution(static_cast<float>(is_wall(contact) ? c_.wall_restitution : c_.grain_restitution));
+    const int a = grain_of(contact->GetFixtureA()), b = grain_of(contact->GetFixtureB());
+    if (a < 0 || b < 0) {
+      contact->SetFriction(static_cast<float>(c_.wall_friction));
+      contact->SetRestitution(static_cast<float>(c_.wall_restitution));
+      return;
+    }
+    const int ta = type_of_grain[static_cast<std::size_t>(a)], tb = type_of_grain[static_cast<std::size_t>(b)];
+    const double fa = friction[static_cast<std::size_t>(ta)], fb = friction[static_cast<std::size_t>(tb)];
+    const double ea = restitution[static_cast<std::size_t>(ta)], eb = restitution[static_cast<std::size_t>(tb)];
+    contact->SetFriction(static_cast<float>(fa == fb ? fa : std::sqrt(fa * fb)));
+    contact->SetRestitution(static_cast<float>(std::max(ea, eb)));
   }
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override {
     if (c_.restitution_at_impact_only && old_manifold->pointCount > 0) contact->SetRestitution(0.0f);
   }
 
  private:
-  static bool is_wall(const b2Contact* c) { return grain_of(c->GetFixtureA()) < 0 || grain_of(c->GetFixtureB()) < 0; }
   const SceneConfig& c_;
 };
+
+// One Box2D shape per grain type. Box2D rounds every polygon by a skin of b2_polygonRadius
+// (0.01 m): with "shrunk" the polygon's outline is moved 0.01 d inward (a regular polygon is
+// scaled about its centre) so that polygon plus skin touches where the true faces are (the
+// vertices end rounded, 0.01 d inside the true corners).
+struct TypeShape {
+  b2CircleShape disk;
+  b2PolygonShape polygon;
+  bool is_disk = true;
+  const b2Shape* shape() const { return is_disk ? static_cast<const b2Shape*>(&disk) : &polygon; }
+};
+
+TypeShape box2d_shape(const Shape& s, PolygonSkin skin) {
+  TypeShape t;
+  t.is_disk = s.is_disk();
+  if (s.is_disk()) {
+    t.disk.m_radius = static_cast<float>(s.circumradius_d());
+    return t;
+  }
+  std::array<geometry::Vec2, kMaxPolygonVertices> v{};
+  if (skin == PolygonSkin::Shrunk) v = geometry::inset_vertices(s, b2_polygonRadius);
+  else geometry::world_vertices(s, 0, 0, 0, v);
+  b2Vec2 p[kMaxPolygonVertices];
+  for (int j = 0; j < s.sides(); ++j) p[j].Set(static_cast<float>(v[static_cast<std::size_t>(j)].x), static_cast<float>(v[static_cast<std::size_t>(j)].y));
+  t.polygon.Set(p, s.sides());
+  return t;
+}
 }  // namespace
 
 struct Simulation::World {
@@ -63,6 +106,7 @@ struct Simulation::World {
   b2World world;
   ContactMaterials materials;
   std::vector<b2Body*> bodies;  // one per grain, same order as State::grains
+  std::vector<Propulsion> propulsion;  // per type index
 };
 
 Simulation::Simulation(const SceneConfig& config, const State& initial)
@@ -94,29 +138,28 @@ Simulation::Simulation(const SceneConfig& config, const State& initial)
   // bodies joined by a joint collide, and grains must collide with the wall.
   b2Body* base = w.CreateBody(&ground_def);
 
-  b2CircleShape disk;
-  disk.m_radius = static_cast<float>(geometry::kDiskRadius_d);
-  b2PolygonShape triangle;
-  {
-    // Box2D rounds every polygon by a skin of b2_polygonRadius (0.01 m): with "shrunk" the
-    // polygon is scaled about its centroid so that polygon plus skin touches where the
-    // triangle's faces are (the vertices end rounded, 0.01 d inside the true corners).
-    const double scale = config_.polygon_skin == PolygonSkin::Shrunk
-                             ? (geometry::kTriangleInradius_d - b2_polygonRadius) / geometry::kTriangleInradius_d
-                             : 1.0;
-    const auto v = geometry::triangle_vertices(0, 0, 0);
-    b2Vec2 p[3];
-    for (int j = 0; j < 3; ++j) p[j].Set(static_cast<float>(scale * v[j].x), static_cast<float>(scale * v[j].y));
-    triangle.Set(p, 3);
+  // The grains' types: a grain of a type outside the scene's list (a state read from a file)
+  // takes the last type's materials.
+  const std::vector<GrainType> types = config_.grain_types();
+  for (const GrainType& t : types) {
+    world_->materials.friction.push_back(t.friction);
+    world_->materials.restitution.push_back(t.restitution);
+    world_->propulsion.push_back(t.propulsion);
   }
-  // A shrunk triangle keeps the true triangle's mass and moment of inertia (Box2D's polygon
-  // mass ignores the skin, so it would otherwise be 5% lighter).
-  b2MassData true_triangle_mass;
-  true_triangle_mass.mass = static_cast<float>(units::kGrainMass_kg);
-  true_triangle_mass.center.SetZero();
-  true_triangle_mass.I = static_cast<float>(units::kGrainMass_kg * geometry::inertia_per_mass_d2(Shape::Triangle));
+  auto type_index = [&](const Grain& g) { return std::clamp(g.type, 1, static_cast<int>(types.size())) - 1; };
+  // The Box2D shape of each distinct outline (states may carry shapes of their own); a deque
+  // keeps the shapes handed out in place.
+  std::deque<std::pair<Shape, TypeShape>> shapes;
+  auto shape_for = [&](const Shape& s) -> const b2Shape* {
+    for (const auto& [k, v] : shapes)
+      if (k == s) return v.shape();
+    shapes.emplace_back(s, box2d_shape(s, config_.polygon_skin));
+    return shapes.back().second.shape();
+  };
   for (std::size_t i = 0; i < state_.grains.size(); ++i) {
     const Grain& g = state_.grains[i];
+    const int t = type_index(g);
+    world_->materials.type_of_grain.push_back(t);
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
     bd.position.Set(static_cast<float>(g.x_d), static_cast<float>(g.y_d));
@@ -127,13 +170,21 @@ Simulation::Simulation(const SceneConfig& config, const State& initial)
     bd.userData.pointer = i + 1;
     b2Body* body = w.CreateBody(&bd);
     b2FixtureDef fd;
-    fd.shape = g.shape == Shape::Disk ? static_cast<b2Shape*>(&disk) : static_cast<b2Shape*>(&triangle);
-    fd.density = static_cast<float>(units::kArealDensity_kgpm2);
-    fd.friction = static_cast<float>(config_.grain_friction);
-    fd.restitution = static_cast<float>(config_.grain_restitution);
+    fd.shape = shape_for(g.shape);
+    fd.density = static_cast<float>(g.density_kgpm2);
+    fd.friction = static_cast<float>(types[static_cast<std::size_t>(t)].friction);
+    fd.restitution = static_cast<float>(types[static_cast<std::size_t>(t)].restitution);
     fd.restitutionThreshold = static_cast<float>(config_.restitution_threshold_mps);
     body->CreateFixture(&fd);
-    if (g.shape == Shape::Triangle && config_.polygon_skin == PolygonSkin::Shrunk) body->SetMassData(&true_triangle_mass);
+    if (g.shape.is_polygon() && config_.polygon_skin == PolygonSkin::Shrunk) {
+      // A shrunk polygon keeps the true polygon's mass and moment of inertia (Box2D's polygon
+      // mass ignores the skin, so it would otherwise be lighter: 5% for the triangle).
+      b2MassData true_mass;
+      true_mass.mass = static_cast<float>(g.mass_kg());
+      true_mass.center.SetZero();
+      true_mass.I = static_cast<float>(g.mass_kg() * g.shape.inertia_per_mass_d2());
+      body->SetMassData(&true_mass);
+    }
     world_->bodies.push_back(body);
     if (g.mu != 0 && config_.magnetic_prefactor != 0) dipole_grains_.push_back(static_cast<int>(i));
   }
@@ -145,12 +196,14 @@ Simulation::Simulation(const SceneConfig& config, const State& initial)
   if (config_.base_friction == BaseFriction::Coulomb && nu > 0) {
     for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
       b2Body* body = world_->bodies[i];
+      const Grain& g = state_.grains[i];
       // Coulomb friction with the base: a velocity constraint to the static ground whose
       // force is capped at nu m g and torque at nu m g <|r|> (docs/model.md).
+      const double weight_N = g.mass_kg() * config_.gravity_mps2;
       b2FrictionJointDef jd;
       jd.Initialize(base, body, body->GetWorldCenter());
-      jd.maxForce = static_cast<float>(nu * config_.weight_N());
-      jd.maxTorque = static_cast<float>(nu * config_.weight_N() * geometry::mean_radius_d(state_.grains[i].shape));
+      jd.maxForce = static_cast<float>(nu * weight_N);
+      jd.maxTorque = static_cast<float>(nu * weight_N * g.shape.mean_radius_d());
       w.CreateJoint(&jd);
     }
   }
@@ -218,8 +271,9 @@ void Simulation::apply_seed_friction() {
   // the velocities after this step's impulse, as the authors' program does.
   const double nu = config_.base_friction_coefficient;
   const double threshold_mps = nu * config_.gravity_mps2 * config_.dt_s;
-  const double f_N = nu * config_.weight_N();
-  for (b2Body* b : world_->bodies) {
+  for (std::size_t i = 0; i < world_->bodies.size(); ++i) {
+    b2Body* b = world_->bodies[i];
+    const double f_N = nu * (state_.grains[i].mass_kg() * config_.gravity_mps2);  // nu m g
     const b2Vec2 v = b->GetLinearVelocity();
     const double speed = v.Length();
     if (speed > threshold_mps) {
@@ -239,8 +293,9 @@ void Simulation::apply_propulsion() {
     b2Body* b = world_->bodies[i];
     const Grain& g = state_.grains[i];
     const double angle = config_.frame == PropulsionFrame::Body ? g.angle_rad : config_.lab_direction_rad;
-    const bool reverse = g.type == 1 ? config_.reverse_type1 : config_.reverse_type2;
-    const double s = reverse ? -j_Ns : j_Ns;
+    const Propulsion p = world_->propulsion[static_cast<std::size_t>(world_->materials.type_of_grain[i])];
+    if (p == Propulsion::Off) continue;
+    const double s = p == Propulsion::Backward ? -j_Ns : j_Ns;
     b->ApplyLinearImpulseToCenter(b2Vec2(static_cast<float>(s * std::cos(angle)), static_cast<float>(s * std::sin(angle))), true);
   }
 }

@@ -67,8 +67,8 @@ void check_rows(const Doubles& a, py::ssize_t n, int cols, const char* name) {
 Shape shape_from(const py::handle& h, std::size_t row) {
   if (py::isinstance<py::str>(h)) {
     const std::string s = py::str(h);
-    if (s == "disk" || s == "D") return Shape::Disk;
-    if (s == "triangle" || s == "T") return Shape::Triangle;
+    if (s == "disk" || s == "D") return Shape::disk();
+    if (s == "triangle" || s == "T") return Shape::triangle();
   }
   throw InputError("State: shapes: row " + std::to_string(row) + ": expected \"disk\" or \"triangle\" (got " +
                    excerpt(one_line(py::str(py::repr(h)).cast<std::string>()), 40) + ")");
@@ -113,7 +113,7 @@ State state_from_arrays(const Doubles& positions_d, const Ints& types, const py:
     if (t != 1 && t != 2)
       throw InputError("State: types: row " + std::to_string(i) + ": expected 1 or 2 (got " + std::to_string(t) + ")");
     g.type = static_cast<int>(t);
-    g.shape = shapes.is_none() ? Shape::Disk : shape_from(shape_seq[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
+    g.shape = shapes.is_none() ? Shape::disk() : shape_from(shape_seq[static_cast<std::size_t>(i)], static_cast<std::size_t>(i));
     g.x_d = positions_d.at(i, 0), g.y_d = positions_d.at(i, 1);
     g.angle_rad = angles ? angles->at(i) : 0.0;
     g.mu = mus ? mus->at(i) : (g.type == 1 ? 1.0 : -1.0);

@@ -1,5 +1,6 @@
 #include "render/captions.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/number_text.hpp"
@@ -7,6 +8,16 @@
 namespace mg::render {
 
 std::string scene_title(const SceneConfig& c) {
+  if (!c.types.empty()) {
+    // [[types]]: each type's name and moment ("squares +2μ₂ · disks −μ₂   N = 300").
+    std::string t;
+    for (const GrainType& g : c.grain_types()) {
+      const double m = std::abs(g.moment);
+      t += (t.empty() ? "" : " · ") + g.name + " " +
+           (g.moment == 0 ? std::string("0") : (g.moment > 0 ? "+" : "−") + (m == 1 ? std::string() : ratio_text(m))) + "μ₂";
+    }
+    return t + "   N = " + std::to_string(c.total_grains());
+  }
   return c.mixture + "   μ₁/μ₂ = " + ratio_text(c.dipole_ratio) + "   φ₁/φ₂ = " + ratio_text(c.mix_ratio) +
          "   N = " + std::to_string(c.total_grains());
 }

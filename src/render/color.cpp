@@ -1,6 +1,7 @@
 #include "render/color.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -43,7 +44,15 @@ Rgba darker(const Rgba& c, float factor) {
 
 namespace palette {
 
-Rgba type_color(int type) { return type == 1 ? from_hex("#0072B2") : from_hex("#D55E00"); }
+Rgba type_color(int type) {
+  // Okabe and Ito's eight colours, told apart in every common colour-vision deficiency:
+  // blue and vermillion first (the paper's two types), then bluish green, reddish purple,
+  // orange, sky blue, yellow and black.
+  static const std::array<Rgba, kTypeColors> colors = {
+      from_hex("#0072B2"), from_hex("#D55E00"), from_hex("#009E73"), from_hex("#CC79A7"),
+      from_hex("#E69F00"), from_hex("#56B4E9"), from_hex("#F0E442"), from_hex("#000000")};
+  return colors[static_cast<std::size_t>(std::clamp(type, 1, kTypeColors) - 1)];
+}
 
 Rgba cluster_color(int slot) {
   // No blue and no orange (the type colours' hues), ordered so that neighbouring slots

@@ -24,7 +24,10 @@ Rgba mix(const Rgba& a, const Rgba& b, float t);
 Rgba darker(const Rgba& c, float factor);
 
 namespace palette {
-// Okabe & Ito's colour-blind-safe pair for the two dipole types: blue and vermillion.
+// Okabe & Ito's eight colour-blind-safe colours, one per grain type (1..8; scene/config.hpp's
+// kMaxGrainTypes): blue and vermillion for the paper's two types, then bluish green, reddish
+// purple, orange, sky blue, yellow, black. Types outside 1..8 take the nearest end.
+inline constexpr int kTypeColors = 8;
 Rgba type_color(int type);
 // Clusters of two or more grains, by slot (clusters sorted by size: slot 0 = largest).
 // Twelve colours from Okabe-Ito's and Tol's families with no blue and no orange, so that no

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "core/number_text.hpp"
 #include "render/grain_colors.hpp"
+#include "render/polygon_grain.hpp"
 #include "scene/geometry.hpp"
 
 namespace mg::render {
@@ -19,7 +21,7 @@ TextStyle label_style(float text_px) {
 }
 
 // A grain-shaped swatch centred at (cx, cy) with the given diameter-ish size.
-void add_swatch(DrawList& out, Shape shape, const Rgba& fill, float cx, float cy, float size_px,
+void add_swatch(DrawList& out, const Shape& shape, const Rgba& fill, float cx, float cy, float size_px,
                 float marker, bool heading = false) {
   GrainInstance g;
   g.x_px = cx;
@@ -29,9 +31,13 @@ void add_swatch(DrawList& out, Shape shape, const Rgba& fill, float cx, float cy
   g.outline_px = std::max(0.8f, 0.06f * size_px);
   g.marker = size_px >= 10 ? marker : 0;
   g.heading = size_px >= 10 && heading ? 1.0f : 0.0f;
-  if (shape == Shape::Disk) {
+  if (shape.is_disk()) {
     g.size_px = 0.5f * size_px;
     out.add_disk(g);
+  } else if (shape.sides() > 3 || !shape.is_regular()) {
+    // Vertex 0 up, at the size of a unit grain of its area.
+    g.angle_rad = static_cast<float>(-units::kPi / 2);
+    add_polygon_grain(out, shape, g, size_px / shape.equal_area_diameter_d());
   } else {
     // Vertex 0 up; the triangle's circumradius matches its area to a disk of size_px.
     g.size_px = static_cast<float>(geometry::kTriangleCircumradius_d) * size_px;
@@ -39,6 +45,16 @@ void add_swatch(DrawList& out, Shape shape, const Rgba& fill, float cx, float cy
     g.angle_rad = static_cast<float>(-units::kPi / 2);
     out.add_triangle(g);
   }
+}
+
+// "type 1  +μ₁" and "type 2  −μ₂" for the paper's two types (type 1 not negative, type 2 not
+// positive: dipoles switched off keep the paper's key); otherwise the type's moment in units of mu_2 ("type 3  +2μ₂", "type 4  no dipole").
+bool papers_sign(int type, double mu) { return (type == 1 && mu >= 0) || (type == 2 && mu <= 0); }
+std::string type_label(int type, double mu) {
+  if (papers_sign(type, mu)) return type == 1 ? "type 1  +μ₁" : "type 2  −μ₂";
+  const std::string t = "type " + std::to_string(type) + "  ";
+  if (mu == 0) return t + "no dipole";
+  return t + (mu > 0 ? "+" : "−") + (std::abs(mu) == 1 ? std::string() : ratio_text(std::abs(mu))) + "μ₂";
 }
 
 std::string count_text(int n, const char* one, const char* many) {
@@ -73,33 +89,44 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
 
   switch (options.color) {
     case ColorMode::Type: {
-      for (int type : {1, 2}) {
-        int disks = 0, triangles = 0;
-        for (const Grain& g : s.grains)
-          if (g.type == type) (g.shape == Shape::Disk ? disks : triangles)++;
+      int n_types = 2;
+      for (const Grain& g : s.grains) n_types = std::max(n_types, g.type);
+      for (int type = 1; type <= n_types; ++type) {
+        // The shapes of this type, each with its count, disks first (then by sides and size).
+        std::vector<std::pair<Shape, int>> shapes;
+        double mu = 0;
+        for (const Grain& g : s.grains) {
+          if (g.type != type) continue;
+          if (mu == 0) mu = g.mu;
+          auto it = std::find_if(shapes.begin(), shapes.end(), [&](const auto& e) { return e.first == g.shape; });
+          if (it == shapes.end()) shapes.push_back({g.shape, 1});
+          else ++it->second;
+        }
         // Without counts (a panel's shared key, given a grain of each type and shape present)
         // the shapes are shown, not numbered.
-        if (disks + triangles == 0) continue;
-        std::vector<Shape> shapes;
-        if (disks) shapes.push_back(Shape::Disk);
-        if (triangles) shapes.push_back(Shape::Triangle);
-        const double mu = type == 1 ? 1 : -1;
-        auto counted = [](int n, const char* one, const char* many) {
-          return std::to_string(n) + " " + (n == 1 ? one : many);
-        };
-        std::string label = type == 1 ? "type 1  +μ₁" : "type 2  −μ₂";
+        if (shapes.empty()) continue;
+        std::stable_sort(shapes.begin(), shapes.end(), [](const auto& a, const auto& b) {
+          return a.first.sides() != b.first.sides() ? a.first.sides() < b.first.sides()
+                                                    : a.first.circumradius_d() < b.first.circumradius_d();
+        });
+        std::string label = type_label(type, mu);
         if (with_counts) {
           label += "   ";
-          if (disks) label += counted(disks, "disk", "disks");
-          if (disks && triangles) label += ", ";
-          if (triangles) label += counted(triangles, "triangle", "triangles");
+          for (std::size_t k = 0; k < shapes.size(); ++k) {
+            const std::string name = shape_name(shapes[k].first);
+            const bool named = name.rfind("polygon", 0) != 0;
+            label += (k ? ", " : "") + std::to_string(shapes[k].second) + " " +
+                     (named ? name : std::string("polygon")) + (shapes[k].second == 1 ? "" : "s");
+          }
         }
         const Rgba fill = palette::type_color(type);
+        const float sign = papers_sign(type, mu) ? (type == 1 ? 1.0f : -1.0f) : mu > 0 ? 1.0f : mu < 0 ? -1.0f : 0.0f;
         const float pitch = std::round(1.25f * swatch);
         row(pitch * static_cast<float>(shapes.size() - 1) + swatch, label, [&](float sx, float cy) {
           for (std::size_t k = 0; k < shapes.size(); ++k)
-            add_swatch(*out, shapes[k], fill, sx + static_cast<float>(k) * pitch + 0.5f * swatch, cy, swatch,
-                       options.dipole_markers ? static_cast<float>(mu > 0 ? 1 : -1) : 0.0f, options.headings);
+            add_swatch(*out, shapes[k].first, fill, sx + static_cast<float>(k) * pitch + 0.5f * swatch, cy, swatch,
+                       options.dipole_markers ? sign : 0.0f,
+                       options.headings);
         });
       }
       break;
@@ -112,12 +139,12 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
       row(4 * dot, counted ? count_text(clusters, "cluster", "clusters") : std::string("clusters"),
           [&](float sx, float cy) {
             for (int k = 0; k < 4; ++k)
-              add_swatch(*out, Shape::Disk, palette::cluster_color(k), sx + (k + 0.5f) * dot, cy,
+              add_swatch(*out, Shape::disk(), palette::cluster_color(k), sx + (k + 0.5f) * dot, cy,
                          0.92f * dot, 0);
           });
       row(4 * dot, counted ? count_text(monomers, "monomer", "monomers") : std::string("monomers"),
           [&](float sx, float cy) {
-            add_swatch(*out, Shape::Disk, palette::monomer_color(), sx + 0.5f * dot, cy, 0.92f * dot, 0);
+            add_swatch(*out, Shape::disk(), palette::monomer_color(), sx + 0.5f * dot, cy, 0.92f * dot, 0);
           });
       break;
     }

@@ -6,6 +6,7 @@
 
 #include "render/grain_colors.hpp"
 #include "render/legend.hpp"
+#include "render/polygon_grain.hpp"
 #include "scene/geometry.hpp"
 
 namespace mg::render {
@@ -75,12 +76,14 @@ void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
     inst.outline_px = outline_px;
     inst.marker = marks.signs ? static_cast<float>(g.mu > 0 ? 1 : g.mu < 0 ? -1 : 0) : 0.0f;
     inst.heading = marks.headings ? 1.0f : 0.0f;
-    if (g.shape == Shape::Disk) {
-      inst.size_px = static_cast<float>(geometry::kDiskRadius_d * scale);
+    if (g.shape.is_disk()) {
+      inst.size_px = static_cast<float>(g.shape.circumradius_d() * scale);
       out.add_disk(inst);
-    } else {
-      inst.size_px = static_cast<float>(geometry::kTriangleCircumradius_d * scale);
+    } else if (g.shape.is_regular() && g.shape.sides() == 3) {
+      inst.size_px = static_cast<float>(g.shape.circumradius_d() * scale);
       out.add_triangle(inst);
+    } else {
+      add_polygon_grain(out, g.shape, inst, scale);
     }
   }
 }

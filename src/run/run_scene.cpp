@@ -110,7 +110,9 @@ RunResult run_scene(const SceneConfig& config, const RunOptions& options) {
 std::string summary_json(const RunResult& r) {
   nlohmann::ordered_json j;
   j["magrains_version"] = MAGRAINS_VERSION;
-  j["mixture"] = r.config.mixture;
+  j["schema_version"] = kSummarySchemaVersion;
+  // With [[types]] the paper's mixture, mix_ratio and dipole_ratio mean nothing: "types".
+  j["mixture"] = r.config.types.empty() ? r.config.mixture : std::string("types");
   j["mix_ratio"] = r.config.mix_ratio;
   j["dipole_ratio"] = r.config.dipole_ratio;
   j["seed"] = r.config.seed;
@@ -118,6 +120,19 @@ std::string summary_json(const RunResult& r) {
   j["n_grains"] = r.final_state.grains.size();
   j["n_type1"] = r.config.n_type1();
   j["packing_fraction"] = r.config.packing_fraction();
+  nlohmann::ordered_json types = nlohmann::ordered_json::array();
+  int t = 0;
+  for (const GrainType& g : r.config.grain_types()) {
+    types.push_back({{"type", ++t},
+                     {"name", g.name},
+                     {"shape", shape_name(g.shape)},
+                     {"count", g.count},
+                     {"equal_area_diameter_d", g.shape.equal_area_diameter_d()},
+                     {"circumradius_d", g.shape.circumradius_d()},
+                     {"moment", g.moment},
+                     {"propulsion", std::string(propulsion_name(g.propulsion))}});
+  }
+  j["types"] = types;
   j["steps"] = r.final_state.step;
   j["simulated_time_s"] = r.final_state.time_s;
   j["stop_reason"] = physics::stop_reason_name(r.outcome.reason);

@@ -45,6 +45,11 @@ struct RunResult {
 
 RunResult run_scene(const SceneConfig& config, const RunOptions& options = {});
 
+// summary.json's layout (docs/schemas/summary.schema.json): 2 added schema_version, types and
+// the per-type analysis (n_by_type, mean_degree_by_type, contact_matrix); files without
+// schema_version are version 1.
+inline constexpr int kSummarySchemaVersion = 2;
+
 // The summary as JSON (every figure of the analysis, steps, time, stop reason, energies,
 // timings, wall seconds); run_folder.hpp adds the manifest of the folder's files.
 std::string summary_json(const RunResult& r);

@@ -14,6 +14,7 @@
 #include "core/text_file.hpp"
 #include "core/toml_file.hpp"
 #include "core/toml_schema.hpp"
+#include "scene/grain_types.hpp"
 #include "scene/limits.hpp"
 
 namespace mg {
@@ -37,11 +38,51 @@ std::string_view placement_name(Placement p) {
   return p == Placement::Clean ? "clean" : "authors";
 }
 
-Shape SceneConfig::shape_of_type(int type) const {
-  return mixture[type == 1 ? 0 : 1] == 'D' ? Shape::Disk : Shape::Triangle;
+std::vector<GrainType> SceneConfig::grain_types() const {
+  std::vector<GrainType> out;
+  if (types.empty()) {
+    const int n1 = n_type1();
+    for (int t = 1; t <= 2; ++t) {
+      GrainType g;
+      g.name = "type " + std::to_string(t);
+      g.count = t == 1 ? n1 : total_grains() - n1;
+      g.shape = mixture[t == 1 ? 0 : 1] == 'D' ? Shape::disk() : Shape::triangle();
+      g.friction = grain_friction;
+      g.restitution = grain_restitution;
+      g.moment = t == 1 ? dipole_ratio : -dipole_type2;
+      g.propulsion = (t == 1 ? reverse_type1 : reverse_type2) ? Propulsion::Backward : Propulsion::Forward;
+      out.push_back(g);
+    }
+    return out;
+  }
+  std::vector<double> fractions;
+  for (const TypeSpec& t : types) fractions.push_back(t.fraction);
+  const bool by_fraction = types.front().fraction > 0;
+  const std::vector<int> shares = by_fraction ? grain_types::counts_from_fractions(fractions, n_grains) : std::vector<int>{};
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    const TypeSpec& t = types[i];
+    GrainType g;
+    g.name = t.name;
+    if (!grains.empty()) {
+      for (const GrainSpec& s : grains) g.count += s.type == static_cast<int>(i) + 1;
+    } else {
+      g.count = by_fraction ? shares[i] : t.count;
+    }
+    g.shape = shape_of(t);
+    g.density_kgpm2 = t.density_kgpm2;
+    g.friction = t.friction;
+    g.restitution = t.restitution;
+    g.moment = t.moment;
+    g.propulsion = t.propulsion;
+    out.push_back(g);
+  }
+  return out;
 }
+
+Shape SceneConfig::shape_of_type(int type) const { return grain_types()[static_cast<std::size_t>(type - 1)].shape; }
 double SceneConfig::signed_dipole_of_type(int type) const {
-  return type == 1 ? dipole_ratio : -dipole_type2;
+  if (types.empty()) return type == 1 ? dipole_ratio : -dipole_type2;
+  return types[static_cast<std::size_t>(type - 1)].moment;
 }
 int SceneConfig::n_type1() const {
   if (!grains.empty()) {
@@ -49,18 +90,22 @@ int SceneConfig::n_type1() const {
     for (const auto& g : grains) n += g.type == 1;
     return n;
   }
+  if (!types.empty()) return grain_types().front().count;
   return static_cast<int>(std::lround(n_grains * mix_ratio / (1.0 + mix_ratio)));
 }
 Arena SceneConfig::arena() const { return Arena{arena_sides, arena_diameter_d / 2.0}; }
 double SceneConfig::weight_N() const { return units::kGrainMass_kg * gravity_mps2; }
 double SceneConfig::packing_fraction() const {
-  return total_grains() * units::kGrainArea_m2 / arena().area_d2();
+  if (types.empty()) return total_grains() * units::kGrainArea_m2 / arena().area_d2();
+  double area = 0;
+  for (const GrainType& t : grain_types()) area += t.count * t.shape.area_d2();
+  return area / arena().area_d2();
 }
 bool SceneConfig::has_dipoles() const {
   if (magnetic_prefactor == 0) return false;
-  const int n1 = n_type1(), n2 = total_grains() - n1;
   // A force needs two grains with dipoles.
-  const int with_dipole = (dipole_ratio != 0 ? n1 : 0) + (dipole_type2 != 0 ? n2 : 0);
+  int with_dipole = 0;
+  for (const GrainType& t : grain_types()) with_dipole += t.moment != 0 ? t.count : 0;
   return with_dipole >= 2;
 }
 
@@ -90,7 +135,11 @@ struct Field {
   std::string key;  // "section.name"
   std::function<void(SceneConfig&, const toml::node&, const Origin&)> read;
   std::function<std::string(const SceneConfig&)> write;
+  std::function<bool(const SceneConfig&)> omit = nullptr;  // to_toml leaves the key out when true
 };
+
+// The paper's two-type keys, which [[types]] replaces (to_toml leaves them out beside it).
+bool has_type_list(const SceneConfig& c) { return !c.types.empty(); }
 
 // A number within `b`: every number of a scene reaches Box2D as a float (limits.hpp; a finite
 // double within a bound is finite as a float, every bound being far below FLT_MAX).
@@ -147,14 +196,20 @@ const std::vector<Field>& fields() {
                    const std::vector<std::string> mixtures(kMixtures.begin(), kMixtures.end());
                    c.mixture = o.value("scene.mixture", n).one_of(mixtures);
                  },
-                 [](const C& c) { return quote(c.mixture); }});
+                 [](const C& c) { return quote(c.mixture); }, has_type_list});
     Field n_grains = integer("scene.n_grains", &C::n_grains, static_cast<std::int64_t>(limits::kGrainCount.lo),
                              static_cast<std::int64_t>(limits::kGrainCount.hi));
     n_grains.write = [](const C& c) { return std::to_string(c.total_grains()); };  // [[grains]]: their count
+    n_grains.omit = [](const C& c) { return c.target_packing_fraction > 0; };     // N follows from phi
     f.push_back(n_grains);
     f.push_back(real("scene.mix_ratio", &C::mix_ratio, 0, 1e6, true));
+    f.back().omit = has_type_list;
     f.push_back(real("scene.dipole_ratio", &C::dipole_ratio, limits::kDipole));
+    f.back().omit = has_type_list;
     f.push_back(real("scene.dipole_type2", &C::dipole_type2, limits::kDipole));
+    f.back().omit = has_type_list;
+    f.push_back(real("scene.packing_fraction", &C::target_packing_fraction, 0, 0.9, true));
+    f.back().omit = [](const C& c) { return c.target_packing_fraction == 0; };
     f.push_back(integer("scene.seed", &C::seed, 0, std::int64_t{1} << 62));
     f.push_back(integer("scene.arena_sides", &C::arena_sides, static_cast<std::int64_t>(limits::kArenaSides.lo),
                         static_cast<std::int64_t>(limits::kArenaSides.hi)));
@@ -188,7 +243,9 @@ const std::vector<Field>& fields() {
     f.push_back(integer("propulsion.period_steps", &C::period_steps, 1, 1000000));
     f.push_back(real("propulsion.t_off_s", &C::t_off_s, 0, 1e6));
     f.push_back(boolean("propulsion.reverse_type1", &C::reverse_type1));
+    f.back().omit = has_type_list;
     f.push_back(boolean("propulsion.reverse_type2", &C::reverse_type2));
+    f.back().omit = has_type_list;
     f.push_back(choice("propulsion.frame", &C::frame,
                        {{"body", PropulsionFrame::Body}, {"lab", PropulsionFrame::Lab}}));
     f.push_back(real("propulsion.lab_direction_rad", &C::lab_direction_rad, -10, 10));
@@ -219,7 +276,9 @@ const GrainKey kGrainKeys[] = {
     {"omega_radps", &GrainSpec::omega_radps, limits::kAngularVelocity_radps, false},
 };
 
-void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
+// `max_type`: 2 for the paper's types, kMaxGrainTypes beside [[types]] (then checked against
+// their number once they are read).
+void read_grains(SceneConfig& c, const toml::node& n, const Origin& o, int max_type) {
   const auto* arr = n.as_array();
   if (!arr || !arr->is_array_of_tables()) o.value("grains", n).fail_got("must be an array of tables ([[grains]])");
   if (static_cast<double>(arr->size()) > limits::kGrainCount.hi)
@@ -235,7 +294,8 @@ void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
       const std::string_view name = k.str();
       if (name == "type") {
         auto ty = v.value_exact<std::int64_t>();
-        if (!ty || (*ty != 1 && *ty != 2)) o.value(key, v).fail_got("must be 1 or 2");
+        if (!ty || *ty < 1 || *ty > max_type)
+          o.value(key, v).fail_got(max_type == 2 ? "must be 1 or 2" : "must be >= 1 and <= " + std::to_string(max_type));
         g.type = static_cast<int>(*ty);
         continue;
       }
@@ -249,7 +309,7 @@ void read_grains(SceneConfig& c, const toml::node& n, const Origin& o) {
       }
       g.*(gk->member) = read_bounded(o, key, v, gk->bound);
     }
-    if (!t.contains("type")) fail(o, prefix + ".type", item, "missing (1 or 2)");
+    if (!t.contains("type")) fail(o, prefix + ".type", item, max_type == 2 ? "missing (1 or 2)" : "missing (a type of [[types]])");
     for (const GrainKey& gk : kGrainKeys)
       if (gk.required && !t.contains(gk.name))
         fail(o, prefix + "." + gk.name, item, "missing (the grain's centre, in grain diameters d)");
@@ -314,14 +374,22 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
   }
   SceneConfig c;
   const toml::node* n_grains_node = nullptr;
+  const toml::node* phi_node = nullptr;
+  std::set<std::string> present;
+  std::vector<const toml::node*> type_nodes;
+  const grain_types::AtFn at = [&](const std::string& key, const toml::node& n) { return origin.at(key, n); };
   for (auto&& [sk, sv] : root) {
     const std::string section(sk.str());
     if (section == "grains") {
-      read_grains(c, sv, origin);
+      read_grains(c, sv, origin, root.contains("types") ? kMaxGrainTypes : 2);
+      continue;
+    }
+    if (section == "types") {
+      grain_types::read_types(c, sv, at, type_nodes);
       continue;
     }
     if (!sections.count(section)) {
-      toml_unknown_section(origin.at(section, sv), section, "scene, physics, propulsion, stop, output, [[grains]]");
+      toml_unknown_section(origin.at(section, sv), section, "scene, physics, propulsion, stop, output, [[grains]], [[types]]");
     }
     const auto* table = sv.as_table();
     if (!table) origin.value(section, sv).fail_got("must be a table");
@@ -335,9 +403,15 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
         toml_unknown_key(origin.at(key, v), key, allowed, section);
       }
       it->second->read(c, v, origin);
+      present.insert(key);
       if (key == "scene.n_grains") n_grains_node = &v;
+      if (key == "scene.packing_fraction") phi_node = &v;
     }
   }
+  if (n_grains_node && phi_node)
+    fail(origin, "scene.packing_fraction", *phi_node, "conflicts with scene.n_grains (give one: N follows from phi)");
+  if (phi_node && !c.grains.empty())
+    fail(origin, "scene.packing_fraction", *phi_node, "conflicts with the [[grains]] listed (they set N)");
   if (!c.grains.empty()) {
     const int listed = static_cast<int>(c.grains.size());
     if (n_grains_node && c.n_grains != listed)
@@ -350,7 +424,15 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
   if (c.min_time_s > c.t_max_s)
     throw InputError(source + ": stop.min_time_s: must not exceed stop.t_max_s (" + fmt_double(c.min_time_s) +
                      " > " + fmt_double(c.t_max_s) + ")");
-  if (c.grains.empty()) {
+  grain_types::check_types(c, at, present, type_nodes, n_grains_node, phi_node, source);
+  if (c.types.empty() && phi_node) {
+    // N from phi with the paper's two types, both of area pi/4.
+    const double n = std::round(c.target_packing_fraction * c.arena().area_d2() / units::kGrainArea_m2);
+    if (n < limits::kGrainCount.lo || n > limits::kGrainCount.hi)
+      fail(origin, "scene.packing_fraction", *phi_node, "gives N = " + short_number_text(n) + " grains; N must be >= 1 and <= 5000");
+    c.n_grains = static_cast<int>(n);
+  }
+  if (c.grains.empty() && c.types.empty()) {
     const int n1 = c.n_type1();
     if (n1 < 0 || n1 > c.n_grains)
       throw InputError(source + ": scene.mix_ratio: gives no valid N_1 for n_grains = " + std::to_string(c.n_grains));
@@ -380,8 +462,10 @@ std::string to_toml(const SceneConfig& c) {
       os << (section.empty() ? "" : "\n") << "[" << s << "]\n";
       section = s;
     }
+    if (f.omit && f.omit(c)) continue;
     os << f.key.substr(s.size() + 1) << " = " << f.write(c) << "\n";
   }
+  os << grain_types::types_toml(c);
   for (const GrainSpec& g : c.grains) {
     os << "\n[[grains]]\ntype = " << g.type << "\nx_d = " << fmt_double(g.x_d) << "\ny_d = " << fmt_double(g.y_d)
        << "\nangle_rad = " << fmt_double(g.angle_rad) << "\nvx_dps = " << fmt_double(g.vx_dps)

@@ -29,11 +29,51 @@ std::string_view force_precision_name(ForcePrecision p);
 std::string_view propulsion_frame_name(PropulsionFrame f);
 std::string_view placement_name(Placement p);
 
+// A grain type's self-propulsion: along its body +x axis, along -x, or none.
+enum class Propulsion { Forward, Backward, Off };
+std::string_view propulsion_name(Propulsion p);  // "on", "backward", "off"
+
+// At most this many grain types: one colour each from a colour-blind-safe set (render).
+inline constexpr int kMaxGrainTypes = 8;
+
+// One [[types]] table as written (docs/model.md "Grain types"); keys types[i].<member>.
+struct TypeSpec {
+  std::string name;            // name: a display name (default "type <i+1>")
+  int count = 0;               // count: grains of this type (0 with fraction, or with [[grains]])
+  double fraction = 0;         // fraction: of N (0 when count is given)
+  int sides = 0;               // shape = "disk" (0) / a regular polygon's name, or sides = 3..8
+  std::vector<geometry::Vec2> vertices;  // vertices = [[x, y], ...]: a convex polygon, in d
+  double diameter_d = 0;       // diameter_d: equal-area diameter (disks and regular polygons: 1 by default)
+  double circumradius_d = 0;   // circumradius_d: the size as a circumradius instead (0: not given)
+  double density_kgpm2 = 1;    // density_kgpm2: areal density
+  double friction = 0.5;       // friction: grain-grain (default physics.grain_friction)
+  double restitution = 0.1;    // restitution: grain-grain (default physics.grain_restitution)
+  double moment = 1;           // moment: signed vertical dipole, in units of mu_2
+  Propulsion propulsion = Propulsion::Forward;  // propulsion: "on", "backward" or "off"
+  bool operator==(const TypeSpec&) const = default;
+};
+
+// A resolved grain type: from [[types]], or the paper's two from scene.mixture and its keys.
+struct GrainType {
+  std::string name;
+  int count = 0;
+  Shape shape;
+  double density_kgpm2 = 1;
+  double friction = 0.5, restitution = 0.1;
+  double moment = 1;  // signed, in units of mu_2
+  Propulsion propulsion = Propulsion::Forward;
+  double mass_kg() const { return density_kgpm2 * shape.area_d2(); }
+};
+
+// The outline a [[types]] table describes (its shape or sides or vertices, and its size).
+Shape shape_of(const TypeSpec& t);
+
 // An explicitly listed grain ([[grains]] in TOML).
 struct GrainSpec {
   int type = 1;
   double x_d = 0, y_d = 0, angle_rad = 0;
   double vx_dps = 0, vy_dps = 0, omega_radps = 0;
+  bool operator==(const GrainSpec&) const = default;
 };
 
 struct SceneConfig {
@@ -51,6 +91,8 @@ struct SceneConfig {
   int settle_steps = 0;         // scene.settle_steps: Box2D steps before t = 0 with no magnetic force,
                                 // no impulse and no base friction, to push overlaps apart (authors: 10)
   std::vector<GrainSpec> grains;  // [[grains]]: explicit grains instead of random placement
+  double target_packing_fraction = 0;  // scene.packing_fraction: N = round(phi A / sum f_i a_i) (0: not given)
+  std::vector<TypeSpec> types;  // [[types]]: the grain types (empty: the paper's two, from the keys above)
 
   // [physics]
   double dt_s = 0.001;              // physics.dt_s: time step
@@ -96,14 +138,21 @@ struct SceneConfig {
                                     // (100 = 0.1 s at dt = 1 ms); 0 = no series.csv
 
   // Derived quantities.
+  // The grain types, type t at index t - 1; grains 0..N_1-1 are type 1, the next N_2 type 2, ...
+  // Without [[types]]: two, from scene.mixture, mix_ratio, dipole_ratio, dipole_type2,
+  // propulsion.reverse_type1/2 and physics.grain_friction/restitution. Counts come from the
+  // [[grains]] when they are listed.
+  std::vector<GrainType> grain_types() const;
+  int type_count() const { return types.empty() ? 2 : static_cast<int>(types.size()); }
   Shape shape_of_type(int type) const;
-  double signed_dipole_of_type(int type) const;  // +mu_1/mu_2 for type 1, -dipole_type2 for type 2
+  double signed_dipole_of_type(int type) const;  // the type's moment: +mu_1/mu_2 for type 1, -dipole_type2 for type 2
   int n_type1() const;  // N_1 = round(N r / (1 + r)) for random placement; counted when explicit
   int total_grains() const { return grains.empty() ? n_grains : static_cast<int>(grains.size()); }
   Arena arena() const;
   double weight_N() const;  // F_w = m g with this scene's g
-  double packing_fraction() const;
+  double packing_fraction() const;  // sum N_i a_i / A
   bool has_dipoles() const;
+  bool operator==(const SceneConfig&) const = default;
 };
 
 // Parses and validates TOML text. `source` names it in messages (a file path, or "default").

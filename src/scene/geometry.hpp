@@ -3,18 +3,14 @@
 
 #include <array>
 #include <cmath>
-#include <cstdint>
-#include <string_view>
-
 #include "core/units.hpp"
+#include "scene/shape.hpp"
 
 namespace mg {
 
-enum class Shape : std::uint8_t { Disk, Triangle };
-
-std::string_view shape_name(Shape s);  // "disk" / "triangle"
-
 namespace geometry {
+// The paper's grains (docs/model.md "The facts"); Shape::disk() and Shape::triangle() carry
+// these numbers.
 inline constexpr double kDiskRadius_d = 0.5;
 // Equilateral triangle of the disk's area pi/4: side a = sqrt(pi / sqrt 3).
 inline const double kTriangleSide_d = std::sqrt(units::kPi / std::sqrt(3.0));      // 1.34677
@@ -28,26 +24,6 @@ inline const double kTriangleMeanRadius_d =
 // Moment of inertia per unit mass about the centroid, in d^2: disk r^2/2, triangle a^2/12.
 inline constexpr double kDiskInertiaPerMass_d2 = kDiskRadius_d * kDiskRadius_d / 2.0;
 inline const double kTriangleInertiaPerMass_d2 = kTriangleSide_d * kTriangleSide_d / 12.0;
-
-// Radius of the circle that encloses the shape, measured from its centroid.
-inline double bounding_radius_d(Shape s) {
-  return s == Shape::Disk ? kDiskRadius_d : kTriangleCircumradius_d;
-}
-inline double mean_radius_d(Shape s) {
-  return s == Shape::Disk ? kDiskMeanRadius_d : kTriangleMeanRadius_d;
-}
-inline double inertia_per_mass_d2(Shape s) {
-  return s == Shape::Disk ? kDiskInertiaPerMass_d2 : kTriangleInertiaPerMass_d2;
-}
-
-struct Vec2 {
-  double x = 0, y = 0;
-};
-
-// Triangle vertices in world coordinates for a grain at (x, y) with body angle `angle_rad`:
-// vertex j at R_c (cos(angle + 2 pi j / 3), sin(angle + 2 pi j / 3)); vertex 0 on body +x.
-std::array<Vec2, 3> triangle_vertices(double x_d, double y_d, double angle_rad);
-
 }  // namespace geometry
 
 // The platform: a regular polygon inscribed in a circle (docs/model.md: 40 sides, D = 45 d).

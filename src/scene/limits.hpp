@@ -22,6 +22,7 @@ inline constexpr Bound kPosition_d{-1000, 1000};      // grains.x_d, y_d, XYZ po
 inline constexpr Bound kAngle_rad{-1e6, 1e6};         // grains.angle_rad, XYZ angle (a run's turns add up)
 inline constexpr Bound kVelocity_dps{-1e6, 1e6};      // grains.vx_dps, vy_dps, XYZ velo
 inline constexpr Bound kAngularVelocity_radps{-1e6, 1e6};  // grains.omega_radps, XYZ omega
+inline constexpr Bound kGrainRadius_d{0, 100, true};  // XYZ radius (circumradius; types[i].circumradius_d)
 inline constexpr Bound kDipole{0, 100};               // scene.dipole_ratio, dipole_type2, XYZ |mu|
 inline constexpr Bound kTime_s{0, 1e7};               // stop.t_max_s, min_time_s, XYZ Time=
 inline constexpr Bound kTimeStep_s{1e-6, 0.01};       // physics.dt_s: below 1e-6 s a run takes forever

@@ -10,12 +10,21 @@
 namespace mg {
 namespace {
 
-Grain make_grain(const SceneConfig& c, int type) {
+Grain make_grain(const std::vector<GrainType>& types, int type) {
+  const GrainType& t = types[static_cast<std::size_t>(type - 1)];
   Grain g;
   g.type = type;
-  g.shape = c.shape_of_type(type);
-  g.mu = c.signed_dipole_of_type(type);
+  g.shape = t.shape;
+  g.density_kgpm2 = t.density_kgpm2;
+  g.mu = t.moment;
   return g;
+}
+
+// The type of grain i when the types come in order: the first N_1 type 1, the next N_2 type 2, ...
+std::vector<int> types_in_order(const std::vector<GrainType>& types) {
+  std::vector<int> out;
+  for (std::size_t t = 0; t < types.size(); ++t) out.insert(out.end(), static_cast<std::size_t>(types[t].count), static_cast<int>(t) + 1);
+  return out;
 }
 
 // Uniform grid of cells holding grain indices, for the overlap test of the placement.
@@ -46,13 +55,14 @@ class PlacementGrid {
 // The authors' start: centres uniform in the axis-aligned square of half-side 0.707107 R (R the
 // arena's circumradius) with no overlap test, angles uniform in [-pi, pi), drawn in the order
 // x, y, angle per grain, type 1 first. The settle steps of the simulation push overlaps apart.
-void place_like_the_authors(const SceneConfig& c, State& s) {
+void place_like_the_authors(const SceneConfig& c, const std::vector<GrainType>& types, State& s) {
   Rng rng(c.seed);
   const double h = kAuthorsSquareHalfSide_R * s.arena.circumradius_d;
-  const int n = c.n_grains, n1 = c.n_type1();
-  s.grains.reserve(n);
+  const std::vector<int> type_of = types_in_order(types);
+  const int n = static_cast<int>(type_of.size());
+  s.grains.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    Grain g = make_grain(c, i < n1 ? 1 : 2);
+    Grain g = make_grain(types, type_of[static_cast<std::size_t>(i)]);
     g.x_d = rng.uniform(-h, h);
     g.y_d = rng.uniform(-h, h);
     g.angle_rad = rng.uniform(-units::kPi, units::kPi);
@@ -65,10 +75,11 @@ void place_like_the_authors(const SceneConfig& c, State& s) {
 State initial_state(const SceneConfig& c) {
   State s;
   s.arena = c.arena();
+  const std::vector<GrainType> types = c.grain_types();
   if (!c.grains.empty()) {
     for (std::size_t i = 0; i < c.grains.size(); ++i) {
       const GrainSpec& spec = c.grains[i];
-      Grain g = make_grain(c, spec.type);
+      Grain g = make_grain(types, spec.type);
       g.x_d = spec.x_d, g.y_d = spec.y_d, g.angle_rad = spec.angle_rad;
       g.vx_dps = spec.vx_dps, g.vy_dps = spec.vy_dps, g.omega_radps = spec.omega_radps;
       if (!std::isfinite(g.x_d) || !std::isfinite(g.y_d) || s.arena.distance_inside_d(g.x_d, g.y_d) <= 0)
@@ -80,26 +91,29 @@ State initial_state(const SceneConfig& c) {
   }
 
   if (c.placement == Placement::Authors) {
-    place_like_the_authors(c, s);
+    place_like_the_authors(c, types, s);
     return s;
   }
-  const int n = c.n_grains, n1 = c.n_type1();
+  const std::vector<int> type_of = types_in_order(types);
+  const int n = static_cast<int>(type_of.size());
   Rng rng(c.seed);
-  const double rmax = std::max(geometry::bounding_radius_d(c.shape_of_type(1)),
-                               geometry::bounding_radius_d(c.shape_of_type(2)));
+  // The grid's cell holds the largest pair of bounding circles, so that a blocking grain is
+  // always in a neighbouring cell (each type's own circle is tested below).
+  double rmax = 0;
+  for (const GrainType& t : types) rmax = std::max(rmax, t.shape.circumradius_d());
   const double R = s.arena.circumradius_d;
   PlacementGrid grid(R, 2 * rmax + kPlacementGap_d);
-  s.grains.reserve(n);
+  s.grains.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    Grain g = make_grain(c, i < n1 ? 1 : 2);
-    const double r = geometry::bounding_radius_d(g.shape);
+    Grain g = make_grain(types, type_of[static_cast<std::size_t>(i)]);
+    const double r = g.shape.circumradius_d();
     bool placed = false;
     for (int attempt = 0; attempt < kPlacementTriesPerGrain && !placed; ++attempt) {
       const double x = rng.uniform(-R, R), y = rng.uniform(-R, R);
       if (s.arena.distance_inside_d(x, y) < r + kPlacementGap_d) continue;
       const bool blocked = grid.any_near(x, y, [&](int k) {
         const Grain& o = s.grains[k];
-        const double min = r + geometry::bounding_radius_d(o.shape) + kPlacementGap_d;
+        const double min = r + o.shape.circumradius_d() + kPlacementGap_d;
         const double dx = x - o.x_d, dy = y - o.y_d;
         return dx * dx + dy * dy < min * min;
       });

@@ -10,13 +10,15 @@
 namespace mg {
 
 struct Grain {
-  int type = 1;              // dipole type: 1 (dipole +mu_1 z) or 2 (dipole -mu_2 z)
-  Shape shape = Shape::Disk;
+  int type = 1;              // grain type, 1..8 (the paper's: 1 with dipole +mu_1 z, 2 with -mu_2 z)
+  Shape shape;               // outline in the body frame (default: the unit disk)
+  double density_kgpm2 = 1;  // areal density: mass = density x shape area
   double mu = 1.0;           // signed dipole in units of mu_2: +mu_1/mu_2 for type 1, -1 for type 2
   double x_d = 0, y_d = 0;   // centroid position, in d
   double angle_rad = 0;      // angle of the body +x axis (propulsion direction, vertex 0)
   double vx_dps = 0, vy_dps = 0;  // centroid velocity, in d/s
   double omega_radps = 0;    // angular velocity, in rad/s
+  double mass_kg() const { return density_kgpm2 * shape.area_d2(); }
 };
 
 struct State {

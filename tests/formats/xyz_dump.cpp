@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < s.grains.size(); ++i) {
       const mg::Grain& g = s.grains[i];
       j["grains"].push_back({{"type", g.type}, {"shape", std::string(mg::shape_name(g.shape))}, {"x_d", g.x_d}, {"y_d", g.y_d},
-                             {"angle_rad", g.angle_rad}, {"radius_d", mg::geometry::bounding_radius_d(g.shape)},
+                             {"angle_rad", g.angle_rad}, {"radius_d", g.shape.circumradius_d()},
                              {"mu", g.mu}, {"vx_dps", g.vx_dps}, {"vy_dps", g.vy_dps}, {"omega_radps", g.omega_radps},
                              {"cluster", labels.cluster[i]}, {"degree", labels.degree[i]}});
     }

@@ -24,7 +24,7 @@ inline Grain disk(double x, double y, int type) {
 }
 inline Grain triangle(double x, double y, double angle, int type) {
   Grain g = disk(x, y, type);
-  g.shape = Shape::Triangle;
+  g.shape = Shape::triangle();
   g.angle_rad = angle;
   return g;
 }

@@ -60,12 +60,14 @@ TEST(AnalysisJson, KeySetsAreExactlyTheDocumentedOnes) {
   for (const auto& [k, v] : j.items()) top.insert(k);
   for (const auto& [k, v] : j.at("clusters")[0].items()) cluster.insert(k);
   EXPECT_EQ(top, (std::set<std::string>{"grain_count", "n_type1", "n_type2", "edge_count", "mean_degree",
-                                        "mean_degree_type1", "mean_degree_type2", "mixed_contacts",
+                                        "mean_degree_type1", "mean_degree_type2", "n_by_type",
+                                        "mean_degree_by_type", "contact_matrix", "mixed_contacts",
                                         "same_type_contacts", "mean_strength", "degree_histogram",
                                         "cluster_count", "largest_cluster", "monomer_fraction", "dimer_fraction",
                                         "size_histogram", "shape_counts", "psi4", "psi6", "psi4_local",
                                         "psi6_local", "clusters"}));
-  EXPECT_EQ(cluster, (std::set<std::string>{"size", "n_type1", "n_type2", "contacts", "radius_of_gyration_d",
+  EXPECT_EQ(cluster, (std::set<std::string>{"size", "n_type1", "n_type2", "n_by_type", "contacts",
+                                            "radius_of_gyration_d",
                                             "asphericity", "shape", "max_degree", "branch_points", "long_arms",
                                             "backbone_grains", "side_branches", "psi4", "psi6", "psi4_local",
                                             "psi6_local"}));

@@ -12,7 +12,7 @@ namespace mg::analysis::test {
 inline Grain disk(double x, double y, int type = 1) {
   Grain g;
   g.type = type;
-  g.shape = Shape::Disk;
+  g.shape = Shape::disk();
   g.mu = type == 1 ? 1.0 : -1.0;
   g.x_d = x;
   g.y_d = y;
@@ -21,7 +21,7 @@ inline Grain disk(double x, double y, int type = 1) {
 
 inline Grain triangle(double x, double y, double angle, int type = 1) {
   Grain g = disk(x, y, type);
-  g.shape = Shape::Triangle;
+  g.shape = Shape::triangle();
   g.angle_rad = angle;
   return g;
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -71,7 +72,7 @@ TEST(AnalysisSurfaceGap, OverlapsGiveMinusPenetrationDepthWithin1e12) {
 TEST(AnalysisSurfaceGap, MatchesSampledBoundaryDistanceWithin1e3OnRandomPairs) {
   auto boundary = [](const Grain& g) {
     std::vector<geometry::Vec2> pts;
-    if (g.shape == Shape::Disk) {
+    if (g.shape == Shape::disk()) {
       const int m = 1000;
       for (int k = 0; k < m; ++k) {
         const double a = 2 * kPi * k / m;
@@ -79,7 +80,8 @@ TEST(AnalysisSurfaceGap, MatchesSampledBoundaryDistanceWithin1e3OnRandomPairs) {
       }
     } else {
       const int m = 400;
-      const auto v = geometry::triangle_vertices(g.x_d, g.y_d, g.angle_rad);
+      std::array<geometry::Vec2, kMaxPolygonVertices> v{};
+      geometry::world_vertices(g.shape, g.x_d, g.y_d, g.angle_rad, v);
       for (int e = 0; e < 3; ++e)
         for (int k = 0; k < m; ++k) {
           const double t = static_cast<double>(k) / m;

@@ -161,8 +161,8 @@ TEST(HardeningReaders, AFolderGivenAsConfigOrStateIsRefusedByName) {
 // the config ("default: sceen: unknown section"); the message now names the --set.
 TEST(HardeningReaders, UnknownSectionFromSetNamesTheSet) {
   EXPECT_EQ(input_error([] { mg::parse_config("", "default", {"sceen.n_grains=10"}); }),
-            "--set sceen.n_grains: sceen: unknown section (allowed: scene, physics, propulsion, stop, output, [[grains]])");
+            "--set sceen.n_grains: sceen: unknown section (allowed: scene, physics, propulsion, stop, output, [[grains]], [[types]])");
   // A section the file already has is still blamed on the file.
   EXPECT_EQ(input_error([] { mg::parse_config("[sceen]\nx = 1\n", "c.toml", {"sceen.n_grains=10"}); }),
-            "c.toml:1: sceen: unknown section (allowed: scene, physics, propulsion, stop, output, [[grains]])");
+            "c.toml:1: sceen: unknown section (allowed: scene, physics, propulsion, stop, output, [[grains]], [[types]])");
 }

@@ -31,7 +31,7 @@ TEST(XyzColumns, AnotherOrderWithForeignColumnsReadsTheSameState) {
   s.time_s = 0.5;
   s.step = 500;
   mg::Grain g;
-  g.type = 2, g.shape = mg::Shape::Triangle, g.mu = -1, g.x_d = 1.25, g.y_d = -0.5, g.angle_rad = 0.75;
+  g.type = 2, g.shape = mg::Shape::triangle(), g.mu = -1, g.x_d = 1.25, g.y_d = -0.5, g.angle_rad = 0.75;
   g.vx_dps = 0.125, g.vy_dps = -2, g.omega_radps = 3;
   s.grains = {g};
   std::ostringstream own;
@@ -96,7 +96,7 @@ TEST(XyzColumns, TypeColumnIsTheGrainTypeAndOldSpeciesFilesStillRead) {
   s.arena.sides = 40;
   s.arena.circumradius_d = 5;
   mg::Grain g;
-  g.type = 2, g.shape = mg::Shape::Disk, g.mu = -1;
+  g.type = 2, g.shape = mg::Shape::disk(), g.mu = -1;
   s.grains = {g};
   std::ostringstream own;
   mg::io::write_xyz_frame(own, s);
@@ -110,5 +110,5 @@ TEST(XyzColumns, TypeColumnIsTheGrainTypeAndOldSpeciesFilesStillRead) {
   EXPECT_EQ(mg::io::read_xyz_text(old, "old.xyz").grains.at(0).type, 2);
   EXPECT_EQ(message_of("1\nProperties=species:S:1:pos:R:3:type:S:1:shape:S:1:mu:R:1:angle:R:1" + kComment +
                        "type1 0 0 0 X disk -1 0\n"),
-            "s.xyz:3: type must be type1 or type2, got \"X\"");
+            "s.xyz:3: type must be type1 to type8, got \"X\"");
 }

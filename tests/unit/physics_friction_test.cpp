@@ -17,9 +17,9 @@ struct Slide {
   double distance_d, time_s;
 };
 // Runs one grain until it stops (speed 0) and returns how far and how long it slid.
-Slide slide(Shape shape, double v0) {
+Slide slide(const Shape& shape, double v0) {
   SceneConfig c = bare_scene();
-  c.mixture = shape == Shape::Disk ? "DD" : "TT";
+  c.mixture = shape == Shape::disk() ? "DD" : "TT";
   c.grains = {grain(1, 0, 0, v0, 0)};
   physics::Simulation sim(c, initial_state(c));
   while (sim.state().step < 100000) {
@@ -35,7 +35,7 @@ Slide slide(Shape shape, double v0) {
 // A disk sliding at v0 on the base stops after v0^2/(2 nu g) and v0/(nu g), within 1%.
 TEST(CoulombFriction, DiskSlidesV0SquaredOver2NuG) {
   for (double v0 : {1.0, 3.0}) {
-    const Slide s = slide(Shape::Disk, v0);
+    const Slide s = slide(Shape::disk(), v0);
     EXPECT_NEAR(s.distance_d, v0 * v0 / (2 * kA), 0.01 * v0 * v0 / (2 * kA)) << "v0 = " << v0;
     EXPECT_NEAR(s.time_s, v0 / kA, 0.01 * v0 / kA) << "v0 = " << v0;
   }
@@ -44,7 +44,7 @@ TEST(CoulombFriction, DiskSlidesV0SquaredOver2NuG) {
 // A triangle sliding at v0 stops after v0^2/(2 nu g) and v0/(nu g), within 1%.
 TEST(CoulombFriction, TriangleSlidesV0SquaredOver2NuG) {
   const double v0 = 2.0;
-  const Slide s = slide(Shape::Triangle, v0);
+  const Slide s = slide(Shape::triangle(), v0);
   EXPECT_NEAR(s.distance_d, v0 * v0 / (2 * kA), 0.01 * v0 * v0 / (2 * kA));
   EXPECT_NEAR(s.time_s, v0 / kA, 0.01 * v0 / kA);
 }
@@ -52,16 +52,16 @@ TEST(CoulombFriction, TriangleSlidesV0SquaredOver2NuG) {
 // A disk spinning at omega0 stops after I omega0 / (nu m g d/3) = 3 omega0 / (8 nu g), within 1%;
 // a triangle after I omega0 / (nu m g <|r|>) with I = m a^2/12, within 1%.
 TEST(CoulombFriction, SpinStopsAfterIOmegaOverFrictionTorque) {
-  for (Shape shape : {Shape::Disk, Shape::Triangle}) {
+  for (const Shape& shape : {Shape::disk(), Shape::triangle()}) {
     SceneConfig c = bare_scene();
-    c.mixture = shape == Shape::Disk ? "DD" : "TT";
+    c.mixture = shape == Shape::disk() ? "DD" : "TT";
     const double w0 = 10.0;
     c.grains = {grain(1, 0, 0, 0, 0, w0)};
     physics::Simulation sim(c, initial_state(c));
     while (std::abs(sim.state().grains[0].omega_radps) > 1e-9 && sim.state().step < 100000) sim.step();
     const double m = units::kGrainMass_kg;
-    const double I = m * geometry::inertia_per_mass_d2(shape);
-    const double expected = I * w0 / (kNu * m * units::kG_mps2 * geometry::mean_radius_d(shape));
+    const double I = m * shape.inertia_per_mass_d2();
+    const double expected = I * w0 / (kNu * m * units::kG_mps2 * shape.mean_radius_d());
     EXPECT_NEAR(sim.state().time_s, expected, 0.01 * expected) << shape_name(shape);
     EXPECT_NEAR(std::hypot(sim.state().grains[0].x_d, sim.state().grains[0].y_d), 0.0, 1e-6);
   }

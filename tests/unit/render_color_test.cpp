@@ -77,6 +77,25 @@ double delta_e_under(const Rgba& a, const Rgba& b, const mg::testing::Matrix* vi
                 : mg::testing::delta_e(linear(a), linear(b));
 }
 
+// The eight type colours (Okabe and Ito's set) for scenes of up to 8 types: every two at
+// least CIE 1976 Delta E 20 apart in normal vision and 12 apart under protanopia,
+// deuteranopia and tritanopia (Machado et al. 2009, full severity; the closest pairs measure
+// 26.4 normal, blue/sky blue; 17.0 deuteranopia, orange/yellow; 20.7 protanopia; 16.1
+// tritanopia); types 1 and 2 are the paper's blue and vermillion; outside 1..8 the nearest end.
+TEST(RenderColor, EightTypeColoursStayApartUnderSimulatedDeficiencies) {
+  EXPECT_EQ(palette::type_color(1), from_hex("#0072B2"));
+  EXPECT_EQ(palette::type_color(2), from_hex("#D55E00"));
+  EXPECT_EQ(palette::type_color(9), palette::type_color(8));
+  const mg::testing::Matrix* deficiencies[] = {&mg::testing::kProtanopia, &mg::testing::kDeuteranopia,
+                                               &mg::testing::kTritanopia};
+  for (int i = 1; i <= palette::kTypeColors; ++i)
+    for (int j = 1; j < i; ++j) {
+      const Rgba a = palette::type_color(i), b = palette::type_color(j);
+      EXPECT_GE(delta_e_under(a, b, nullptr), 20) << "types " << i << ", " << j;
+      for (const auto* v : deficiencies) EXPECT_GE(delta_e_under(a, b, v), 12) << "types " << i << ", " << j;
+    }
+}
+
 // The cluster palette (Machado et al. 2009 full-severity simulations, CIE 1976 Delta E):
 // - no cluster wears a type colour: every slot at least Delta E 20 from blue #0072B2 and
 //   vermillion #D55E00 in normal vision, and none of a blue hue (HSV 180 to 255 degrees);

@@ -127,7 +127,7 @@ TEST(RenderGalleryPick, TheTdTriangleHasNoTwoDisksTouching) {
   auto flower = [](bool extra) {
     State s;
     Grain t;
-    t.shape = Shape::Triangle, t.type = 1, t.x_d = 0, t.y_d = 0, t.angle_rad = 0;
+    t.shape = Shape::triangle(), t.type = 1, t.x_d = 0, t.y_d = 0, t.angle_rad = 0;
     s.grains.push_back(t);
     // The inradius of the unit-area triangle is 0.389 d: disks centred 0.389 + 0.5 d out
     // along the three side normals (at 60, 180 and 300 degrees for vertex 0 along +x).

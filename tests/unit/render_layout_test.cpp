@@ -26,7 +26,7 @@ FontAtlas& fonts() {
 
 TEST(RenderLayout, OneInstancePerGrainOfItsShapeAndOneWallSegmentPerArenaSide) {
   State s;
-  s.grains = {make(0, 0, Shape::Disk), make(2, 0, Shape::Triangle), make(-2, 0, Shape::Disk)};
+  s.grains = {make(0, 0, Shape::disk()), make(2, 0, Shape::triangle()), make(-2, 0, Shape::disk())};
   RenderOptions o;
   o.legend = o.scale_bar = false;
   DrawList list;
@@ -41,7 +41,7 @@ TEST(RenderLayout, OneInstancePerGrainOfItsShapeAndOneWallSegmentPerArenaSide) {
 // origin lands on the cell's centre and has radius 0.5 d in pixels.
 TEST(RenderLayout, TheArenaFitsTheCellAndGrainsKeepTheirSize) {
   State s;
-  s.grains = {make(0, 0, Shape::Disk), make(10, 0, Shape::Disk)};
+  s.grains = {make(0, 0, Shape::disk()), make(10, 0, Shape::disk())};
   RenderOptions o;
   o.legend = o.scale_bar = false;
   DrawList list;
@@ -58,9 +58,9 @@ TEST(RenderLayout, TheArenaFitsTheCellAndGrainsKeepTheirSize) {
 // circle keeps clear of both boxes even in a square cell.
 TEST(RenderLayout, LegendAndScaleBarStayOutsideTheArenaCircle) {
   State s;
-  s.grains = {make(0, 0, Shape::Disk)};
+  s.grains = {make(0, 0, Shape::disk())};
   s.grains[0].type = 1;
-  s.grains.push_back(make(1, 0, Shape::Triangle));
+  s.grains.push_back(make(1, 0, Shape::triangle()));
   s.grains[1].type = 2;
   RenderOptions o;
   DrawList list;
@@ -122,7 +122,7 @@ TEST(RenderLayout, PanelWithWrongCellCountIsAnInputError) {
 // grow with the cell.
 TEST(RenderLayout, TenByTenPanelIsOnePassWithLabelsThatFitTheirCells) {
   State s;
-  s.grains = {make(0, 0, Shape::Disk), make(1, 0, Shape::Disk)};
+  s.grains = {make(0, 0, Shape::disk()), make(1, 0, Shape::disk())};
   s.arena = Arena{40, 22.5};
   PanelSpec spec;
   spec.title = "DD   φ₁/φ₂ = 1";
@@ -171,7 +171,7 @@ namespace {
 TEST(RenderLayout, APanelKeyShowsOnlyTheShapesItsCellsHold) {
   State disks;
   disks.arena = Arena{40, 5};
-  disks.grains = {make(0, 0, Shape::Disk), make(1, 0, Shape::Disk)};
+  disks.grains = {make(0, 0, Shape::disk()), make(1, 0, Shape::disk())};
   disks.grains[0].type = 1, disks.grains[1].type = 2;
   PanelSpec spec;
   spec.row_labels = {"DD"};
@@ -179,7 +179,7 @@ TEST(RenderLayout, APanelKeyShowsOnlyTheShapesItsCellsHold) {
   std::vector<PanelCell> cells(2, PanelCell{&disks, nullptr, ""});
   EXPECT_EQ(layout_panel(fonts(), spec, cells).list.triangles().size(), 0u);
   State mixed = disks;
-  mixed.grains[0].shape = Shape::Triangle;  // a type-1 triangle in the second cell
+  mixed.grains[0].shape = Shape::triangle();  // a type-1 triangle in the second cell
   cells[1].state = &mixed;
   EXPECT_EQ(layout_panel(fonts(), spec, cells).list.triangles().size(), 2u) << "the grain and its key swatch";
 }
@@ -200,9 +200,9 @@ namespace {
 TEST(RenderLayout, AGalleryZoomsEachClusterToItsCellAndSaysWhatItDidNotFind) {
   State s;
   s.arena = Arena{40, 22.5};
-  for (int k = 0; k < 12; ++k) s.grains.push_back(make(-10 + k, -10, Shape::Disk));
-  s.grains.push_back(make(10, 10, Shape::Disk));
-  s.grains.push_back(make(11, 10, Shape::Disk));
+  for (int k = 0; k < 12; ++k) s.grains.push_back(make(-10 + k, -10, Shape::disk()));
+  s.grains.push_back(make(10, 10, Shape::disk()));
+  s.grains.push_back(make(11, 10, Shape::disk()));
   for (std::size_t k = 0; k < s.grains.size(); ++k) s.grains[k].type = k % 2 ? 2 : 1;
   const analysis::Analysis a = analysis::analyse(s);
   ASSERT_EQ(a.clusters.size(), 2u);
@@ -228,5 +228,43 @@ TEST(RenderLayout, AGalleryZoomsEachClusterToItsCellAndSaysWhatItDidNotFind) {
   EXPECT_TRUE(keyed);
 }
 
+}  // namespace
+}  // namespace mg::render
+
+namespace mg::render {
+namespace {
+// A polygon other than the triangle is drawn as filled triangles: the outline and the inset
+// fill, each n - 2 triangles of a fan; its vertices land where the body frame puts them.
+TEST(RenderLayout, PolygonsAreDrawnAsFilledOutlineAndFill) {
+  State s;
+  s.grains = {make(0, 0, Shape::regular(6))};
+  RenderOptions o;
+  o.legend = o.scale_bar = false;
+  o.dipole_markers = false;
+  DrawList list;
+  const WorldView v = add_scene(list, fonts(), s, nullptr, o, Rect{0, 0, 800, 600});
+  const std::size_t floor = 3u * (s.arena.sides - 2);
+  ASSERT_EQ(list.solids().size(), floor + 2 * 3u * 4u);
+  EXPECT_TRUE(list.disks().empty() && list.triangles().empty());
+  // Vertex 0 of the outline fan is the hexagon's vertex 0, on body +x at R.
+  const SolidVertex& p = list.solids()[floor];
+  EXPECT_NEAR(p.x_px - v.center_x_px, Shape::regular(6).circumradius_d() * v.px_per_d, 1e-3);
+  EXPECT_NEAR(p.y_px, v.center_y_px, 1e-3);
+}
+
+// The type legend keys every type present, 1 to 3 here, each with its shapes.
+TEST(RenderLayout, TypeLegendKeysEveryType) {
+  State s;
+  s.grains = {make(0, 0, Shape::disk()), make(2, 0, Shape::regular(4)), make(4, 0, Shape::regular(6))};
+  for (int i = 0; i < 3; ++i) s.grains[static_cast<std::size_t>(i)].type = i + 1;
+  s.grains[2].mu = 2;
+  RenderOptions o;
+  DrawList two, three;
+  State paper = s;
+  paper.grains.pop_back();
+  const BoxSize b2 = add_legend(&two, fonts(), paper, nullptr, o, 0, 0, 14);
+  const BoxSize b3 = add_legend(&three, fonts(), s, nullptr, o, 0, 0, 14);
+  EXPECT_NEAR(b3.h / b2.h, 1.5, 1e-6);  // one row per type
+}
 }  // namespace
 }  // namespace mg::render

@@ -21,7 +21,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 TEST(Config, EveryClassOfBadInputNamesFileLineKeyAndWhatIsAllowed) {
   EXPECT_EQ(error_of("[scene]\nmixtur = \"DD\"\n"),
             "scene.toml:2: scene.mixtur: unknown key (allowed in [scene]: mixture, n_grains, mix_ratio, "
-            "dipole_ratio, dipole_type2, seed, arena_sides, arena_diameter_d, placement, settle_steps)");
+            "dipole_ratio, dipole_type2, packing_fraction, seed, arena_sides, arena_diameter_d, placement, settle_steps)");
   EXPECT_EQ(error_of("[scene]\nn_grains = \"many\"\n"), "scene.toml:2: scene.n_grains: must be an integer (got \"many\")");
   EXPECT_EQ(error_of("[physics]\n\ndt_s = -1.0\n"), "scene.toml:3: physics.dt_s: must be >= 1e-06 and <= 0.01 (got -1)");
   EXPECT_EQ(error_of("[scene]\nmixture = \"DX\"\n"),

@@ -21,7 +21,7 @@ TEST(Placement, NoOverlapsInsideArenaExactCountsAndPackingFraction) {
       int count1 = 0;
       for (const Grain& g : s.grains) {
         count1 += g.type == 1;
-        EXPECT_GT(s.arena.distance_inside_d(g.x_d, g.y_d), geometry::bounding_radius_d(g.shape));
+        EXPECT_GT(s.arena.distance_inside_d(g.x_d, g.y_d), g.shape.circumradius_d());
         EXPECT_GE(g.angle_rad, -units::kPi);
         EXPECT_LT(g.angle_rad, units::kPi);
         EXPECT_EQ(g.shape, c.shape_of_type(g.type));

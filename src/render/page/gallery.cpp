@@ -25,7 +25,7 @@ ViewWindow cluster_window(const State& s, const analysis::Cluster& c) {
   double half = 0;
   for (int i : c.members) {
     const Grain& g = s.grains[static_cast<std::size_t>(i)];
-    const double reach = geometry::bounding_radius_d(g.shape);
+    const double reach = g.shape.circumradius_d();
     half = std::max({half, std::abs(g.x_d - cx) + reach, std::abs(g.y_d - cy) + reach});
   }
   w.center_x_d = cx;

@@ -120,7 +120,7 @@ std::vector<GalleryPick> pick_gallery_clusters(const std::vector<GallerySource>&
            [](const State& s, const Analysis& a, const Cluster& c) -> std::optional<double> {
              int triangles = 0, tri = -1;
              for (int i : c.members)
-               if (s.grains[static_cast<std::size_t>(i)].shape == Shape::Triangle) ++triangles, tri = i;
+               if (s.grains[static_cast<std::size_t>(i)].shape.sides() == 3) ++triangles, tri = i;
              const int disks = static_cast<int>(c.members.size()) - triangles;
              if (triangles != 1 || disks < 3) return std::nullopt;
              // Connected with no disk-disk contact: every disk touches the triangle.
