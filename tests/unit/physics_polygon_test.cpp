@@ -62,8 +62,8 @@ double rest_distance(const std::string& shape, double face_angle, const std::str
 }
 }  // namespace
 
-// Squares (turned by pi/4 so that a face looks along x) and hexagons (turned by pi/6) face to
-// face rest at 2 r_in + 0.02 d with Box2D's skin and at the geometric 2 r_in with
+// Squares (turned by pi/4 so that a face looks along x), hexagons (turned by pi/6) and
+// octagons (by pi/8) face to face rest at 2 r_in + 0.02 d with Box2D's skin and at the geometric 2 r_in with
 // polygon_skin = "shrunk", within 0.006 d (Box2D's linear slop, 0.005 d, left as overlap).
 TEST(PolygonPhysics, FaceToFacePolygonsRestAtTheirGeometricOrSkinDistance) {
   struct Case {
@@ -77,6 +77,11 @@ TEST(PolygonPhysics, FaceToFacePolygonsRestAtTheirGeometricOrSkinDistance) {
     EXPECT_NEAR(rest_distance(k.shape, k.angle, "box2d"), 2 * k.inradius + 0.02, 0.006) << k.shape;
     EXPECT_NEAR(rest_distance(k.shape, k.angle, "shrunk"), 2 * k.inradius, 0.006) << k.shape;
   }
+  // A vertex list (a 1 x 0.6 rectangle, not regular: its skin is moved in edge by edge) rests
+  // with its short faces together at 1.02 d, or 1.0 d with the shrunk skin.
+  const std::string rect = "vertices = [[0, 0], [1, 0], [1, 0.6], [0, 0.6]]";
+  EXPECT_NEAR(rest_distance(rect, 0, "box2d"), 1.02, 0.006);
+  EXPECT_NEAR(rest_distance(rect, 0, "shrunk"), 1.0, 0.006);
 }
 
 namespace {
