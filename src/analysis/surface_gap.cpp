@@ -47,7 +47,8 @@ double point_polygon_signed_distance(Vec2 p, const Poly& v) {
   if (max_edge_offset <= 0) return max_edge_offset;  // inside: nearest edge line is the boundary
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < v.n; ++i)
-    best = std::min(best, point_segment_distance(p, v.v[static_cast<std::size_t>(i)], v.v[static_cast<std::size_t>((i + 1) % v.n)]));
+    best = std::min(best, point_segment_distance(p, v.v[static_cast<std::size_t>(i)],
+                                                 v.v[static_cast<std::size_t>((i + 1) % v.n)]));
   return best;
 }
 

@@ -158,8 +158,9 @@ void write_xyz_frame(std::ostream& os, const State& s, const GrainLabels& labels
   bool vertex_columns = false;
   for (const Grain& g : s.grains) vertex_columns |= g.shape.is_polygon() && !g.shape.is_regular();
   os << "Lattice=\"" << g17(L) << " 0 0 0 " << g17(L) << " 0 0 0 1\" Origin=\"" << g17(-R) << " " << g17(-R)
-     << " -0.5\" Properties=" << kProperties << (vertex_columns ? kVertexProperties : "") << " pbc=\"F F F\" Time=" << g17(s.time_s) << " step=" << s.step
-     << " arena_sides=" << s.arena.sides << " arena_circumradius_d=" << g17(R) << "\n";
+     << " -0.5\" Properties=" << kProperties << (vertex_columns ? kVertexProperties : "")
+     << " pbc=\"F F F\" Time=" << g17(s.time_s) << " step=" << s.step << " arena_sides=" << s.arena.sides
+     << " arena_circumradius_d=" << g17(R) << "\n";
   for (std::size_t i = 0; i < s.grains.size(); ++i) {
     const Grain& g = s.grains[i];
     const int cluster = i < labels.cluster.size() ? labels.cluster[i] : -1;
@@ -172,7 +173,9 @@ void write_xyz_frame(std::ostream& os, const State& s, const GrainLabels& labels
     if (vertex_columns)
       for (bool y : {false, true})
         for (int j = 0; j < kMaxPolygonVertices; ++j)
-          os << " " << (j < g.shape.sides() && !g.shape.is_regular() ? g17(y ? g.shape.vertex_d(j).y : g.shape.vertex_d(j).x) : "0");
+          os << " "
+             << (j < g.shape.sides() && !g.shape.is_regular() ? g17(y ? g.shape.vertex_d(j).y : g.shape.vertex_d(j).x)
+                                                              : "0");
     os << "\n";
   }
 }
@@ -302,7 +305,8 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       }
       if (lay.radius >= 0 && sides < 100) {
         const double r = bounded(lay.radius, limits::kGrainRadius_d, "radius, d");
-        if (r != g.shape.circumradius_d()) g.shape = sides == 0 ? Shape::disk(2 * r) : Shape::regular_circumradius(sides, r);
+        if (r != g.shape.circumradius_d())
+          g.shape = sides == 0 ? Shape::disk(2 * r) : Shape::regular_circumradius(sides, r);
       }
       if (lay.velo >= 0)
         g.vx_dps = bounded(lay.velo, limits::kVelocity_dps, "vx, d/s"),

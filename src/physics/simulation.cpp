@@ -95,7 +95,9 @@ TypeShape box2d_shape(const Shape& s, PolygonSkin skin) {
   if (skin == PolygonSkin::Shrunk) v = geometry::inset_vertices(s, b2_polygonRadius);
   else geometry::world_vertices(s, 0, 0, 0, v);
   b2Vec2 p[kMaxPolygonVertices];
-  for (int j = 0; j < s.sides(); ++j) p[j].Set(static_cast<float>(v[static_cast<std::size_t>(j)].x), static_cast<float>(v[static_cast<std::size_t>(j)].y));
+  for (int j = 0; j < s.sides(); ++j)
+    p[j].Set(static_cast<float>(v[static_cast<std::size_t>(j)].x),
+             static_cast<float>(v[static_cast<std::size_t>(j)].y));
   t.polygon.Set(p, s.sides());
   return t;
 }

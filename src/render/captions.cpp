@@ -14,7 +14,8 @@ std::string scene_title(const SceneConfig& c) {
     for (const GrainType& g : c.grain_types()) {
       const double m = std::abs(g.moment);
       t += (t.empty() ? "" : " · ") + g.name + " " +
-           (g.moment == 0 ? std::string("0") : (g.moment > 0 ? "+" : "−") + (m == 1 ? std::string() : ratio_text(m))) + "μ₂";
+           (g.moment == 0 ? std::string("0") : (g.moment > 0 ? "+" : "−") + (m == 1 ? std::string() : ratio_text(m))) +
+           "μ₂";
     }
     return t + "   N = " + std::to_string(c.total_grains());
   }

@@ -48,7 +48,8 @@ void add_swatch(DrawList& out, const Shape& shape, const Rgba& fill, float cx, f
 }
 
 // "type 1  +μ₁" and "type 2  −μ₂" for the paper's two types (type 1 not negative, type 2 not
-// positive: dipoles switched off keep the paper's key); otherwise the type's moment in units of mu_2 ("type 3  +2μ₂", "type 4  no dipole").
+// positive: dipoles switched off keep the paper's key); otherwise the type's moment in units
+// of mu_2 ("type 3  +2μ₂", "type 4  no dipole").
 bool papers_sign(int type, double mu) { return (type == 1 && mu >= 0) || (type == 2 && mu <= 0); }
 std::string type_label(int type, double mu) {
   if (papers_sign(type, mu)) return type == 1 ? "type 1  +μ₁" : "type 2  −μ₂";

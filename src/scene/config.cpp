@@ -58,7 +58,8 @@ std::vector<GrainType> SceneConfig::grain_types() const {
   std::vector<double> fractions;
   for (const TypeSpec& t : types) fractions.push_back(t.fraction);
   const bool by_fraction = types.front().fraction > 0;
-  const std::vector<int> shares = by_fraction ? grain_types::counts_from_fractions(fractions, n_grains) : std::vector<int>{};
+  const std::vector<int> shares =
+      by_fraction ? grain_types::counts_from_fractions(fractions, n_grains) : std::vector<int>{};
   for (std::size_t i = 0; i < types.size(); ++i) {
     const TypeSpec& t = types[i];
     GrainType g;
@@ -309,7 +310,8 @@ void read_grains(SceneConfig& c, const toml::node& n, const Origin& o, int max_t
       }
       g.*(gk->member) = read_bounded(o, key, v, gk->bound);
     }
-    if (!t.contains("type")) fail(o, prefix + ".type", item, max_type == 2 ? "missing (1 or 2)" : "missing (a type of [[types]])");
+    if (!t.contains("type"))
+      fail(o, prefix + ".type", item, max_type == 2 ? "missing (1 or 2)" : "missing (a type of [[types]])");
     for (const GrainKey& gk : kGrainKeys)
       if (gk.required && !t.contains(gk.name))
         fail(o, prefix + "." + gk.name, item, "missing (the grain's centre, in grain diameters d)");
@@ -389,7 +391,8 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
       continue;
     }
     if (!sections.count(section)) {
-      toml_unknown_section(origin.at(section, sv), section, "scene, physics, propulsion, stop, output, [[grains]], [[types]]");
+      toml_unknown_section(origin.at(section, sv), section,
+                           "scene, physics, propulsion, stop, output, [[grains]], [[types]]");
     }
     const auto* table = sv.as_table();
     if (!table) origin.value(section, sv).fail_got("must be a table");
@@ -399,7 +402,8 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
       if (it == by_key.end()) {
         std::string allowed;
         for (const Field& f : fields())
-          if (f.key.rfind(section + ".", 0) == 0) allowed += (allowed.empty() ? "" : ", ") + f.key.substr(section.size() + 1);
+          if (f.key.rfind(section + ".", 0) == 0)
+            allowed += (allowed.empty() ? "" : ", ") + f.key.substr(section.size() + 1);
         toml_unknown_key(origin.at(key, v), key, allowed, section);
       }
       it->second->read(c, v, origin);
@@ -429,7 +433,8 @@ SceneConfig parse_config_located(std::string_view text, const std::string& sourc
     // N from phi with the paper's two types, both of area pi/4.
     const double n = std::round(c.target_packing_fraction * c.arena().area_d2() / units::kGrainArea_m2);
     if (n < limits::kGrainCount.lo || n > limits::kGrainCount.hi)
-      fail(origin, "scene.packing_fraction", *phi_node, "gives N = " + short_number_text(n) + " grains; N must be >= 1 and <= 5000");
+      fail(origin, "scene.packing_fraction", *phi_node,
+           "gives N = " + short_number_text(n) + " grains; N must be >= 1 and <= 5000");
     c.n_grains = static_cast<int>(n);
   }
   if (c.grains.empty() && c.types.empty()) {

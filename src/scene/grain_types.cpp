@@ -42,7 +42,8 @@ Shape shape_of(const TypeSpec& t) {
 namespace grain_types {
 namespace {
 
-const std::vector<std::string> kShapeNames = {"disk", "triangle", "square", "pentagon", "hexagon", "heptagon", "octagon"};
+const std::vector<std::string> kShapeNames = {"disk",    "triangle", "square", "pentagon",
+                                              "hexagon", "heptagon", "octagon"};
 constexpr limits::Bound kSize_d{0, 100, true};  // diameter_d, circumradius_d
 constexpr double kMinPolygonInradius_d = 0.02;   // twice Box2D's polygon skin (0.01 d)
 constexpr double kMaxPackingFraction = 0.9;      // sum N_i a_i / A, as scene.packing_fraction
@@ -98,7 +99,8 @@ void read_types(SceneConfig& c, const toml::node& n, const AtFn& at, std::vector
       } else if (name == "shape") {
         one_of_group(shape_key, key, v, "of shape, sides and vertices");
         const std::string s = val.one_of(kShapeNames);
-        t.sides = s == "disk" ? 0 : static_cast<int>(std::find(kShapeNames.begin(), kShapeNames.end(), s) - kShapeNames.begin()) + 2;
+        const auto index = std::find(kShapeNames.begin(), kShapeNames.end(), s) - kShapeNames.begin();
+        t.sides = s == "disk" ? 0 : static_cast<int>(index) + 2;  // triangle 3 ... octagon 8
       } else if (name == "sides") {
         one_of_group(shape_key, key, v, "of shape, sides and vertices");
         t.sides = static_cast<int>(val.integer(3, kMaxPolygonVertices));
@@ -185,7 +187,9 @@ void check_types(SceneConfig& c, const AtFn& at, const std::set<std::string>& pr
     if (std::isnan(t.restitution)) t.restitution = c.grain_restitution;
     const Shape s = shape_of(t);
     const toml::node& node = *type_nodes[static_cast<std::size_t>(i)];
-    const std::string size_key = key_of(i, t.circumradius_d > 0 ? "circumradius_d" : !t.vertices.empty() && t.diameter_d == 0 ? "vertices" : "diameter_d");
+    const std::string size_key = key_of(i, t.circumradius_d > 0                       ? "circumradius_d"
+                                           : !t.vertices.empty() && t.diameter_d == 0 ? "vertices"
+                                                                                      : "diameter_d");
     if (s.is_polygon() && s.inradius_d() < kMinPolygonInradius_d) {
       std::ostringstream os;
       os << "the polygon's inradius " << short_number_text(s.inradius_d()) << " d is below "
@@ -200,8 +204,9 @@ void check_types(SceneConfig& c, const AtFn& at, const std::set<std::string>& pr
                                              "moved 0.01 d inward " + problem + ")");
     }
     if (s.circumradius_d() + 0.05 >= c.arena().inradius_d())
-      fail_at(size_key, node, "a grain of circumradius " + short_number_text(s.circumradius_d()) +
-                                  " d does not fit in the arena (inradius " + short_number_text(c.arena().inradius_d()) + " d)");
+      fail_at(size_key, node,
+              "a grain of circumradius " + short_number_text(s.circumradius_d()) +
+                  " d does not fit in the arena (inradius " + short_number_text(c.arena().inradius_d()) + " d)");
   }
   const bool listed = !c.grains.empty();
   int with_count = 0, with_fraction = 0;
@@ -226,7 +231,8 @@ void check_types(SceneConfig& c, const AtFn& at, const std::set<std::string>& pr
   if (with_count > 0) {
     long long n = 0;
     for (const TypeSpec& t : c.types) n += t.count;
-    if (phi_node) fail_at("scene.packing_fraction", *phi_node, "conflicts with the counts of [[types]] (give fractions instead)");
+    if (phi_node)
+      fail_at("scene.packing_fraction", *phi_node, "conflicts with the counts of [[types]] (give fractions instead)");
     if (n > limits::kGrainCount.hi)
       throw InputError(source + ": types: the counts add up to " + std::to_string(n) + " grains; at most " +
                        std::to_string(static_cast<int>(limits::kGrainCount.hi)));
@@ -245,7 +251,8 @@ void check_types(SceneConfig& c, const AtFn& at, const std::set<std::string>& pr
     if (phi_node) {
       const double n = std::round(c.target_packing_fraction * c.arena().area_d2() / mean_area);
       if (n < limits::kGrainCount.lo || n > limits::kGrainCount.hi)
-        fail_at("scene.packing_fraction", *phi_node, "gives N = " + short_number_text(n) + " grains; N must be >= 1 and <= 5000");
+        fail_at("scene.packing_fraction", *phi_node,
+                "gives N = " + short_number_text(n) + " grains; N must be >= 1 and <= 5000");
       c.n_grains = static_cast<int>(n);
     }
     const auto counts = counts_from_fractions([&] {
@@ -280,7 +287,8 @@ std::string types_toml(const SceneConfig& c) {
     if (!t.vertices.empty()) {
       os << "vertices = [";
       for (std::size_t j = 0; j < t.vertices.size(); ++j)
-        os << (j ? ", " : "") << "[" << toml_float_text(t.vertices[j].x) << ", " << toml_float_text(t.vertices[j].y) << "]";
+        os << (j ? ", " : "") << "[" << toml_float_text(t.vertices[j].x) << ", " << toml_float_text(t.vertices[j].y)
+           << "]";
       os << "]\n";
     } else if (t.sides == 0) {
       os << "shape = \"disk\"\n";

@@ -23,7 +23,8 @@ Grain make_grain(const std::vector<GrainType>& types, int type) {
 // The type of grain i when the types come in order: the first N_1 type 1, the next N_2 type 2, ...
 std::vector<int> types_in_order(const std::vector<GrainType>& types) {
   std::vector<int> out;
-  for (std::size_t t = 0; t < types.size(); ++t) out.insert(out.end(), static_cast<std::size_t>(types[t].count), static_cast<int>(t) + 1);
+  for (std::size_t t = 0; t < types.size(); ++t)
+    out.insert(out.end(), static_cast<std::size_t>(types[t].count), static_cast<int>(t) + 1);
   return out;
 }
 

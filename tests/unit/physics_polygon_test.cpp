@@ -31,7 +31,8 @@ std::string grain(int type, double x, double y, double vx = 0, double angle = 0)
 // v0^2/(2 nu g) = 0.4077 d, within 1% (Coulomb base friction, nu = 0.5).
 TEST(PolygonPhysics, SlidingPolygonStopsAfterV0SquaredOver2NuG) {
   const double v0 = 2.0;
-  for (const std::string shape : {"sides = 4", "sides = 6\ndiameter_d = 1.5", "vertices = [[0, 0], [1, 0], [1.2, 0.6], [0, 0.8]]"}) {
+  for (const std::string shape :
+       {"sides = 4", "sides = 6\ndiameter_d = 1.5", "vertices = [[0, 0], [1, 0], [1.2, 0.6], [0, 0.8]]"}) {
     const SceneConfig c = typed_scene("[[types]]\n" + shape + "\n", grain(1, 0, 0, v0, 0.3));
     physics::Simulation sim(c, initial_state(c));
     while (sim.state().step < 100000) {
@@ -104,7 +105,8 @@ double speed_after_one_kick(const std::string& type, const std::string& skin, do
 TEST(PolygonPhysics, BodyMassIsDensityTimesArea) {
   const double j = 5.41 * units::kWeight_N * 0.001;
   for (const std::string skin : {"box2d", "shrunk"}) {
-    for (const std::string type : {"sides = 5\ndensity_kgpm2 = 2", "sides = 4\ndiameter_d = 1.5", "shape = \"disk\"\ndiameter_d = 2"}) {
+    for (const std::string type :
+         {"sides = 5\ndensity_kgpm2 = 2", "sides = 4\ndiameter_d = 1.5", "shape = \"disk\"\ndiameter_d = 2"}) {
       const SceneConfig c = typed_scene("[[types]]\n" + type + "\n", grain(1, 0, 0));
       const double m = c.grain_types()[0].mass_kg();
       // Box2D's polygon mass ignores the skin only in the box2d option: its outline is the polygon.
@@ -115,4 +117,27 @@ TEST(PolygonPhysics, BodyMassIsDensityTimesArea) {
   speed_after_one_kick("sides = 4\npropulsion = \"backward\"", "box2d", &vx);
   EXPECT_LT(vx, 0);
   EXPECT_EQ(speed_after_one_kick("sides = 4\npropulsion = \"off\"", "box2d"), 0.0);
+}
+
+namespace {
+// Two squares, faces along x, meet head-on at +-0.5 d/s with no base friction: the ratio of
+// separation to approach speed once they have parted.
+double square_restitution(double e1, double e2) {
+  const auto type = [](double e) { return "[[types]]\nsides = 4\nrestitution = " + std::to_string(e) + "\n"; };
+  SceneConfig c = typed_scene(type(e1) + type(e2),
+                              grain(1, -0.6, 0, 0.5, units::kPi / 4) + grain(2, 0.6, 0, -0.5, units::kPi / 4));
+  c.base_friction = BaseFriction::None;
+  physics::Simulation sim(c, initial_state(c));
+  for (int i = 0; i < 2000; ++i) sim.step();
+  const auto& g = sim.state().grains;
+  return (g[1].vx_dps - g[0].vx_dps) / 1.0;
+}
+}  // namespace
+
+// Restitution is the type's: two squares of restitution 0.6 bounce with 0.6, of 0.2 with 0.2,
+// and a 0.2 square against a 0.6 one with the larger (Box2D's mixing), within 0.03.
+TEST(PolygonPhysics, RestitutionIsPerTypeAndMixesAsTheMaximum) {
+  EXPECT_NEAR(square_restitution(0.6, 0.6), 0.6, 0.03);
+  EXPECT_NEAR(square_restitution(0.2, 0.2), 0.2, 0.03);
+  EXPECT_NEAR(square_restitution(0.2, 0.6), 0.6, 0.03);
 }
