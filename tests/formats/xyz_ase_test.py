@@ -144,7 +144,36 @@ def main():
     check(background < 0.95, f"the original picture is {background:.0%} background: nothing drawn?")
     diff = np.abs(a - b).max(axis=-1)
     check((diff > 0.1).mean() < 0.001, f"the state written by ASE is drawn differently: {(diff > 0.1).mean():.2%} of pixels")
+    polygon_types(WORK / "types")
     print(f"xyz_ase_test: PASS ({n} grains, {len(traj)} trajectory frames, ASE {ase.__version__})")
+
+
+def polygon_types(work):
+    """A [[types]] scene of hexagons, vertex-list quadrilaterals and small disks: ASE reads its
+    shape columns plainly, the sizes in radius and the quadrilateral's vertices in vertex_x and
+    vertex_y (body frame, centroid at the origin: their shoelace area is the polygon's)."""
+    work.mkdir(parents=True)
+    config = work / "types.toml"
+    config.write_text('[scene]\nn_grains = 30\narena_diameter_d = 16\n[propulsion]\nt_off_s = 0.5\n'
+                      '[[types]]\nfraction = 0.3\nshape = "hexagon"\ncircumradius_d = 0.7\nmoment = 2\n'
+                      '[[types]]\nfraction = 0.3\nvertices = [[0, 0], [1, 0], [1.2, 0.6], [0, 0.8]]\nmoment = -1\n'
+                      '[[types]]\nfraction = 0.4\nshape = "disk"\ndiameter_d = 0.7\n')
+    subprocess.run([BIN, "run", str(config), "--out", str(work / "run")], check=True, stderr=subprocess.DEVNULL)
+    f = ase.io.read(str(work / "run" / "final.xyz"))
+    shapes = collections.Counter(f.arrays["shape"])
+    check(shapes == {"hexagon": 9, "polygon4": 9, "disk": 12}, f"types: shapes {dict(shapes)}")
+    check(set(f.arrays["type"]) == {"type1", "type2", "type3"}, "types: the three types")
+    radius = {s: set(f.arrays["radius"][f.arrays["shape"] == s]) for s in shapes}
+    check(radius["hexagon"] == {0.7} and radius["disk"] == {0.35}, f"types: radii {radius}")
+    vx, vy = f.arrays["vertex_x"], f.arrays["vertex_y"]
+    check(vx.shape == (30, 8) and vy.shape == (30, 8), f"types: vertex columns of shape {vx.shape}")
+    for i in np.flatnonzero(f.arrays["shape"] == "polygon4"):
+        x, y = vx[i, :4], vy[i, :4]
+        area = 0.5 * sum(x[j] * y[(j + 1) % 4] - x[(j + 1) % 4] * y[j] for j in range(4))
+        centroid = (x.mean(), y.mean())
+        check(abs(area - 0.78) < 1e-12 and np.all(vx[i, 4:] == 0), f"types: grain {i}'s vertices {x} {y}")
+        check(abs(centroid[0]) < 0.1 and abs(centroid[1]) < 0.1, f"types: grain {i} not about its centroid")
+    check(np.all(vx[f.arrays["shape"] != "polygon4"] == 0), "types: vertex columns of regular shapes not 0")
 
 
 if __name__ == "__main__":
