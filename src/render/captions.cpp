@@ -9,13 +9,12 @@ namespace mg::render {
 
 std::string scene_title(const SceneConfig& c) {
   if (!c.types.empty()) {
-    // [[types]]: each type's name and moment ("squares +2μ₂ · disks −μ₂   N = 300").
+    // [[types]]: each type's name and moment ("squares +2μ₂ · disks −μ₂ · rods no dipole   N = 300").
     std::string t;
     for (const GrainType& g : c.grain_types()) {
       const double m = std::abs(g.moment);
-      t += (t.empty() ? "" : " · ") + g.name + " " +
-           (g.moment == 0 ? std::string("0") : (g.moment > 0 ? "+" : "−") + (m == 1 ? std::string() : ratio_text(m))) +
-           "μ₂";
+      const std::string moment = (g.moment > 0 ? "+" : "−") + (m == 1 ? std::string() : ratio_text(m)) + "μ₂";
+      t += (t.empty() ? "" : " · ") + g.name + " " + (g.moment == 0 ? std::string("no dipole") : moment);
     }
     return t + "   N = " + std::to_string(c.total_grains());
   }

@@ -1,7 +1,8 @@
 #pragma once
 // A polygon grain other than the triangle, drawn from filled triangles (docs/rendering.md):
 // the outline ring in the outline colour, the shape moved in by the ring's width in the fill
-// colour, and the dipole sign as bars, upright. Disks and triangles have their own shaders.
+// colour, the heading as a dot on body +x and the dipole sign as bars, upright. Disks and
+// triangles have their own shaders.
 
 #include "render/draw_list.hpp"
 #include "scene/shape.hpp"

@@ -240,11 +240,16 @@ TEST(RenderLayout, PolygonsAreDrawnAsFilledOutlineAndFill) {
   s.grains = {make(0, 0, Shape::regular(6))};
   RenderOptions o;
   o.legend = o.scale_bar = false;
-  o.dipole_markers = false;
+  o.dipole_markers = o.headings = false;
   DrawList list;
   const WorldView v = add_scene(list, fonts(), s, nullptr, o, Rect{0, 0, 800, 600});
   const std::size_t floor = 3u * (s.arena.sides - 2);
   ASSERT_EQ(list.solids().size(), floor + 2 * 3u * 4u);
+  // The heading adds a dot (a 12-gon fan of 10 triangles).
+  o.headings = true;
+  DrawList with_heading;
+  add_scene(with_heading, fonts(), s, nullptr, o, Rect{0, 0, 800, 600});
+  EXPECT_EQ(with_heading.solids().size(), list.solids().size() + 3u * 10u);
   EXPECT_TRUE(list.disks().empty() && list.triangles().empty());
   // Vertex 0 of the outline fan is the hexagon's vertex 0, on body +x at R.
   const SolidVertex& p = list.solids()[floor];
