@@ -838,6 +838,28 @@ try 2 'gz.xyz:1: expected the number of grains, got "\x1f\x8b' "render: a gzip f
 
 awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "inf" } { print }' sw_done/aggregate.csv > inf_agg.csv
 try 2 "inf_agg.csv:2: k1_mean: not a finite number (inf)" "plot: an inf in aggregate.csv (was drawn)" plot inf_agg.csv --out fig.png
+heading "Print widths of render, panel and gallery (--width, a grid's width)"
+try 2 "--width 0cm: must be between 1 and 50 cm" "render --width 0cm" render run1 --width 0cm --out w.png
+try 2 "--width 60cm: must be between 1 and 50 cm" "render --width 60cm" render run1 --width 60cm --out w.png
+try 2 "--width wide: expected column, page or a width such as 12cm or 3.35in" "render --width wide" render run1 --width wide --out w.png
+try 2 "--width 12: give the unit: cm, mm or in" "render --width 12 (no unit)" render run1 --width 12 --out w.png
+try 2 "--size '100x75': 15 dpi at --width page; must be >= 72 dpi" "render: a --size too small for the width (7-pt text under 7 px)" render run1 --width page --size 100x75 --out w.png
+try 2 "--dpi: not with both --width and --size" "render: --width, --size and --dpi (the size and the width give the resolution)" render run1 --width column --size 800x600 --dpi 300 --out w.png
+try 2 "--width 50cm: 59055x44291 px at 3000 dpi; a picture is 16 to 16384 px a side" "render: a width too large for the canvas at its --dpi" render run1 --width 50cm --dpi 3000 --out w.png
+try 2 "--width 0cm: must be between 1 and 50 cm" "gallery --width 0cm" gallery run1 --width 0cm --out w.png
+try 2 "--cell-px: not with --width, which sets the cells' size" "gallery: --width and --cell-px" gallery run1 --width page --cell-px 300 --out w.png
+file p_ok.toml "${grid}"
+try 2 "--width wide: expected column, page or a width" "panel --width wide" panel p_ok.toml --width wide --out w.png
+try 2 "--cell-px: not with --width, which sets the cells' size" "panel: --width and --cell-px" panel p_ok.toml --width page --cell-px 300 --out w.png
+file p_width.toml "${grid}"'width = "60cm"\n'
+try 2 'p_width.toml:4: width: must be between 1 and 50 cm (got "60cm")' "panel: a grid's width out of range" panel p_width.toml --out w.png
+file p_width_num.toml "${grid}"'width = 8.5\n'
+try 2 "p_width_num.toml:4: width: must be a string (got 8.5)" "panel: a grid's width without its unit, as a number" panel p_width_num.toml --out w.png
+file p_width_cell.toml "${grid}"'cell_px = 300\nwidth = "page"\n'
+try 2 'p_width_cell.toml:5: width: not with cell_px (p_width_cell.toml:4): the cells' "panel: a grid with both width and cell_px" panel p_width_cell.toml --out w.png
+file p_width_title.toml "${grid}"'width = "1cm"\ntitle = "a title much wider than one centimetre at seven points"\n'
+try 2 "p_width_title.toml:4: width: the panel's labels and title need" "panel: a title that does not fit the width at 7 pt" panel p_width_title.toml --out w.png
+
 cd "$repo"
 if [ "$failed" -gt 0 ]; then
   printf 'bad-inputs: %s\n' "${failures[@]}" >&2

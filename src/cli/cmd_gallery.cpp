@@ -1,4 +1,5 @@
-// magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf] [--dpi D]: representative clusters of saved states
+// magrains gallery RUN_DIR... [--out FILE.png|.svg|.pdf] [--width column|page|LEN] [--dpi D]: representative
+// clusters of saved states
 // (globular, linear, branched, square and triangular arrangements, the TD triangle), picked
 // by the analysis' own measures (render/page/gallery_pick.hpp) and drawn zoomed with captions.
 #include <algorithm>
@@ -11,10 +12,13 @@
 #include "cli/render_args.hpp"
 #include "core/error.hpp"
 #include "core/number_text.hpp"
+#include "core/print_width.hpp"
 #include "render/page/gallery.hpp"
 #include "render/page/gallery_pick.hpp"
 #include "render/image/image.hpp"
+#include "render/page/picture_checks.hpp"
 #include "render/page/picture_file.hpp"
+#include "render/page/print_fit.hpp"
 
 namespace mg::cli {
 
@@ -29,6 +33,7 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
   auto cell_px = std::make_shared<int>(380);
   auto font_scale = std::make_shared<double>(1.0);
   auto dpi = std::make_shared<double>(0.0);
+  auto width = std::make_shared<std::string>();
   auto title = std::make_shared<std::string>("Cluster structures");
   cmd->add_option("runs", *inputs, "Run folders (or .xyz states)")->required();
   cmd->add_option("--out", *out, "Output .png, .svg or .pdf")->capture_default_str()->check(non_empty_path());
@@ -44,7 +49,17 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       ->check(finite_range(0.5, 4.0));
   cmd->add_option("--title", *title, "Title")->capture_default_str();
   add_dpi_option(cmd, *dpi);
+  add_print_width_option(cmd, *width);
   cmd->callback([=, &exit_code] {
+    // --width: the page is that wide at --dpi (300 by default); the cells follow from it.
+    render::PrintSize print;
+    if (!width->empty()) {
+      if (cmd->count("--cell-px") > 0) throw InputError("--cell-px: not with --width, which sets the cells' size");
+      print.width_cm = parse_print_width_cm(*width);
+      if (*dpi > 0) print.dpi = *dpi;
+      render::print_canvas_size(*width, print.width_cm, print.dpi, 1.0);
+      *dpi = print.dpi;
+    }
     render::GallerySpec spec;
     spec.cell_options.color = render::parse_color_mode(*color);
     spec.cell_options.contacts = !*no_contacts;
@@ -80,7 +95,14 @@ void add_gallery_command(CLI::App& app, int& exit_code) {
       std::fprintf(stderr, "gallery: %-24s %s\n", p.category.c_str(), one_line.c_str());
     }
     render::Renderer renderer(64, 64, 4);
-    const render::Canvas canvas = render::layout_gallery(renderer.fonts(), spec, items);
+    render::Canvas canvas;
+    try {
+      canvas = print.on() ? render::print_gallery(renderer.fonts(), spec, items, print)
+                          : render::layout_gallery(renderer.fonts(), spec, items);
+    } catch (const InputError& e) {
+      if (!print.on()) throw;
+      throw InputError("--width " + *width + ": " + e.what());
+    }
     try {
       render::write_picture(*out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background,
                             render::PngOptions{false, false, *dpi});

@@ -46,6 +46,7 @@ void add_panel_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", a->out, "Output .png, .svg or .pdf (pages: <stem>-<value>.<ext>)")->check(non_empty_path());
   cmd->add_option("--cell-px", a->cell_px, "Side of a cell in pixels (PDF/SVG: points at 72 dpi)")->check(CLI::Range(100, 2000));
   cmd->add_option("--font-scale", a->font_scale, "Multiplies every text size")->check(finite_range(0.5, 4.0));
+  add_print_width_option(cmd, a->width);
   add_dpi_option(cmd, a->dpi);
   cmd->add_option("-j,--jobs", a->jobs, "Simulations run in parallel")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->callback([a, &exit_code] { run_panel(*a, exit_code); });

@@ -1,10 +1,12 @@
 // magrains render RUN_DIR|STATE.xyz|CONFIG [--color type|cluster|degree] [--contacts]
-//                [--size WxH] [--out FILE.png|.svg|.pdf] [--dpi D] [--msaa N] [--title T] [--transparent]
+//                [--size WxH] [--width column|page|LEN] [--out FILE.png|.svg|.pdf] [--dpi D] [--msaa N]
+//                [--title T] [--transparent]
 // magrains render --bench: the renderer benchmark of docs/rendering.md.
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <tuple>
 
 #include "analysis/analysis.hpp"
 #include "bench/render_bench.hpp"
@@ -14,6 +16,7 @@
 #include "cli/scene_args.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/print_width.hpp"
 #include "render/page/state_picture.hpp"
 #include "run/run_scene.hpp"
 #include "scene/limits.hpp"
@@ -29,6 +32,8 @@ struct RenderArgs {
   bool no_headings = false;
   bool transparent = false;
   std::string size = "1600x1200";
+  bool size_given = false;
+  std::string width;                 // --width: the printed width; empty: sizes in pixels
   std::string out;
   std::string title;
   int msaa = 4;
@@ -69,7 +74,22 @@ void run_render(const RenderArgs& a) {
   // Every check that can fail on bad input comes before any simulation or drawing.
   render::RenderOptions opt =
       render::render_options_of({a.color, a.contacts, !a.no_markers, !a.no_headings, a.transparent});
-  const auto [w, h] = parse_size(a.size);
+  auto [w, h] = parse_size(a.size);
+  // --width: the canvas is that width at --dpi (300 by default), 3/4 as high; with --size,
+  // the size's pixels printed at that width (its resolution follows).
+  double dpi = a.dpi;
+  std::string size_text = a.size;
+  if (!a.width.empty()) {
+    const double cm = parse_print_width_cm(a.width);
+    if (a.size_given) {
+      if (dpi > 0) throw InputError("--dpi: not with both --width and --size, which give the resolution");
+      dpi = render::print_resolution(a.size, w, a.width, cm);
+    } else {
+      if (dpi == 0) dpi = kPrintDpi;
+      std::tie(w, h) = render::print_canvas_size(a.width, cm, dpi, 0.75);
+      size_text = std::to_string(w) + "x" + std::to_string(h) + " (--width " + a.width + ")";
+    }
+  }
   if (a.input.empty()) throw InputError("render: give a run folder, a state .xyz or a config .toml");
   const std::filesystem::path input(a.input);
   const bool moment = a.time_s || a.frame;
@@ -103,7 +123,7 @@ void run_render(const RenderArgs& a) {
     scene.config_path = a.input;
     config = resolve_scene(scene);
   }
-  const auto renderer = render::picture_renderer(w, h, a.msaa, a.size);
+  const auto renderer = render::picture_renderer(w, h, a.msaa, size_text);
   if (simulate) {
     install_interrupt_handler();
     run::RunOptions ro;
@@ -114,7 +134,7 @@ void run_render(const RenderArgs& a) {
   const analysis::Analysis analysis = analysis::analyse(state);
   opt.title = !a.title.empty() ? a.title : config ? scene_title(*config) : std::string();
   opt.caption = moment ? moment_caption : time_caption(state);
-  render::write_state_picture(out, *renderer, state, analysis, render::StatePicture{opt, w, h, a.dpi, a.transparent});
+  render::write_state_picture(out, *renderer, state, analysis, render::StatePicture{opt, w, h, dpi, a.transparent, !a.width.empty()});
   std::fprintf(stderr, "magrains: wrote %s (%dx%d, %s colours%s)\n", out.c_str(), w, h, a.color.c_str(),
                a.contacts ? ", contacts" : "");
 }
@@ -131,6 +151,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-headings", a->no_headings, "Leave out the heading marks (triangle vertex 0, disk axis)");
   cmd->add_flag("--transparent", a->transparent, "Transparent background (RGBA PNG)");
   cmd->add_option("--size", a->size, "Image size WxH in pixels")->capture_default_str();
+  add_print_width_option(cmd, a->width);
   cmd->add_option("--out", a->out, "Output .png, .svg or .pdf (default: RUN_DIR/final.png, STATE.png, CONFIG.png)")->check(non_empty_path());
   cmd->add_option("--title", a->title, "Title (default: mixture and ratios from the config)");
   cmd->add_option("--time", a->time_s, "Draw the trajectory frame nearest this time (s; RUN_DIR/trajectory.xyz or a trajectory .xyz)")
@@ -149,8 +170,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
       if (cmd->count("--size") > 0) size = parse_size(a->size);
       if (cmd->count("--msaa") > 0) msaa = a->msaa;
       run_bench(a->bench_frames, size, msaa);
-    } else
+    } else {
+      a->size_given = cmd->count("--size") > 0;
       run_render(*a);
+    }
     exit_code = 0;
   });
 }

@@ -54,4 +54,10 @@ CLI::Option* add_dpi_option(CLI::App* cmd, double& dpi) {
       ->check(finite_range(10, 10000));
 }
 
+CLI::Option* add_print_width_option(CLI::App* cmd, std::string& width) {
+  return cmd->add_option("--width", width,
+                         "Printed width: column (8.5 cm), page (17.5 cm) or a length such as 12cm or 3.35in; text is at "
+                         "least 7 pt and lines 0.5 pt at that width, PDF and SVG carry it, PNG is it at --dpi (300)");
+}
+
 }  // namespace mg::cli

@@ -25,4 +25,8 @@ CLI::Validator seed_check();
 // PDF/SVG page of pixels / D inches. `dpi` stays 0 (none) when the flag is not given.
 CLI::Option* add_dpi_option(CLI::App* cmd, double& dpi);
 
+// --width column|page|LENGTH of render, panel and gallery (core/print_width.hpp): the printed
+// width, at which text is at least 7 pt; `width` stays empty when the flag is not given.
+CLI::Option* add_print_width_option(CLI::App* cmd, std::string& width);
+
 }  // namespace mg::cli

@@ -5,6 +5,7 @@
 
 #include "core/embedded.hpp"
 #include "core/error.hpp"
+#include "core/print_width.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_file.hpp"
 #include "core/toml_schema.hpp"
@@ -74,7 +75,7 @@ GridSpec parse_grid_file(const fs::path& path) {
     const std::string key(k.str());
     static const char* known[] = {"title", "base_config", "rows", "columns", "pages", "fix", "seed", "seeds", "runs",
                                   "reuse", "color", "contacts", "headings", "figures", "font_scale", "cell_px",
-                                  "dpi", "out"};
+                                  "width", "dpi", "out"};
     static const char* legacy[] = {"mixtures", "mix_ratios", "dipole_ratio", "set"};
     if (std::find(std::begin(legacy), std::end(legacy), key) != std::end(legacy))
       bad(file, &v, key, "the grid format changed: give rows = { key = ..., values = [...] }, columns and fix "
@@ -143,6 +144,16 @@ GridSpec parse_grid_file(const fs::path& path) {
   if (const toml::node* n = t.get("dpi")) g.style.dpi = value(file, *n, "dpi").number(10, 10000);
   if (const toml::node* n = t.get("cell_px"))
     g.style.cell_px = static_cast<int>(value(file, *n, "cell_px").integer(100, 2000));
+  if (const toml::node* n = t.get("width")) {
+    const TomlValue v = value(file, *n, "width");
+    const PrintWidthText w = read_print_width(v.string());
+    if (!w.problem.empty()) v.fail_got(w.problem);
+    if (const toml::node* c = t.get("cell_px"))
+      v.fail_got("not with cell_px (" + toml_at(file, *c) + "): the cells' size follows from the width");
+    g.style.width_origin = toml_at(file, *n) + ": width";
+    g.style.width_got = " (got " + toml_value_text(*n) + ")";
+    g.style.width_cm = w.cm;
+  }
   std::string runs = "out/panels/" + path.stem().string(), out;
   str("runs", runs);
   str("out", out);

@@ -38,6 +38,11 @@ struct CellStyle {
   double font_scale = 1.0;  // every text size, 0.5..4
   int cell_px = 440;        // side of a square cell (PDF/SVG: points at 72 dpi)
   double dpi = 0;           // PNG pHYs and the PDF/SVG page size; 0: none (PDF 1 px = 1 pt)
+  // The printed width (core/print_width.hpp) in cm; 0: none (the cells are cell_px). With a
+  // width the cells follow from it, at dpi (300 when 0). Where it was given, for messages
+  // "<origin>: <what is wrong><got>": "grid.toml:12: width" and ` (got "page")`, or "--width page".
+  double width_cm = 0;
+  std::string width_origin, width_got;
 };
 
 struct GridSpec {

@@ -5,6 +5,7 @@
 #include "analysis/analysis.hpp"
 #include "core/clock.hpp"
 #include "core/error.hpp"
+#include "core/print_width.hpp"
 #include "io/xyz.hpp"
 #include "panel/grid_cells.hpp"
 #include "panel/grid_spec.hpp"
@@ -13,6 +14,7 @@
 #include "render/page/grid_layout.hpp"
 #include "render/page/picture_checks.hpp"
 #include "render/page/picture_file.hpp"
+#include "render/page/print_fit.hpp"
 #include "run/batch.hpp"
 #include "run/config_hash.hpp"
 
@@ -53,7 +55,17 @@ GridSpec grid_of(const PanelRequest& a) {
   if (!a.out.empty()) g.out = a.out;
   if (!a.runs.empty()) g.runs_dir = a.runs;
   for (const auto& r : a.reuse) g.reuse.emplace_back(r);
-  if (a.cell_px) g.style.cell_px = *a.cell_px;
+  // A width and a cell size are two ways to size the cells: a flag wins over the grid file,
+  // and the two flags together are refused.
+  if (!a.width.empty()) {
+    if (a.cell_px) throw InputError("--cell-px: not with --width, which sets the cells' size");
+    g.style.width_cm = parse_print_width_cm(a.width);
+    g.style.width_origin = "--width " + excerpt(a.width);
+    g.style.width_got.clear();
+  } else if (a.cell_px) {
+    g.style.cell_px = *a.cell_px;
+    g.style.width_cm = 0;
+  }
   if (a.font_scale) g.style.font_scale = *a.font_scale;
   if (a.dpi > 0) g.style.dpi = a.dpi;
   return g;
@@ -117,6 +129,27 @@ render::PanelSpec panel_spec_of(const GridPage& page, const GridSpec& g) {
   return spec;
 }
 
+render::PrintSize print_of(const GridSpec& g) {
+  render::PrintSize p;
+  p.width_cm = g.style.width_cm;
+  if (g.style.dpi > 0) p.dpi = g.style.dpi;
+  return p;
+}
+
+// The page's canvas: cells of cell_px, or at a printed width the largest cells that fit it.
+render::Canvas page_canvas(render::FontAtlas& fonts, const render::PanelSpec& spec,
+                           const std::vector<render::PanelCell>& cells, const GridSpec& g) {
+  if (g.style.width_cm <= 0) return render::layout_panel(fonts, spec, cells);
+  try {
+    return render::print_panel(fonts, spec, cells, print_of(g));
+  } catch (const InputError& e) {
+    throw InputError(g.style.width_origin + ": " + e.what() + g.style.width_got);
+  }
+}
+
+// The PNG's resolution and the PDF/SVG page: a printed width's (300 dpi unless given), else the grid's dpi.
+double page_dpi(const GridSpec& g) { return g.style.width_cm > 0 ? print_of(g).dpi : g.style.dpi; }
+
 // "1, 2, 4" (the seeds of `runs` that were found, or `!found` those that were not).
 std::string seed_list(const std::vector<CellRun>& runs, bool found) {
   std::string out;
@@ -170,10 +203,10 @@ PageCounts draw_page(const GridPage& page, const GridSpec& g, render::Renderer& 
     pcs[i] = {&states[i], &analyses[i], caption};
   }
   const render::PanelSpec spec = panel_spec_of(page, g);
-  const render::Canvas canvas = render::layout_panel(renderer.fonts(), spec, pcs);
+  const render::Canvas canvas = page_canvas(renderer.fonts(), spec, pcs, g);
   try {
     render::write_picture(page.out, renderer, canvas.list, canvas.width, canvas.height, spec.cell_options.background,
-                          render::PngOptions{false, false, g.style.dpi});
+                          render::PngOptions{false, false, page_dpi(g)});
   } catch (const RuntimeFailure& e) {
     throw InputError(std::string("--out: ") + e.what());
   }
@@ -197,15 +230,24 @@ PanelOutcome make_panel(const PanelRequest& a) {
 
   // Every page's canvas is made before anything is simulated: one too large for GL (a big
   // grid of big cells) fails now, not after its cells have run.
+  if (g.style.width_cm > 0) {
+    const render::PrintSize p = print_of(g);
+    try {
+      render::print_canvas_size("", p.width_cm, p.dpi, 1.0);
+    } catch (const InputError& e) {  // "--width : ..." made "<origin>: ..."
+      const std::string why = e.what();
+      throw InputError(g.style.width_origin + why.substr(why.find(':')) + g.style.width_got);
+    }
+  }
   render::Renderer renderer(64, 64, 4);
   for (const auto& page : pages) {
-    const render::Canvas empty = render::layout_panel(renderer.fonts(), panel_spec_of(page, g),
-                                                      std::vector<render::PanelCell>(page.cells.size()));
+    const render::Canvas empty = page_canvas(renderer.fonts(), panel_spec_of(page, g),
+                                             std::vector<render::PanelCell>(page.cells.size()), g);
     try {
       renderer.reserve_canvas(empty.width, empty.height);
     } catch (const RuntimeFailure& e) {
-      throw InputError(g.source + ": cell_px " + std::to_string(g.style.cell_px) + " and " +
-                       std::to_string(page.cells.size()) + " cells: " + e.what());
+      const std::string size = g.style.width_cm > 0 ? g.style.width_origin : "cell_px " + std::to_string(g.style.cell_px);
+      throw InputError(g.source + ": " + size + " and " + std::to_string(page.cells.size()) + " cells: " + e.what());
     }
   }
   const int missing = find_runs(pages, g);

@@ -26,7 +26,8 @@ struct PanelRequest {
   std::vector<std::string> reuse;  // more folders searched for finished run folders
   int jobs = 2;                // simulations in parallel
   bool no_simulate = false;
-  std::optional<int> cell_px;  // side of a cell in pixels
+  std::optional<int> cell_px;  // side of a cell in pixels (not with width)
+  std::string width;           // the printed width (--width column|page|LENGTH); empty: the grid's
   std::optional<double> font_scale;
   double dpi = 0;              // 0: the grid's
   const std::atomic<bool>* interrupt = nullptr;  // stops the simulations (RuntimeFailure "panel: interrupted; ...")

@@ -132,7 +132,7 @@ BoxSize add_legend(DrawList* out, FontAtlas& fonts, const State& s, const analys
       const float box = std::round(1.5f * text_px);
       const float bar_h = std::round(0.9f * text_px);
       TextStyle num = text;
-      num.size_px = 0.85f * text_px;
+      num.size_px = std::max(0.85f * text_px, options.min_text_px);
       num.align = Align::Center;
       num.color = palette::muted_ink();
       for (int k = 0; k < n && out; ++k) {

@@ -30,9 +30,12 @@ struct RenderOptions {
   bool legend = true;            // colour key of the colour mode
   bool arena = true;             // the platform's floor and wall
   std::string title;             // top left, bold
-  std::string caption;           // bottom right, e.g. "t = 120 s"
+  std::string caption;           // bottom right, e.g. "t = 120 s" ('\n' between lines)
   Rgba background = palette::background();  // alpha 0 for a transparent PNG
   double font_scale = 1.0;       // multiplies every text size
+  // At print size (render/page/print_fit.hpp): the thinnest line drawn (the wall, contacts)
+  // and the smallest text (every text is set at least this large), in canvas pixels; 0: none.
+  float min_line_px = 0, min_text_px = 0;
 
   // Overrides, per grain (empty = unused; else one entry per grain):
   // cluster mode: palette slot of each grain (palette::cluster_color), -1 = monomer grey.

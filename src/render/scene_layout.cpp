@@ -37,7 +37,7 @@ std::vector<int> visible_grains(const State& s, const RenderOptions& o) {
   return o.subset;
 }
 
-void add_arena(DrawList& out, const Arena& arena, const WorldView& view) {
+void add_arena(DrawList& out, const Arena& arena, const WorldView& view, float min_line_px) {
   std::vector<SolidVertex> floor;
   const Rgba floor_color = palette::arena_floor();
   for (int i = 0; i < arena.sides; ++i) {
@@ -45,7 +45,7 @@ void add_arena(DrawList& out, const Arena& arena, const WorldView& view) {
     floor.push_back({static_cast<float>(view.to_x_px(v.x)), static_cast<float>(view.to_y_px(v.y)), floor_color});
   }
   out.add_convex_polygon(floor);
-  const float hw = static_cast<float>(std::clamp(0.07 * view.px_per_d, 0.8, 4.0));
+  const float hw = std::max(static_cast<float>(std::clamp(0.07 * view.px_per_d, 0.8, 4.0)), 0.5f * min_line_px);
   for (int i = 0; i < arena.sides; ++i) {
     const SolidVertex& a = floor[static_cast<std::size_t>(i)];
     const SolidVertex& b = floor[static_cast<std::size_t>((i + 1) % arena.sides)];
@@ -86,10 +86,10 @@ void add_grains(DrawList& out, const State& s, const std::vector<int>& ids,
 }
 
 void add_contacts(DrawList& out, const State& s, const analysis::Analysis& a,
-                  const std::vector<int>& ids, const WorldView& view) {
+                  const std::vector<int>& ids, const WorldView& view, float min_line_px) {
   std::vector<char> shown(s.grains.size(), 0);
   for (int i : ids) shown[static_cast<std::size_t>(i)] = 1;
-  const float hw = static_cast<float>(std::clamp(0.045 * view.px_per_d, 0.6, 1.8));
+  const float hw = std::max(static_cast<float>(std::clamp(0.045 * view.px_per_d, 0.6, 1.8)), 0.5f * min_line_px);
   const Rgba ink = with_alpha(palette::ink(), 0.85f);
   for (auto [i, j] : a.graph.edges) {
     if (!shown[static_cast<std::size_t>(i)] || !shown[static_cast<std::size_t>(j)]) continue;
@@ -103,6 +103,15 @@ void add_contacts(DrawList& out, const State& s, const analysis::Analysis& a,
 
 }  // namespace
 
+std::vector<std::string> text_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1)
+    lines.push_back(text.substr(start, nl - start));
+  if (start < text.size()) lines.push_back(text.substr(start));
+  return lines;
+}
+
 float cell_text_px(const Rect& cell, double font_scale) {
   return static_cast<float>(std::max(11.0, 0.026 * std::min(cell.w, cell.h)) * font_scale);
 }
@@ -110,7 +119,7 @@ float cell_text_px(const Rect& cell, double font_scale) {
 WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analysis::Analysis* a,
                     const RenderOptions& o, const Rect& cell) {
   if (o.contacts && !a) throw std::invalid_argument("the contact overlay needs an Analysis");
-  const float text_px = cell_text_px(cell, o.font_scale);
+  const float text_px = std::max(cell_text_px(cell, o.font_scale), o.min_text_px);
   const float margin = std::max(4.0f, 0.03f * std::min(cell.w, cell.h));
 
   // Title band at the top.
@@ -120,11 +129,21 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
   float title_band = 0;
   if (!o.title.empty()) title_band = std::round(fonts.line_height(title));
 
+  // A caption of several lines (one broken to fit a small cell) is set in a band beneath the
+  // world, across the cell; a caption of one line takes the bottom-right corner.
+  TextStyle caption;
+  caption.size_px = text_px;
+  caption.color = palette::muted_ink();
+  caption.align = Align::Right;
+  const std::vector<std::string> caption_lines = text_lines(o.caption);
+  const float caption_band =
+      caption_lines.size() > 1 ? std::round(static_cast<float>(caption_lines.size()) * fonts.line_height(caption)) : 0;
+
   // What is shown: the window or the whole arena (wall included).
   double cx_d = 0, cy_d = 0, half_d = s.arena.circumradius_d + 0.15;
   if (o.window) cx_d = o.window->center_x_d, cy_d = o.window->center_y_d, half_d = o.window->half_extent_d;
   const Rect avail{cell.x + margin, cell.y + margin + title_band, cell.w - 2 * margin,
-                   cell.h - 2 * margin - title_band};
+                   cell.h - 2 * margin - title_band - caption_band};
   WorldView view = fit_view(avail, cx_d, cy_d, half_d);
 
   // Corner boxes: legend top right, scale bar bottom left, caption bottom right.
@@ -137,12 +156,8 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
     if (!o.title.empty() && fonts.measure(o.title, title) + legend.w + 3 * margin > cell.w) legend_y += title_band;
     corners.push_back({cell.right() - margin - legend.w, legend_y, legend.w, legend.h});
   }
-  TextStyle caption;
-  caption.size_px = text_px;
-  caption.color = palette::muted_ink();
-  caption.align = Align::Right;
-  if (!o.caption.empty()) {
-    const float w = fonts.measure(o.caption, caption), h = fonts.line_height(caption);
+  if (caption_lines.size() == 1) {
+    const float w = fonts.measure(caption_lines[0], caption), h = fonts.line_height(caption);
     corners.push_back({cell.right() - margin - w, cell.bottom() - margin - h, w, h});
   }
   // Shrink the view until the arena's circle clears every corner box.
@@ -162,7 +177,7 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
 
   // The world is clipped to the available box (a zoomed window cuts grains at its edge).
   out.set_clip(o.window ? avail : cell);
-  if (o.arena) add_arena(out, s.arena, view);
+  if (o.arena) add_arena(out, s.arena, view, o.min_line_px);
   const std::vector<int> ids = visible_grains(s, o);
   const std::vector<Rgba> fills = grain_fill_colors(s, a, o);
   // Marks need a disk of at least 5 px radius to be read.
@@ -171,7 +186,7 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
   const bool any_marks = marks.signs || marks.headings;
   add_grains(out, s, ids, fills, o.contacts ? Marks{} : marks, false, view);
   if (o.contacts) {
-    add_contacts(out, s, *a, ids, view);
+    add_contacts(out, s, *a, ids, view, o.min_line_px);
     if (any_marks) add_grains(out, s, ids, fills, marks, true, view);
   }
   out.reset_clip();
@@ -179,7 +194,13 @@ WorldView add_scene(DrawList& out, FontAtlas& fonts, const State& s, const analy
   if (!o.title.empty())
     fonts.add_text(out, o.title, cell.x + margin, cell.y + margin + fonts.cap_height(title), title);
   if (o.legend) add_legend(&out, fonts, s, a, o, cell.right() - margin - legend.w, legend_y, text_px);
-  if (!o.caption.empty()) fonts.add_text(out, o.caption, cell.right() - margin, cell.bottom() - margin, caption);
+  // One line bottom right; several centred beneath the world, the last at the bottom.
+  if (caption_lines.size() > 1) caption.align = Align::Center;
+  const float caption_x = caption_lines.size() > 1 ? static_cast<float>(view.center_x_px) : cell.right() - margin;
+  for (std::size_t k = 0; k < caption_lines.size(); ++k)
+    fonts.add_text(out, caption_lines[k], caption_x,
+                   cell.bottom() - margin - static_cast<float>(caption_lines.size() - 1 - k) * fonts.line_height(caption),
+                   caption);
   if (o.scale_bar) add_scale_bar(&out, fonts, view.px_per_d, cell.x + margin, cell.bottom() - margin, text_px);
   return view;
 }

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "render/legend.hpp"
+#include "render/page/text_fit.hpp"
 #include "render/scene_layout.hpp"
 #include "scene/geometry.hpp"
 
@@ -39,7 +40,8 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
   const int cols = std::max(1, std::min(spec.columns, static_cast<int>(items.size())));
   const int rows = (static_cast<int>(items.size()) + cols - 1) / cols;
   const float cell = static_cast<float>(spec.cell_px);
-  const float label_px = page_label_px(spec.cell_px, spec.cell_options.font_scale);
+  const float min_text = spec.cell_options.min_text_px;  // at print size; 0: none
+  const float label_px = std::max(page_label_px(spec.cell_px, spec.cell_options.font_scale), min_text);
   const float pad = std::round(0.8f * label_px);
   TextStyle title;
   title.size_px = 1.35f * label_px;
@@ -50,24 +52,21 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
   caption.face = FontFace::Bold;
   caption.align = Align::Center;
   TextStyle detail;
-  detail.size_px = 0.85f * label_px;
+  detail.size_px = std::max(0.85f * label_px, min_text);
   detail.color = palette::muted_ink();
   detail.align = Align::Center;
 
-  // Detail lines: the most any item has.
-  auto lines_of = [](const std::string& text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1)
-      lines.push_back(text.substr(start, nl - start));
-    if (start < text.size()) lines.push_back(text.substr(start));
-    return lines;
-  };
-  std::size_t detail_lines = 0;
+  // Captions and detail lines broken to fit their cell; the most lines any item has.
+  const float fit_w = 0.95f * cell;
+  std::vector<std::vector<std::string>> caption_lines, detail_lines;
+  std::size_t most_captions = 1, most_details = 0;
   // The key beneath the grid shows each type in the shapes the clusters drawn have.
   State shapes_drawn;
   for (const GalleryItem& it : items) {
-    detail_lines = std::max(detail_lines, lines_of(it.detail).size());
+    caption_lines.push_back(wrap_text(fonts, it.caption, caption, fit_w));
+    detail_lines.push_back(wrap_text(fonts, it.detail, detail, fit_w));
+    most_captions = std::max(most_captions, caption_lines.back().size());
+    most_details = std::max(most_details, detail_lines.back().size());
     if (!it.state || !it.analysis || it.cluster < 0) continue;
     if (static_cast<std::size_t>(it.cluster) >= it.analysis->clusters.size())
       throw InputError("gallery: an item names cluster " + std::to_string(it.cluster) + " of " +
@@ -77,8 +76,8 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
   }
   if (shapes_drawn.grains.empty()) throw InputError("gallery: no clusters to show");
   const float title_h = spec.title.empty() ? 0.0f : std::round(fonts.line_height(title) + pad);
-  const float caption_h = std::round(fonts.line_height(caption) +
-                                     static_cast<float>(detail_lines) * fonts.line_height(detail) + 0.5f * pad);
+  const float caption_h = std::round(static_cast<float>(most_captions) * fonts.line_height(caption) +
+                                     static_cast<float>(most_details) * fonts.line_height(detail) + 0.5f * pad);
   const float pitch_x = cell + pad, pitch_y = cell + caption_h + pad;
   RenderOptions key = spec.cell_options;
   const float key_text = detail.size_px;
@@ -94,10 +93,15 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
     const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
     const Rect box{pad + c * pitch_x, pad + title_h + r * pitch_y, cell, cell};
     out.add_rect(box, palette::arena_floor());
-    const float base = box.bottom() + 0.4f * pad + fonts.cap_height(caption);
-    fonts.add_text(out, it.caption, box.x + 0.5f * cell, base, caption);
+    float base = box.bottom() + 0.4f * pad + fonts.cap_height(caption);
+    for (std::size_t l = 0; l < caption_lines[k].size(); ++l)
+      fonts.add_text(out, caption_lines[k][l], box.x + 0.5f * cell, base += (l ? fonts.line_height(caption) : 0), caption);
     if (!it.state || !it.analysis || it.cluster < 0) {  // none found: the cell says so
-      fonts.add_text(out, it.detail, box.x + 0.5f * cell, box.y + 0.5f * cell, detail);
+      float y = box.y + 0.5f * cell;
+      for (const std::string& line : detail_lines[k]) {
+        fonts.add_text(out, line, box.x + 0.5f * cell, y, detail);
+        y += fonts.line_height(detail);
+      }
       continue;
     }
     const analysis::Cluster& cl = it.analysis->clusters[static_cast<std::size_t>(it.cluster)];
@@ -111,7 +115,7 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
     o.window = cluster_window(*it.state, cl);  // each cluster zoomed to its cell
     add_scene(out, fonts, *it.state, it.analysis, o, box);
     float y = base;
-    for (const std::string& line : lines_of(it.detail))
+    for (const std::string& line : detail_lines[k])
       fonts.add_text(out, line, box.x + 0.5f * cell, y += fonts.line_height(detail), detail);
   }
   add_legend(&out, fonts, shapes_drawn, nullptr, key, pad, pad + title_h + rows * pitch_y, key_text, false);

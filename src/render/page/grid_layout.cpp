@@ -6,12 +6,13 @@
 
 #include "core/error.hpp"
 #include "render/legend.hpp"
+#include "render/page/text_fit.hpp"
 #include "render/scene_layout.hpp"
 
 namespace mg::render {
 namespace {
 constexpr float kFill = 0.9f;       // the most of a cell's width a label or caption takes
-constexpr float kMinTextPx = 8.0f;  // labels shrink to fit their cell, not below this
+constexpr float kMinTextPx = 8.0f;  // labels shrink to fit their cell, not below this (nor below min_text_px)
 }  // namespace
 
 float page_label_px(int cell_px, double font_scale) {
@@ -25,7 +26,9 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
     throw InputError("panel: " + std::to_string(cells.size()) + " cells for " + std::to_string(rows) +
                      " rows x " + std::to_string(cols) + " columns");
   const float cell = static_cast<float>(spec.cell_px);
-  const float label_px = page_label_px(spec.cell_px, spec.cell_options.font_scale);
+  const float min_text = std::max(kMinTextPx, spec.cell_options.min_text_px);
+  const float label_px =
+      std::max(page_label_px(spec.cell_px, spec.cell_options.font_scale), spec.cell_options.min_text_px);
   const float pad = std::round(0.6f * label_px);
 
   TextStyle title;
@@ -38,7 +41,7 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
   // Column labels as long as "base friction = coulomb" shrink to fit their cells.
   float widest = 0;
   for (const auto& l : spec.column_labels) widest = std::max(widest, fonts.measure(l, col_style));
-  if (widest > kFill * cell) col_style.size_px = std::max(kMinTextPx, label_px * kFill * cell / widest);
+  if (widest > kFill * cell) col_style.size_px = std::max(min_text, label_px * kFill * cell / widest);
   TextStyle row_style;
   row_style.size_px = 1.1f * label_px;
   row_style.face = FontFace::Bold;
@@ -50,7 +53,7 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
   const float title_h = spec.title.empty() ? 0.0f : std::round(fonts.line_height(title) + pad);
   const float col_h = std::round(fonts.line_height(col_style) + 0.3f * pad);
   const float top = std::round(pad + title_h + col_h);
-  const float legend_text = 0.85f * label_px;
+  const float legend_text = std::max(0.85f * label_px, spec.cell_options.min_text_px);
   RenderOptions key = spec.cell_options;
   // The shared key shows each type in the shapes it has in some cell: a grain of each
   // (type, shape) that occurs, from all cells (a disks-only panel shows no triangles).
@@ -98,12 +101,17 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
       RenderOptions o = cell_options;
       o.caption = pc.caption;
       o.font_scale = cell_options.font_scale * spec.cell_caption_scale;
-      // A caption wider than its cell (small cells of a large grid) is set smaller to fit.
+      // A caption wider than its cell (small cells of a large grid) is set smaller to fit,
+      // and broken into lines when it is still too wide at the smallest size.
       TextStyle caption;
-      caption.size_px = cell_text_px(box, o.font_scale);
+      caption.size_px = std::max(cell_text_px(box, o.font_scale), o.min_text_px);  // as add_scene sets it
       const float caption_w = fonts.measure(o.caption, caption);
-      if (caption_w > kFill * cell)
-        o.font_scale *= std::max(kMinTextPx / caption.size_px, kFill * cell / caption_w);
+      if (caption_w > kFill * cell) {
+        const float shrink = std::max(min_text / caption.size_px, kFill * cell / caption_w);
+        o.font_scale *= shrink;
+        caption.size_px = std::max(cell_text_px(box, o.font_scale), o.min_text_px);
+        o.caption = joined_lines(wrap_text(fonts, o.caption, caption, kFill * cell));
+      }
       const WorldView v = add_scene(out, fonts, *pc.state, pc.analysis, o, box);
       px_per_d = v.px_per_d;
     }

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/print_width.hpp"
 #include "render/page/picture_file.hpp"
 
 namespace mg::render {
@@ -51,6 +53,27 @@ std::pair<int, int> parse_size(const std::string& text) {
       w < 16 || h < 16 || w > 16384 || h > 16384)
     throw InputError("--size '" + text + "': expected WxH with 16 <= W, H <= 16384, e.g. 1920x1080");
   return {w, h};
+}
+
+std::pair<int, int> print_canvas_size(const std::string& width_text, double width_cm, double dpi, double aspect) {
+  const double w = std::round(width_cm / kCmPerInch * dpi), h = std::round(w * aspect);
+  if (w < 16 || h < 16 || w > 16384 || h > 16384) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.0fx%.0f px at %g dpi; a picture is 16 to 16384 px a side (change --dpi)", w, h, dpi);
+    throw InputError("--width " + excerpt(width_text) + ": " + buf);
+  }
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+double print_resolution(const std::string& size_text, int width_px, const std::string& width_text, double width_cm) {
+  const double dpi = width_px / (width_cm / kCmPerInch);
+  if (dpi < kPtPerInch) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.0f dpi at --width %s; must be >= 72 dpi, where 7-pt text is 7 px (a larger size)",
+                  dpi, excerpt(width_text).c_str());
+    throw InputError("--size '" + size_text + "': " + buf);
+  }
+  return dpi;
 }
 
 void check_msaa(int msaa) {

@@ -25,6 +25,15 @@ void check_picture_output(const std::filesystem::path& out, const std::string& o
 // "WxH" -> (W, H), each 16..16384; InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
 
+// The canvas of a picture printed `width_cm` wide at `dpi` (pixels per inch), `aspect`
+// (height / width) times as high; InputError "--width <width_text>: ..." when a side would
+// leave parse_size's 16..16384.
+std::pair<int, int> print_canvas_size(const std::string& width_text, double width_cm, double dpi, double aspect);
+
+// The resolution of a canvas `width_px` wide printed `width_cm` wide (--size with --width);
+// InputError "--size <size_text>: ..." under 72 dpi, where 7-pt text is under 7 pixels.
+double print_resolution(const std::string& size_text, int width_px, const std::string& width_text, double width_cm);
+
 // Samples per pixel: 1, 2, 4, 8 or 16; InputError otherwise.
 void check_msaa(int msaa);
 

@@ -2,12 +2,17 @@
 
 #include "core/error.hpp"
 #include "render/page/picture_file.hpp"
+#include "render/page/print_fit.hpp"
 #include "render/scene_layout.hpp"
 
 namespace mg::render {
 
 namespace {
 DrawList state_list(Renderer& renderer, const State& s, const analysis::Analysis& a, const StatePicture& p) {
+  if (p.print && p.dpi > 0)
+    return print_state(renderer.fonts(), s, &a, p.options, p.width, p.height,
+                       PrintSize{p.width / p.dpi * kCmPerInch, p.dpi})
+        .list;
   DrawList list;
   add_scene(list, renderer.fonts(), s, &a, p.options,
             Rect{0, 0, static_cast<float>(p.width), static_cast<float>(p.height)});

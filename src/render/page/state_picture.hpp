@@ -29,6 +29,9 @@ struct StatePicture {
   int width = 1600, height = 1200;  // pixels (PDF/SVG: points at 72 dpi, or pixels / dpi inches)
   double dpi = 0;             // > 0: PNG pHYs, the PDF/SVG page size; 0: none
   bool transparent = false;   // keep the alpha of a transparent background (options.background)
+  // At print size (render/page/print_fit.hpp; needs dpi): every text at least 7 pt and every
+  // line at least 0.5 pt at dpi (`magrains render --width`).
+  bool print = false;
 };
 
 // A renderer of `msaa` samples whose canvas of width x height is made now: a size GL cannot
