@@ -92,8 +92,12 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                                         : fs::path(a->aggregate).parent_path() / "series.png";
       const sweep::PlotFormat format = sweep::plot_format(out.string());
       const std::string title = fs::path(a->aggregate).parent_path().filename().string() + ": measured over time";
+      // The kinetic energy in F_w d, with the g of the run's config.toml beside the series
+      // (in J when there is none).
+      const fs::path config = fs::path(a->aggregate).parent_path() / "config.toml";
+      const double fw_d = fs::is_regular_file(config) ? sweep::fw_d_J(load_config_file(config.string())) : 0.0;
       sweep::render_with_gnuplot(out, format, [&](const std::string& data, const std::string& name) {
-        return sweep::series_figure(table, title, format, data, name, width_cm);
+        return sweep::series_figure(table, title, format, data, name, width_cm, fw_d);
       });
       std::fprintf(stderr, "magrains: wrote %s\n", out.string().c_str());
       exit_code = 0;

@@ -8,6 +8,7 @@
 #include "run/run_folder.hpp"
 #include "sweep/csv_table.hpp"
 #include "sweep/results_table.hpp"
+#include "sweep/series_figure.hpp"
 
 namespace mg::sweep {
 namespace fs = std::filesystem;
@@ -73,18 +74,22 @@ std::string series_aggregate_csv(const std::vector<RunRecord>& records) {
   std::ostringstream os;
   os << point_header(extras) << ",point_hash,t_s,n,n_running";
   for (const char* m : kSeriesMetrics) os << "," << m << "_mean," << m << "_sd," << m << "_se";
-  os << "\n";
+  os << ",kinetic_energy_fwd_mean,kinetic_energy_fwd_sd,kinetic_energy_fwd_se\n";
   for (const auto& g : groups_of(records)) {
     std::vector<RunSeries> runs;
     for (const RunRecord* r : g)
       if (r->stop_reason != "unstable")
         if (auto s = read_run_series(r->dir)) runs.push_back(std::move(*s));
     const std::string point = point_cells(*g.front(), extras) + "," + csv_cell(g.front()->group_hash) + ",";
+    // The kinetic energy in F_w d too, the unit of the progress line and the stop rule: the
+    // runs of a point share their scene but the seed, so one F_w d scales all three figures.
+    const double fw_d = fw_d_J(load_config_file((g.front()->dir / "config.toml").string()));
     for (const SeriesPointRow& row : aggregate_series(runs)) {
       os << point << csv_number(row.t_s) << "," << row.n << "," << row.n_running;
       for (const SampleStats& s : row.stats)
         os << "," << csv_number(s.mean) << "," << csv_number(s.sd) << "," << csv_number(s.se);
-      os << "\n";
+      const SampleStats& e = row.stats[kKineticEnergy];
+      os << "," << csv_number(e.mean / fw_d) << "," << csv_number(e.sd / fw_d) << "," << csv_number(e.se / fw_d) << "\n";
     }
   }
   return os.str();

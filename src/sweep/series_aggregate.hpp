@@ -20,6 +20,7 @@ namespace mg::sweep {
 inline constexpr std::array<const char*, 7> kSeriesMetrics = {
     "kinetic_energy_J", "k1_mean", "k_mean", "clusters", "monomers", "largest_cluster", "monomer_fraction"};
 using SeriesValues = std::array<double, kSeriesMetrics.size()>;
+inline constexpr std::size_t kKineticEnergy = 0;  // kinetic_energy_J's place in kSeriesMetrics
 
 // One run's series: times (s, ascending as written) and the metrics at each.
 struct RunSeries {
@@ -43,7 +44,8 @@ struct SeriesPointRow {
 std::vector<SeriesPointRow> aggregate_series(const std::vector<RunSeries>& runs);
 
 // series_aggregate.csv: per point (the point columns of aggregate.csv, then point_hash) and
-// grid time: t_s, n, n_running, and <metric>_mean, _sd, _se for each of kSeriesMetrics.
+// grid time: t_s, n, n_running, and <metric>_mean, _sd, _se for each of kSeriesMetrics, then
+// kinetic_energy_fwd_mean, _sd, _se: the kinetic energy in F_w d (the point's config.toml).
 // `records` sorted (sort_records); unstable runs are left out, as in aggregate.csv.
 std::string series_aggregate_csv(const std::vector<RunRecord>& records);
 

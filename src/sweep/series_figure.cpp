@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/number_text.hpp"
+#include "core/units.hpp"
 #include "sweep/plot_style.hpp"
 
 namespace mg::sweep {
@@ -18,19 +20,24 @@ std::string quoted(const std::string& s) { return gnuplot_string(s); }
 
 }  // namespace
 
+double fw_d_J(const SceneConfig& config) { return config.weight_N() * units::kD_m; }
+
 bool is_series_table(const CsvTable& t) { return !t.header.empty() && t.header.front() == "t_s"; }
 
 GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFormat format,
-                            const std::string& data_name, const std::string& out_name, double width_cm) {
+                            const std::string& data_name, const std::string& out_name, double width_cm,
+                            double fw_d_joules) {
   const int c_t = t.column("t_s"), c_e = t.column("kinetic_energy_J"), c_k1 = t.column("k1_mean"),
             c_k = t.column("k_mean"), c_cl = t.column("clusters"), c_mo = t.column("monomers"),
             c_big = t.column("largest_cluster");
   if (t.rows.empty()) throw InputError(t.source + ": no rows to plot");
   std::ostringstream data;
-  data << "# magrains time series: t_s k1_mean k_mean clusters monomers largest_cluster kinetic_energy_J\n";
+  const bool in_fwd = fw_d_joules > 0;
+  data << "# magrains time series: t_s k1_mean k_mean clusters monomers largest_cluster "
+       << (in_fwd ? "kinetic_energy_fwd (F_w d = m g d)" : "kinetic_energy_J") << "\n";
   char buf[256];
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const double e = t.number(r, c_e);
+    const double e = t.number(r, c_e) / (in_fwd ? fw_d_joules : 1.0);
     std::snprintf(buf, sizeof buf, "%.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", t.number(r, c_t), t.number(r, c_k1),
                   t.number(r, c_k), t.number(r, c_cl), t.number(r, c_mo), t.number(r, c_big),
                   e > 0 ? e : std::nan(""));  // log scale: a resting start is left out
@@ -53,7 +60,8 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
     << "plot " << line(4, 0, "clusters") << ", \\\n     " << line(5, 1, "monomers") << "\n"
     << "set title 'Largest cluster'\nset ylabel 'grains'\nset key off\n"
     << "plot " << line(6, 0, "largest cluster") << "\n"
-    << "set title 'Kinetic energy'\nset ylabel 'E_{kin} (J)'\nset logscale y\nset format y '10^{%L}'\n"
+    << "set title 'Kinetic energy'\nset ylabel " << quoted(in_fwd ? "E_{kin} (F_w d)" : "E_{kin} (J)")
+    << "\nset logscale y\nset format y '10^{%L}'\n"
     << "plot " << line(7, 0, "kinetic energy") << "\n"
     << "unset multiplot\n";
   return {data.str(), s.str(), grid.page};
@@ -72,13 +80,18 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
   static const Panel panels[] = {{"k1_mean", "Mean contacts of a type-1 grain ⟨k_1⟩", "⟨k_1⟩", false},
                                  {"clusters", "Clusters of two or more", "count", false},
                                  {"largest_cluster", "Largest cluster", "grains", false},
-                                 {"kinetic_energy_J", "Kinetic energy", "E_{kin} (J)", true}};
+                                 {"kinetic_energy_fwd", "Kinetic energy", "E_{kin} (F_w d)", true}};
   const int c_point = t.column("point"), c_hash = t.column("point_hash"), c_mix = t.column("mixture"),
             c_mu = t.column("dipole_ratio"), c_phi = t.column("mix_ratio"), c_t = t.column("t_s"), c_n = t.column("n");
   const std::string spread_name = options.band == Band::Sd ? "sd" : "se";
   std::vector<std::array<int, 2>> cols;  // per panel: mean and spread column
-  for (const Panel& p : panels)
-    cols.push_back({t.column(std::string(p.metric) + "_mean"), t.column(std::string(p.metric) + "_" + spread_name)});
+  const Panel energy_in_joules{"kinetic_energy_J", "Kinetic energy", "E_{kin} (J)", true};
+  // A table written before the F_w d columns: the energy in joules.
+  const bool joules = !t.has_column("kinetic_energy_fwd_mean");
+  const auto panel = [&](std::size_t p) -> const Panel& { return p == 3 && joules ? energy_in_joules : panels[p]; };
+  for (std::size_t p = 0; p < std::size(panels); ++p)
+    cols.push_back({t.column(std::string(panel(p).metric) + "_mean"),
+                    t.column(std::string(panel(p).metric) + "_" + spread_name)});
   if (t.rows.empty()) throw InputError(t.source + ": no rows to plot");
   const auto extras = extra_columns(t);
 
@@ -120,7 +133,7 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
         const double half = spread && std::isfinite(w) ? w : 0.0;
         double v[3] = {mean, mean - half, mean + half};
         for (double x : v) {
-          std::snprintf(buf, sizeof buf, " %.6g", panels[p].log && !(x > 0) ? std::nan("") : x);
+          std::snprintf(buf, sizeof buf, " %.6g", panel(p).log && !(x > 0) ? std::nan("") : x);
           data << buf;
         }
       }
@@ -142,9 +155,9 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
     << quoted("Measured over time: mean of " + seeds + " seeds per point (" + spread_text + ")") << "\n"
     << "set grid\nset xlabel 't (s)'\nset style fill transparent solid 0.15 noborder\n";
   for (std::size_t p = 0; p < cols.size(); ++p) {
-    s << "set title " << quoted(panels[p].title) << "\nset ylabel " << quoted(panels[p].ylabel) << "\n"
+    s << "set title " << quoted(panel(p).title) << "\nset ylabel " << quoted(panel(p).ylabel) << "\n"
       << (p == 0 ? "set key bottom right opaque\n" : "set key off\n");
-    if (panels[p].log) s << "set logscale y\nset format y '10^{%L}'\n";
+    if (panel(p).log) s << "set logscale y\nset format y '10^{%L}'\n";
     const int m = 2 + 3 * static_cast<int>(p);
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const std::size_t r0 = curves[k].front();

@@ -157,7 +157,7 @@ SERIES = ["kinetic_energy_J", "k1_mean", "k_mean", "clusters", "monomers", "larg
 def check_series(out, by_point):
     """series_aggregate.csv against the runs' own series.csv, recomputed here."""
     header = POINT_COLS + ["point_hash", "t_s", "n", "n_running"] + [
-        f"{m}_{x}" for m in SERIES for x in ("mean", "sd", "se")]
+        f"{m}_{x}" for m in SERIES + ["kinetic_energy_fwd"] for x in ("mean", "sd", "se")]
     table = read(out / "series_aggregate.csv", header)
     for point, runs in by_point.items():
         series = []
@@ -165,6 +165,10 @@ def check_series(out, by_point):
             with open(out / r["run"] / "series.csv", newline="") as f:
                 series.append([{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)])
         grid = sorted({row["t_s"] for s in series for row in s})
+        # F_w d of the point, J: its first run's final kinetic energy in J (the last row of its
+        # series.csv) over the same in F_w d (summary.json).
+        summary = json.loads((out / runs[0]["run"] / "summary.json").read_text())
+        fw_d = series[0][-1]["kinetic_energy_J"] / summary["final_kinetic_energy_fwd"]
         mine = [row for row in table if row["point"] == point]
         if [float(row["t_s"]) for row in mine] != grid:
             fail(f"series_aggregate.csv {point}: times {[row['t_s'] for row in mine]}, the runs' union {grid}")
@@ -179,6 +183,11 @@ def check_series(out, by_point):
                 close(row[f"{m}_mean"], statistics.fmean(values), f"{w}: {m}_mean", scale)
                 close(row[f"{m}_sd"], sd, f"{w}: {m}_sd", scale)
                 close(row[f"{m}_se"], sd / math.sqrt(len(values)), f"{w}: {m}_se", scale)
+            for x in ("mean", "sd", "se"):  # the kinetic energy in F_w d: the same figures over F_w d
+                got, want = float(row[f"kinetic_energy_fwd_{x}"]), float(row[f"kinetic_energy_J_{x}"]) / fw_d
+                # fw_d is known to series.csv's 6 digits
+                if not (math.isnan(got) and math.isnan(want)) and not math.isclose(got, want, rel_tol=1e-5, abs_tol=1e-12):
+                    fail(f"{w}: kinetic_energy_fwd_{x} is {got}, kinetic_energy_J_{x} / F_w d is {want}")
     if sorted({row["point"] for row in table}) != sorted(by_point):
         fail("series_aggregate.csv: not every point has a series")
     return len(table)

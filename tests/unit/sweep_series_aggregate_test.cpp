@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "sweep/csv_table.hpp"
 #include "sweep/series_aggregate.hpp"
 #include "sweep/series_figure.hpp"
@@ -136,6 +137,33 @@ TEST(SweepSeriesAggregate, FigureHasOneBlockPerPointAndItsBand) {
   EXPECT_NE(f.data.find("\n0 1 -1 3 1 -1 3 1 -1 3 1 nan 3\n"), std::string::npos) << f.data;
   o.band = Band::Se;
   EXPECT_NE(series_aggregate_figure(t, o, "d.dat", "f.png").data.find("\n0 1 0.5 1.5 "), std::string::npos);
+  // A table written before the kinetic_energy_fwd columns: the energy in J, said so.
+  EXPECT_NE(f.script.find("E_{kin} (J)"), std::string::npos);
+}
+
+// The kinetic energy in F_w d, the unit of the progress line and the stop rule: from the
+// kinetic_energy_fwd columns of series_aggregate.csv (not the J ones), and for a run's
+// series.csv from the J column over the run's F_w d.
+TEST(SweepSeriesAggregate, KineticEnergyIsDrawnInFwd) {
+  std::string text = "point,mixture,dipole_ratio,mix_ratio,point_hash,t_s,n,n_running";
+  for (const char* m : kSeriesMetrics) text += std::string(",") + m + "_mean," + m + "_sd," + m + "_se";
+  text += ",kinetic_energy_fwd_mean,kinetic_energy_fwd_sd,kinetic_energy_fwd_se\n";
+  text += "DD_mu5_phi1,DD,5,1,h1,0,3,3";
+  for (std::size_t m = 0; m < kSeriesMetrics.size(); ++m) text += ",1,2,0.5";
+  text += ",7,0.5,0.25\n";
+  Figure3Options o;
+  const GnuplotFigure f = series_aggregate_figure(parse_csv(text, "series_aggregate.csv"), o, "d.dat", "f.png");
+  EXPECT_NE(f.script.find("E_{kin} (F_w d)"), std::string::npos);
+  EXPECT_EQ(f.script.find("(J)"), std::string::npos);
+  EXPECT_NE(f.data.find(" 7 6.75 7.25\n"), std::string::npos) << f.data;  // mean, mean -+ se of the F_w d columns
+
+  const CsvTable run = parse_csv("t_s,kinetic_energy_J,k1_mean,k_mean,clusters,monomers,largest_cluster\n"
+                                 "0,6,1,1,0,0,1\n", "series.csv");
+  const GnuplotFigure g = series_figure(run, "r", PlotFormat::Png, "d.dat", "f.png", kPageWidth_cm, 2.0);
+  EXPECT_NE(g.script.find("E_{kin} (F_w d)"), std::string::npos);
+  EXPECT_NE(g.data.find(" 3\n"), std::string::npos) << g.data;  // 6 J at F_w d = 2 J
+  mg::SceneConfig c;
+  EXPECT_DOUBLE_EQ(fw_d_J(c), c.weight_N() * mg::units::kD_m);
 }
 
 }  // namespace
