@@ -42,7 +42,7 @@ ENTRIES = [
     ("the panel at mu_1/mu_2 = 5 (12 runs)", ["panel-mu5.png"], None,
      ["panel", "{repo}/configs/panels/fig2.toml", "--out", "{out}/panel-mu5.png", "--runs", "{work}/fig2"]),
     ("the gallery of the panels' runs", ["gallery.png"], None,
-     ["gallery", "{work}/fig1/*", "{work}/fig2/*", "--out", "{out}/gallery.png"]),
+     ["gallery", "{work}/fig1/*", "{work}/fig2/*", "--width", "page", "--out", "{out}/gallery.png"]),
     ("the movie of the default scene and its poster", ["assembly.mp4", "assembly-poster.png"], None,
      ["movie", "--color", "cluster", "--out", "{out}/assembly.mp4", "--poster", "{out}/assembly-poster.png"]),
     ("the four mixtures over time", ["series-mu5.png", "series-mu5.dat", "series-mu5.png.gp"], "out/series-mu5",
