@@ -45,16 +45,26 @@ for i, ratio in enumerate(RATIOS):
         k1[i, j] = last.analysis["mean_degree_type1"]
     print(f"mu_1/mu_2 = {ratio:g}: <k_1> = {k1[i].mean():.2f} over {len(SEEDS)} seeds")
 
+# %% [markdown]
+# Drawn in the project's style (docs/figures.md): DD in black with filled circles and a solid
+# line, the band mean ± 1 standard error of the mean over the seeds (said in the heading), and
+# a journal column's width (8.5 cm) with every text at least 7 pt (9 pt, the ticks too).
+
 # %%
-fig, ax = plt.subplots(figsize=(5, 3.5))
+plt.rcParams.update({"font.family": "DejaVu Sans", "font.size": 9, "axes.titlesize": 9, "legend.fontsize": 8})
+fig, ax = plt.subplots(figsize=(8.5 / 2.54, 6.5 / 2.54))
 mean = k1.mean(axis=1)
 se = k1.std(axis=1, ddof=1) / np.sqrt(len(SEEDS))
-ax.errorbar(RATIOS, mean, yerr=se, marker="o", capsize=3)
-ax.set_xlabel("$\\mu_1/\\mu_2$")
-ax.set_ylabel("$\\langle k_1 \\rangle$")
-ax.set_title(f"DD, N = {SCENE['scene.n_grains']}, {len(SEEDS)} seeds")
-fig.tight_layout()
-fig.savefig(OUT / "k1-vs-dipole-ratio.png", dpi=100)
+ax.fill_between(RATIOS, mean - se, mean + se, color="#000000", alpha=0.15, linewidth=0,
+                label="± 1 standard error of the mean")
+ax.plot(RATIOS, mean, color="#000000", marker="o", markersize=4, linestyle="-", linewidth=1.5, label="mean")
+ax.grid(True, linewidth=0.5, color="#c8c8c8")
+ax.set_xlabel("μ₁/μ₂")  # Unicode subscripts, full size (mathtext would set them at 6.3 pt)
+ax.set_ylabel("⟨k₁⟩")
+ax.set_title(f"DD (disk + disk), N = {SCENE['scene.n_grains']}, {len(SEEDS)} seeds")
+fig.legend(loc="lower center", ncol=2, frameon=False)  # the key below the plot, never over the data
+fig.tight_layout(rect=(0, 0.1, 1, 1))
+fig.savefig(OUT / "k1-vs-dipole-ratio.png", dpi=300)
 
 # %% [markdown]
 # The last final state (mu_1/mu_2 = 5), drawn by the same renderer as `magrains render`,
