@@ -51,9 +51,11 @@ ENTRIES = [
 ]
 # Files of media/ that are inputs or results of sweeps, not remade by a command here.
 INPUTS = ["fig3-aggregate.csv", "fig3-authors-aggregate.csv", "cluster-sizes-aggregate.csv",
-          "cluster-sizes-authors-aggregate.csv", "series-mu5-series-aggregate.csv", "calib-period-aggregate.csv", "fig3-authors-claims.csv", "fig3-clean-claims.csv",
-          "calib-aggregate.csv", "authors-program-runs.csv", "authors-preset-results.csv",
-          "authors-program-box2d24-wall.csv", "polygon-skin-aggregate.csv", "panel-calib-period.png"]
+          "cluster-sizes-authors-aggregate.csv", "series-mu5-series-aggregate.csv", "calib-period-aggregate.csv",
+          "fig3-authors-claims.csv", "fig3-clean-claims.csv", "calib-aggregate.csv", "authors-program-runs.csv",
+          "authors-preset-results.csv", "authors-program-box2d24-wall.csv", "polygon-skin-aggregate.csv",
+          "panel-calib-period.png", "authors-program-p5-runs.csv", "authors-p5-lean-results.csv",
+          "authors-p5-preset-results.csv", "p-scan-claims.csv", "authors-p5-dd-claims.csv"]
 
 
 def fail(msg):
