@@ -23,9 +23,10 @@ std::string scene_title(const SceneConfig& c) {
 }
 
 std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed) {
-  const int clusters = analysis::cluster_counts(a).clusters;
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "⟨k₁⟩ = %.2f · %d clusters · seed %llu", a.mean_degree_type1, clusters,
+  const analysis::ClusterCounts n = analysis::cluster_counts(a);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "⟨k₁⟩ = %.2f · %d cluster%s, %d monomer%s · seed %llu", a.mean_degree_type1,
+                n.clusters, n.clusters == 1 ? "" : "s", n.monomers, n.monomers == 1 ? "" : "s",
                 static_cast<unsigned long long>(seed));
   return buf;
 }

@@ -14,8 +14,8 @@ namespace mg::render {
 std::string scene_title(const SceneConfig& c);
 // "t = 123 s"
 std::string time_caption(const State& s);
-// A state's figures for a cell caption: "⟨k₁⟩ = 3.29 · 40 clusters · seed 1" (clusters of
-// two or more grains, as the cluster legend counts them).
+// A state's figures for a cell caption: "⟨k₁⟩ = 3.29 · 40 clusters, 13 monomers · seed 1"
+// (clusters of two or more grains, as the cluster legend counts them, and the monomers apart).
 std::string figures_caption(const analysis::Analysis& a, std::uint64_t seed);
 
 }  // namespace mg::render

@@ -10,16 +10,10 @@
 #include "core/error.hpp"
 #include "core/number_text.hpp"
 #include "core/units.hpp"
+#include "sweep/figure_layout.hpp"
 #include "sweep/plot_style.hpp"
 
 namespace mg::sweep {
-namespace {
-
-std::string quoted(const std::string& s) { return gnuplot_string(s); }
-
-
-}  // namespace
-
 double fw_d_J(const SceneConfig& config) { return config.weight_N() * units::kD_m; }
 
 bool is_series_table(const CsvTable& t) { return !t.header.empty() && t.header.front() == "t_s"; }
@@ -43,16 +37,16 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
                   e > 0 ? e : std::nan(""));  // log scale: a resting start is left out
     data << buf;
   }
-  const std::string d = quoted(data_name);
+  const std::string d = gnuplot_string(data_name);
   auto line = [&](int column, int series, const std::string& key) {
     return d + " using 1:" + std::to_string(column) + " with linespoints lw 1.5 ps 0.35 " +
-           gnuplot_style(level_style(series, 2)) + " title " + quoted(key);
+           gnuplot_style(level_style(series, 2)) + " title " + gnuplot_string(key);
   };
   const PanelGrid grid = panel_grid(width_cm, 4, 2, 0.7);
   std::ostringstream s;
   s << "# magrains plot: time series of one run (regenerate the figure with `gnuplot <this file>`)\n"
-    << terminal_line(format, grid.page) << "set output " << quoted(out_name) << "\n"
-    << "set multiplot layout " << grid.rows << "," << grid.columns << " title " << quoted(title) << "\n"
+    << terminal_line(format, grid.page) << "set output " << gnuplot_string(out_name) << "\n"
+    << "set multiplot layout " << grid.rows << "," << grid.columns << " title " << gnuplot_string(title) << "\n"
     << "set grid\nset xlabel 't (s)'\nset key bottom right opaque\n"
     << "set title 'Mean contacts per grain'\nset ylabel 'contacts'\n"
     << "plot " << line(2, 0, "⟨k_1⟩") << ", \\\n     " << line(3, 1, "⟨k⟩") << "\n"
@@ -60,7 +54,7 @@ GnuplotFigure series_figure(const CsvTable& t, const std::string& title, PlotFor
     << "plot " << line(4, 0, "clusters") << ", \\\n     " << line(5, 1, "monomers") << "\n"
     << "set title 'Largest cluster'\nset ylabel 'grains'\nset key off\n"
     << "plot " << line(6, 0, "largest cluster") << "\n"
-    << "set title 'Kinetic energy'\nset ylabel " << quoted(in_fwd ? "E_{kin} (F_w d)" : "E_{kin} (J)")
+    << "set title 'Kinetic energy'\nset ylabel " << gnuplot_string(in_fwd ? "E_{kin} (F_w d)" : "E_{kin} (J)")
     << "\nset logscale y\nset format y '10^{%L}'\n"
     << "plot " << line(7, 0, "kinetic energy") << "\n"
     << "unset multiplot\n";
@@ -103,6 +97,10 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
     if (!same) curves.emplace_back();
     curves.back().push_back(r);
   }
+  // Curves in the paper's order of mixtures (docs/figures.md), the table's order within one.
+  std::stable_sort(curves.begin(), curves.end(), [&](const auto& a, const auto& b) {
+    return mixture_rank(t.rows[a.front()][c_mix]) < mixture_rank(t.rows[b.front()][c_mix]);
+  });
   bool one_mixture = true;
   int n_min = 1 << 30, n_max = 0;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -116,14 +114,33 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
   data << "# magrains time series over seeds: per point, t_s then for <k_1>, clusters, largest cluster and kinetic "
           "energy: mean, mean - "
        << spread_name << ", mean + " << spread_name << "\n";
+  // A curve's words: its mixture, mu_1/mu_2, phi_1/phi_2 and extra axes. What all curves share
+  // is said once, as the key's title, so that each entry is short enough to sit abreast.
+  std::vector<std::vector<std::string>> parts;
+  for (const auto& rows : curves) {
+    const std::size_t r0 = rows.front();
+    parts.push_back({mixture_label(t.rows[r0][c_mix]), "μ_{1}/μ_{2} = " + ratio_text(t.number(r0, c_mu)),
+                     "φ_{1}/φ_{2} = " + ratio_text(t.number(r0, c_phi))});
+    if (!extras.empty()) parts.back().push_back(extras_label(t, r0, extras));
+  }
+  std::vector<bool> shared(parts.front().size(), true);
+  for (const auto& p : parts)
+    for (std::size_t i = 0; i < p.size(); ++i) shared[i] = shared[i] && p[i] == parts.front()[i];
+  // One curve, or curves alike in every word: the mixture still names each entry.
+  if (curves.size() == 1 || std::all_of(shared.begin(), shared.end(), [](bool b) { return b; })) shared[0] = false;
+  std::string key_title;
   std::vector<std::string> titles;
+  for (const auto& p : parts) {
+    std::string title;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!shared[i]) title += (title.empty() ? "" : ", ") + p[i];
+    titles.push_back(literal(title));
+  }
+  for (std::size_t i = 0; i < shared.size(); ++i)
+    if (shared[i]) key_title += (key_title.empty() ? "" : ", ") + parts.front()[i];
   char buf[64];
   for (const auto& rows : curves) {
     const std::size_t r0 = rows.front();
-    std::string title = mixture_label(t.rows[r0][c_mix]) + ", μ_{1}/μ_{2} = " + t.rows[r0][c_mu] +
-                        ", φ_{1}/φ_{2} = " + ratio_text(t.number(r0, c_phi));
-    if (!extras.empty()) title += ", " + extras_label(t, r0, extras);
-    titles.push_back(literal(title));
     data << "# " << t.rows[r0][c_point] << "\n";
     for (std::size_t r : rows) {
       std::snprintf(buf, sizeof buf, "%.6g", t.number(r, c_t));
@@ -142,27 +159,38 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
     data << "\n\n";
   }
 
-  const std::string d = quoted(data_name);
+  const std::string d = gnuplot_string(data_name);
   const std::string spread_text = !spread ? "means only"
                                   : std::string(options.spread == Spread::Band ? "shaded" : "bars") +
                                         (options.band == Band::Sd ? ": ± 1 sd over seeds" : ": ± 1 standard error of the mean");
   const std::string seeds = n_min == n_max ? std::to_string(n_min) : std::to_string(n_min) + "-" + std::to_string(n_max);
-  const PanelGrid grid = panel_grid(options.width_cm, 4, 2, 0.7);
+  // Four panels, two abreast, and one key for the figure below them (figure_layout.hpp): a
+  // key inside a panel covered its curves and was cut at the page's edge.
+  const FigureLayout layout(options.width_cm, static_cast<int>(cols.size()), 2, 0.7,
+                            "Measured over time: mean of " + seeds + " seeds per point (" + spread_text + ")",
+                            static_cast<int>(curves.size()), !key_title.empty());
+  std::vector<KeyEntry> key;
   std::ostringstream s;
   s << "# magrains plot: time series of sweep points over their seeds (regenerate with `gnuplot <this file>`)\n"
-    << terminal_line(options.format, grid.page) << "set output " << quoted(out_name) << "\n"
-    << "set multiplot layout " << grid.rows << "," << grid.columns << " title "
-    << quoted("Measured over time: mean of " + seeds + " seeds per point (" + spread_text + ")") << "\n"
-    << "set grid\nset xlabel 't (s)'\nset style fill transparent solid 0.15 noborder\n";
+    << terminal_line(options.format, layout.page()) << "set output " << gnuplot_string(out_name) << "\n"
+    << "set multiplot title " << layout.heading() << "\n"
+    << "set grid\nset key off\nset style fill transparent solid 0.15 noborder\n";
   for (std::size_t p = 0; p < cols.size(); ++p) {
-    s << "set title " << quoted(panel(p).title) << "\nset ylabel " << quoted(panel(p).ylabel) << "\n"
-      << (p == 0 ? "set key bottom right opaque\n" : "set key off\n");
-    if (panel(p).log) s << "set logscale y\nset format y '10^{%L}'\n";
+    // Each panel its own quantity, so each its own y label.
+    s << layout.place(static_cast<int>(p), "'t (s)'", gnuplot_string(panel(p).ylabel)) << "set ylabel "
+      << gnuplot_string(panel(p).ylabel) << "\nset title " << gnuplot_string(panel(p).title) << "\n"
+      << (panel(p).log ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\nset format y '% h'\n");
     const int m = 2 + 3 * static_cast<int>(p);
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const std::size_t r0 = curves[k].front();
       const SeriesStyle style = one_mixture ? level_style(static_cast<int>(k), static_cast<int>(curves.size()))
                                             : mixture_style(t.rows[r0][c_mix]);
+      if (p == 0) {
+        KeyEntry entry;
+        entry.title = gnuplot_string(titles[k]);
+        entry.style = style;
+        key.push_back(entry);
+      }
       const std::string block = d + " index " + std::to_string(k);
       const std::string color = "lc rgb '" + style.color + "'";
       s << (k == 0 ? "plot " : ", \\\n     ");
@@ -171,13 +199,13 @@ GnuplotFigure series_aggregate_figure(const CsvTable& t, const Figure3Options& o
       if (options.spread == Spread::Bars)
         s << block << " using 1:" << m << ":" << m + 1 << ":" << m + 2 << " with yerrorbars " << color
           << " pt " << style.point_type << " ps 0.3 lw 1 notitle, \\\n     ";
-      s << block << " using 1:" << m << " with linespoints pointinterval 20 ps 0.4 lw 1.5 " << gnuplot_style(style) << " title "
-        << quoted(titles[k]);
+      s << block << " using 1:" << m << " with linespoints pointinterval 20 ps 0.4 lw 1.5 " << gnuplot_style(style)
+        << " notitle";
     }
     s << "\n";
   }
-  s << "unset multiplot\n";
-  return {data.str(), s.str(), grid.page};
+  s << layout.key(key, key_title.empty() ? "" : gnuplot_string(literal(key_title))) << "unset multiplot\n";
+  return {data.str(), s.str(), layout.page()};
 }
 
 }  // namespace mg::sweep

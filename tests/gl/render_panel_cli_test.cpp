@@ -63,8 +63,9 @@ TEST(RenderPanelCli, SvgCellsCarryTheirFiguresAndABadFontScaleIsRefused) {
   const fs::path dir = testing::output_dir() / "panel_figures";
   const fs::path grid = reusable_grid(dir, "font_scale = 1.5\n");
   ASSERT_EQ(run_panel({grid.string()}, dir / "panel.svg", dir / "err.txt"), 0) << slurp(dir / "err.txt");
-  // Two grains not touching: <k_1> = 0, no cluster of two or more; seed 3.
-  EXPECT_NE(slurp(dir / "panel.svg").find(">⟨k₁⟩ = 0.00 · 0 clusters · seed 3</text>"), std::string::npos);
+  // Two grains not touching: <k_1> = 0, no cluster of two or more, two monomers; seed 3.
+  EXPECT_NE(slurp(dir / "panel.svg").find(">⟨k₁⟩ = 0.00 · 0 clusters, 2 monomers · seed 3</text>"),
+            std::string::npos);
   const fs::path bad = reusable_grid(dir, "font_scale = 9\n");
   EXPECT_EQ(run_panel({bad.string()}, dir / "bad.png", dir / "err.txt"), 2);
   EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:8: font_scale: must be >= 0.5 and <= 4 (got 9)"), std::string::npos)
@@ -121,7 +122,8 @@ TEST(RenderPanelCli, FromSweepDrawsTheRepresentativeSeedAndListsWhatIsMissing) {
   EXPECT_EQ(run_panel(args, out, err), 3) << slurp(err);
   const std::string said = slurp(err), svg = slurp(out);
   EXPECT_NE(said.find("not run: μ₁/μ₂ = 3 · φ₁/φ₂ = 1, seed 2"), std::string::npos) << said;
-  EXPECT_NE(svg.find(">⟨k₁⟩ = 1.00 · 1 clusters · seed 3</text>"), std::string::npos) << said;
+  // Seed 3: two touching disks, one cluster of two and no monomer.
+  EXPECT_NE(svg.find(">⟨k₁⟩ = 1.00 · 1 cluster, 0 monomers · seed 3</text>"), std::string::npos) << said;
   EXPECT_NE(svg.find("cells: the seed of the median ⟨k₁⟩ of 3</text>"), std::string::npos) << "the title says which seed";
   EXPECT_NE(svg.find(">not run</text>"), std::string::npos);
   EXPECT_NE(svg.find(">μ₁/μ₂ = 3</text>"), std::string::npos);

@@ -47,7 +47,7 @@ State chains(int n, double x0, double y0) {
     Grain g;
     g.x_d = x0 + (k % 4) * 1.0 + (k / 4 % 3) * 6.0;
     g.y_d = y0 + (k / 12) * 5.0 + (k / 4 % 3) * 1.5;
-    g.shape = k % 5 == 0 ? Shape::Triangle : Shape::Disk;
+    g.shape = k % 5 == 0 ? Shape::triangle() : Shape::disk();
     g.type = k % 2 ? 2 : 1;
     g.mu = g.type == 1 ? 1.0 : -1.0;
     g.angle_rad = 0.3 * k;

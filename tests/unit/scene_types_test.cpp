@@ -88,7 +88,7 @@ TEST(GrainTypes, TypesTablesAreRead) {
 
 // The resolved TOML reads back to an equal config, and writes the same text again.
 TEST(GrainTypes, ResolvedTomlRoundTrips) {
-  for (const std::string text :
+  for (const std::string& text :
        {std::string(kSquaresAndDisks),
         std::string("[scene]\npacking_fraction = 0.2\n[[types]]\nfraction = 0.5\nsides = 6\ncircumradius_d = 0.7\n"
                     "[[types]]\nfraction = 0.5\nvertices = [[0, 0], [1, 0], [1, 0.5], [0, 0.5]]\n"),
