@@ -854,7 +854,7 @@ try 2 "rz_other/$point/final.xyz: --reanalyse: not the run's final state (got fi
 cp -r sw_done rz_old
 python3 -c "import json,sys; p=sys.argv[1]; j=json.load(open(p)); del j['files']; open(p,'w').write(json.dumps(j))" "rz_old/$point/summary.json"
 printf '20\nnot a state\n0 type1 x\n' > "rz_old/$point/final.xyz"
-try 2 "rz_old/$point/final.xyz:2: Properties=" "collect --reanalyse: an unreadable final.xyz in a folder of a version before the manifest" collect rz_old --out rz_tables --reanalyse
+try 2 "rz_old/$point/final.xyz:2: the comment line has no Properties=" "collect --reanalyse: an unreadable final.xyz in a folder of a version before the manifest" collect rz_old --out rz_tables --reanalyse
 cp -r rz_old rz_count; { echo 2; sed -n 2,4p "sw_done/$point/final.xyz"; } > "rz_count/$point/final.xyz"
 try 2 "rz_count/$point/final.xyz: --reanalyse: grain count is not summary.json's n_grains = 20 (got 2)" "collect --reanalyse: a final.xyz of 2 grains for a run of 20 (no manifest to tell)" collect rz_count --out rz_tables --reanalyse
 

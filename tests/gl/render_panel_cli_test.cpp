@@ -63,9 +63,12 @@ TEST(RenderPanelCli, SvgCellsCarryTheirFiguresAndABadFontScaleIsRefused) {
   const fs::path dir = testing::output_dir() / "panel_figures";
   const fs::path grid = reusable_grid(dir, "font_scale = 1.5\n");
   ASSERT_EQ(run_panel({grid.string()}, dir / "panel.svg", dir / "err.txt"), 0) << slurp(dir / "err.txt");
-  // Two grains not touching: <k_1> = 0, no cluster of two or more, two monomers; seed 3.
-  EXPECT_NE(slurp(dir / "panel.svg").find(">⟨k₁⟩ = 0.00 · 0 clusters, 2 monomers · seed 3</text>"),
-            std::string::npos);
+  // Two grains not touching: <k_1> = 0, no cluster of two or more, two monomers; seed 3 (the
+  // caption may be broken at its " · " to fit the 200 px cell).
+  const std::string svg = slurp(dir / "panel.svg");
+  EXPECT_NE(svg.find("⟨k₁⟩ = 0.00"), std::string::npos) << svg;
+  EXPECT_NE(svg.find("0 clusters, 2 monomers"), std::string::npos);
+  EXPECT_NE(svg.find("seed 3</text>"), std::string::npos);
   const fs::path bad = reusable_grid(dir, "font_scale = 9\n");
   EXPECT_EQ(run_panel({bad.string()}, dir / "bad.png", dir / "err.txt"), 2);
   EXPECT_NE(slurp(dir / "err.txt").find("grid.toml:8: font_scale: must be >= 0.5 and <= 4 (got 9)"), std::string::npos)

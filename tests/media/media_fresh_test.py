@@ -2,9 +2,10 @@
 """media/ is what the current build makes: scripts/remake-media.py remakes every entry made
 from committed inputs into a scratch folder (the figures of the sweeps from their committed
 tables, the panels, gallery, movie and poster re-simulated), and each file must match the
-committed one: pictures within the tolerances of `magrains check` (image_diff), the plotted
-data (.dat) and gnuplot scripts (.gp) byte for byte. The movie itself is not compared (its
-bytes depend on the libx264 build); its poster, its last frame, is. A failure names each file
+committed one: pictures within the tolerances of `magrains check` (image_diff), the movie's
+first, quarter and last frames as decoded the same way (its bytes depend on the libx264
+build, what a viewer sees does not), the plotted data (.dat) and gnuplot scripts (.gp) byte
+for byte. A failure names each file
 that fell behind and says how to remake media/.
 usage: media_fresh_test.py MAGRAINS IMAGE_DIFF SOURCE_DIR"""
 import filecmp
@@ -29,13 +30,12 @@ with tempfile.TemporaryDirectory(prefix="media-fresh-") as out:
     for name, files, _ in remake.ENTRIES:
         for f in files:
             made, committed = os.path.join(out, f), os.path.join(source, "media", f)
-            if f.endswith(".mp4"):
-                continue
             checked += 1
             if not os.path.isfile(committed):
                 stale.append(f"{f}: not committed")
-            elif f.endswith(".png"):
-                d = subprocess.run([image_diff, made, committed], capture_output=True, text=True)
+            elif f.endswith(".png") or f.endswith(".mp4"):
+                movie = ["--mp4"] if f.endswith(".mp4") else []
+                d = subprocess.run([image_diff] + movie + [made, committed], capture_output=True, text=True)
                 if d.returncode != 0:
                     stale.append(f"{f}: {d.stdout.strip() or d.stderr.strip()}")
             elif not filecmp.cmp(made, committed, shallow=False):

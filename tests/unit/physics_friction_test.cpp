@@ -8,6 +8,7 @@
 using namespace mg;
 using mg::testing::bare_scene;
 using mg::testing::grain;
+using mg::testing::step_until_first_grain_rests;
 
 namespace {
 constexpr double kNu = 0.5;
@@ -22,12 +23,7 @@ Slide slide(const Shape& shape, double v0) {
   c.mixture = shape == Shape::disk() ? "DD" : "TT";
   c.grains = {grain(1, 0, 0, v0, 0)};
   physics::Simulation sim(c, initial_state(c));
-  while (sim.state().step < 100000) {
-    sim.step();
-    const Grain& g = sim.state().grains[0];
-    if (std::hypot(g.vx_dps, g.vy_dps) < 1e-9) break;
-  }
-  const Grain& g = sim.state().grains[0];
+  const Grain& g = step_until_first_grain_rests(sim);
   return {std::hypot(g.x_d, g.y_d), sim.state().time_s};
 }
 }  // namespace

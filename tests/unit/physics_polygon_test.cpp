@@ -9,6 +9,7 @@
 #include "physics_support.hpp"
 
 using namespace mg;
+using mg::testing::step_until_first_grain_rests;
 
 namespace {
 constexpr double kNu = 0.5;
@@ -35,12 +36,7 @@ TEST(PolygonPhysics, SlidingPolygonStopsAfterV0SquaredOver2NuG) {
        {"sides = 4", "sides = 6\ndiameter_d = 1.5", "vertices = [[0, 0], [1, 0], [1.2, 0.6], [0, 0.8]]"}) {
     const SceneConfig c = typed_scene("[[types]]\n" + shape + "\n", grain(1, 0, 0, v0, 0.3));
     physics::Simulation sim(c, initial_state(c));
-    while (sim.state().step < 100000) {
-      sim.step();
-      const Grain& g = sim.state().grains[0];
-      if (std::hypot(g.vx_dps, g.vy_dps) < 1e-9) break;
-    }
-    const Grain& g = sim.state().grains[0];
+    const Grain& g = step_until_first_grain_rests(sim);
     const double expected = v0 * v0 / (2 * kA);
     EXPECT_NEAR(std::hypot(g.x_d, g.y_d), expected, 0.01 * expected) << shape;
     EXPECT_NEAR(sim.state().time_s, v0 / kA, 0.01 * v0 / kA) << shape;

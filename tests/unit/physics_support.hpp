@@ -2,6 +2,9 @@
 // Scenes for physics tests: a few explicit grains on a wide platform, nothing switched on
 // that the test does not ask for.
 
+#include <cmath>
+#include <cstdint>
+
 #include "physics/simulation.hpp"
 #include "scene/config.hpp"
 #include "scene/placement.hpp"
@@ -25,6 +28,17 @@ inline GrainSpec grain(int type, double x, double y, double vx = 0, double vy = 
   GrainSpec g;
   g.type = type, g.x_d = x, g.y_d = y, g.vx_dps = vx, g.vy_dps = vy, g.omega_radps = omega, g.angle_rad = angle;
   return g;
+}
+
+// Steps until the first grain is at rest (speed below 1e-9 d/s) or `max_steps` have passed;
+// returns that grain.
+inline const Grain& step_until_first_grain_rests(physics::Simulation& sim, std::int64_t max_steps = 100000) {
+  while (sim.state().step < max_steps) {
+    sim.step();
+    const Grain& g = sim.state().grains[0];
+    if (std::hypot(g.vx_dps, g.vy_dps) < 1e-9) break;
+  }
+  return sim.state().grains[0];
 }
 
 }  // namespace mg::testing

@@ -130,7 +130,7 @@ TEST(SweepSeriesAggregate, FigureHasOneBlockPerPointAndItsBand) {
   };
   EXPECT_EQ(count(f.data, "\n\n\n"), 2);  // two blocks, each ended by two blank lines
   EXPECT_EQ(count(f.script, "filledcurves"), 8);
-  EXPECT_EQ(count(f.script, "set logscale y"), 1);
+  EXPECT_EQ(count(f.script, "\nset logscale y"), 1);  // one log axis (the others unset it)
   EXPECT_NE(f.script.find("± 1 sd over seeds"), std::string::npos);
   // Rows: t, then mean, mean - sd, mean + sd per panel: 1 -1 3 on a linear axis; on the
   // log axis (the last three) the edge -1 is NaN.
