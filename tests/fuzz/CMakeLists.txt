@@ -20,7 +20,7 @@ set(FUZZ_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/core/fnv_hash.cpp ${CMAKE_SOURCE_DIR}/src/core/number_text.cpp
   ${CMAKE_SOURCE_DIR}/src/core/text_file.cpp ${CMAKE_SOURCE_DIR}/src/core/toml_file.cpp ${CMAKE_SOURCE_DIR}/src/core/toml_schema.cpp
   ${CMAKE_SOURCE_DIR}/src/scene/geometry.cpp ${CMAKE_SOURCE_DIR}/src/scene/limits.cpp ${CMAKE_SOURCE_DIR}/src/scene/state.cpp
-  ${FUZZ_EMBED_CPP})
+  ${CMAKE_SOURCE_DIR}/src/scene/shape.cpp ${FUZZ_EMBED_CPP})
 set(FUZZ_FLAGS -O1 -gline-tables-only -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 function(magrains_fuzzer name)
@@ -31,9 +31,10 @@ function(magrains_fuzzer name)
   target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
 endfunction()
 
-magrains_fuzzer(fuzz_config ${CMAKE_SOURCE_DIR}/src/scene/config.cpp)
+magrains_fuzzer(fuzz_config ${CMAKE_SOURCE_DIR}/src/scene/config.cpp ${CMAKE_SOURCE_DIR}/src/scene/grain_types.cpp)
 magrains_fuzzer(fuzz_xyz ${CMAKE_SOURCE_DIR}/src/io/xyz.cpp)
 magrains_fuzzer(fuzz_sweep ${CMAKE_SOURCE_DIR}/src/sweep/sweep_spec.cpp ${CMAKE_SOURCE_DIR}/src/sweep/sweep_points.cpp
                 ${CMAKE_SOURCE_DIR}/src/run/config_hash.cpp ${CMAKE_SOURCE_DIR}/src/scene/config.cpp
+                ${CMAKE_SOURCE_DIR}/src/scene/grain_types.cpp
                 ${CMAKE_SOURCE_DIR}/src/scene/placement.cpp ${CMAKE_SOURCE_DIR}/src/core/rng.cpp)
 add_custom_target(fuzzers DEPENDS fuzz_config fuzz_xyz fuzz_sweep)
