@@ -111,7 +111,7 @@ TEST(SweepSeriesAggregate, FigureHasOneBlockPerPointAndItsBand) {
   std::string text = "point,mixture,dipole_ratio,mix_ratio,point_hash,t_s,n,n_running";
   for (const char* m : kSeriesMetrics) text += std::string(",") + m + "_mean," + m + "_sd," + m + "_se";
   text += "\n";
-  for (const char* p : {"DD_mu5_phi1,DD,5,1,h1", "TD_mu5_phi1,TD,5,1,h2"})
+  for (const char* p : {"TD_mu5_phi1,TD,5,1,h2", "DD_mu5_phi1,DD,5,1,h1"})  // TD first: sorted to the paper's order
     for (int k = 0; k < 3; ++k) {
       text += std::string(p) + "," + std::to_string(0.1 * k) + ",3,3";
       for (std::size_t m = 0; m < kSeriesMetrics.size(); ++m) text += ",1,2,0.5";  // mean 1, sd 2, se 0.5
@@ -131,6 +131,10 @@ TEST(SweepSeriesAggregate, FigureHasOneBlockPerPointAndItsBand) {
   EXPECT_EQ(count(f.data, "\n\n\n"), 2);  // two blocks, each ended by two blank lines
   EXPECT_EQ(count(f.script, "filledcurves"), 8);
   EXPECT_EQ(count(f.script, "\nset logscale y"), 1);  // one log axis (the others unset it)
+  // DD and TD at the same mu_1/mu_2 = 5, phi_1/phi_2 = 1: what they share is the key's title,
+  // once; each entry names its mixture alone, in the paper's order (DD before TD).
+  EXPECT_EQ(count(f.script, "set key title 'μ_{1}/μ_{2} = 5, φ_{1}/φ_{2} = 1'"), 1) << f.script;
+  EXPECT_LT(f.script.find("title 'DD (disk + disk)'"), f.script.find("title 'TD (triangle + disk)'"));
   EXPECT_NE(f.script.find("± 1 sd over seeds"), std::string::npos);
   // Rows: t, then mean, mean - sd, mean + sd per panel: 1 -1 3 on a linear axis; on the
   // log axis (the last three) the edge -1 is NaN.
