@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cmath>
 #include <limits>
 
@@ -55,15 +56,16 @@ double point_polygon_signed_distance(Vec2 p, const Poly& v) {
 // Separating-axis overlap of two polygons along `axis`: > 0 means the projections overlap
 // by that much, <= 0 that the axis separates them by minus that much.
 double projection_overlap(const Poly& a, const Poly& b, Vec2 axis) {
-  double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
-  for (int i = 0; i < a.n; ++i) {
-    const double d = dot(a.v[static_cast<std::size_t>(i)], axis);
-    amin = std::min(amin, d); amax = std::max(amax, d);
-  }
-  for (int i = 0; i < b.n; ++i) {
-    const double d = dot(b.v[static_cast<std::size_t>(i)], axis);
-    bmin = std::min(bmin, d); bmax = std::max(bmax, d);
-  }
+  auto extent = [&](const Poly& p) {  // [min, max] of the vertices' projections on axis
+    std::pair<double, double> e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (int i = 0; i < p.n; ++i) {
+      const double d = dot(p.v[static_cast<std::size_t>(i)], axis);
+      e = {std::min(e.first, d), std::max(e.second, d)};
+    }
+    return e;
+  };
+  const auto [amin, amax] = extent(a);
+  const auto [bmin, bmax] = extent(b);
   return std::min(amax - bmin, bmax - amin);
 }
 
@@ -72,24 +74,19 @@ double projection_overlap(const Poly& a, const Poly& b, Vec2 axis) {
 // depth of the separating-axis test, which for convex polygons is the minimum translation).
 double polygon_polygon_gap(const Poly& a, const Poly& b) {
   double min_overlap = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < std::max(a.n, b.n); ++i) {
-    if (i < a.n) min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(a, i)));
-    if (i < b.n) min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(b, i)));
-  }
+  for (int i = 0; i < a.n; ++i) min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(a, i)));
+  for (int i = 0; i < b.n; ++i) min_overlap = std::min(min_overlap, projection_overlap(a, b, outward_normal(b, i)));
   if (min_overlap > 0) return -min_overlap;
   // Disjoint convex polygons: the closest pair involves a vertex of one and an edge of the other.
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < std::max(a.n, b.n); ++i) {
-    for (int j = 0; j < std::max(a.n, b.n); ++j) {
-      if (i < a.n && j < b.n)
-        best = std::min(best, point_segment_distance(a.v[static_cast<std::size_t>(i)], b.v[static_cast<std::size_t>(j)],
-                                                     b.v[static_cast<std::size_t>((j + 1) % b.n)]));
-      if (i < b.n && j < a.n)
-        best = std::min(best, point_segment_distance(b.v[static_cast<std::size_t>(i)], a.v[static_cast<std::size_t>(j)],
-                                                     a.v[static_cast<std::size_t>((j + 1) % a.n)]));
-    }
-  }
-  return best;
+  auto vertex_to_edges = [](const Poly& p, const Poly& q) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < p.n; ++i)
+      for (int j = 0; j < q.n; ++j)
+        best = std::min(best, point_segment_distance(p.v[static_cast<std::size_t>(i)], q.v[static_cast<std::size_t>(j)],
+                                                     q.v[static_cast<std::size_t>((j + 1) % q.n)]));
+    return best;
+  };
+  return std::min(vertex_to_edges(a, b), vertex_to_edges(b, a));
 }
 
 Poly vertices(const Grain& g) {

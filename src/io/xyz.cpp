@@ -130,9 +130,7 @@ std::string g17(double v) { return number_text(v); }
 // The shape column's word: 0 for a disk, the sides of a regular polygon, 100 + n for polygon<n>
 // (vertices in their own columns), -1 for any other word.
 int shape_sides(const std::string& word) {
-  static const char* const kNames[] = {"disk", "", "", "triangle", "square", "pentagon", "hexagon", "heptagon", "octagon"};
-  for (int n = 0; n <= kMaxPolygonVertices; ++n)
-    if (*kNames[n] && word == kNames[n]) return n;
+  if (const int n = sides_of_shape_name(word); n >= 0) return n;
   for (int n = 3; n <= kMaxPolygonVertices; ++n)  // a polygon that is not regular: 100 + its vertex count
     if (word == "polygon" + std::to_string(n)) return 100 + n;
   return -1;
@@ -208,8 +206,7 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
     return InputError(source + ":" + std::to_string(line_no) + ": " + what);
   };
   bool any = false;
-  std::string outside;  // the first grain beyond its arena's wall, said once
-  bool outside_said = false;
+  std::string outside;  // the first grain beyond its arena's wall, said once the file is read
   while (read_line(in, line)) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -344,14 +341,11 @@ void for_each_frame(const std::string& text, const std::string& source, Fn&& on_
       lab.degree.push_back(lay.degree < 0 ? 0 : integer(lay.degree));
       s.grains.push_back(g);
     }
-    if (!outside.empty() && !outside_said) {
-      std::fprintf(stderr, "magrains: warning: %s; read as given\n", one_line(outside).c_str());
-      outside_said = true;
-    }
     on_frame(std::move(s), std::move(lab));
     any = true;
   }
   if (!any) throw InputError(source + ": holds no state (empty file)");
+  if (!outside.empty()) std::fprintf(stderr, "magrains: warning: %s; read as given\n", one_line(outside).c_str());
 }
 
 // A trajectory of 5000 grains saved every step of a long run can be large; the cap only

@@ -42,8 +42,6 @@ Shape shape_of(const TypeSpec& t) {
 namespace grain_types {
 namespace {
 
-const std::vector<std::string> kShapeNames = {"disk",    "triangle", "square", "pentagon",
-                                              "hexagon", "heptagon", "octagon"};
 constexpr limits::Bound kSize_d{0, 100, true};  // diameter_d, circumradius_d
 constexpr double kMinPolygonInradius_d = 0.02;   // twice Box2D's polygon skin (0.01 d)
 constexpr double kMaxPackingFraction = 0.9;      // sum N_i a_i / A, as scene.packing_fraction
@@ -98,9 +96,7 @@ void read_types(SceneConfig& c, const toml::node& n, const AtFn& at, std::vector
         t.fraction = val.number(0, 1, true);
       } else if (name == "shape") {
         one_of_group(shape_key, key, v, "of shape, sides and vertices");
-        const std::string s = val.one_of(kShapeNames);
-        const auto index = std::find(kShapeNames.begin(), kShapeNames.end(), s) - kShapeNames.begin();
-        t.sides = s == "disk" ? 0 : static_cast<int>(index) + 2;  // triangle 3 ... octagon 8
+        t.sides = sides_of_shape_name(val.one_of(regular_shape_names()));
       } else if (name == "sides") {
         one_of_group(shape_key, key, v, "of shape, sides and vertices");
         t.sides = static_cast<int>(val.integer(3, kMaxPolygonVertices));

@@ -122,10 +122,22 @@ Shape Shape::polygon(std::span<const Vec2> v) {
 
 double Shape::equal_area_diameter_d() const { return std::sqrt(4.0 * area_d2_ / kPi); }
 
+const std::vector<std::string>& regular_shape_names() {
+  static const std::vector<std::string> names = {"disk",    "triangle", "square", "pentagon",
+                                                 "hexagon", "heptagon", "octagon"};
+  return names;
+}
+
+int sides_of_shape_name(std::string_view name) {
+  const auto& names = regular_shape_names();
+  const auto k = std::find(names.begin(), names.end(), name) - names.begin();
+  if (k == static_cast<std::ptrdiff_t>(names.size())) return -1;
+  return k == 0 ? 0 : static_cast<int>(k) + 2;  // triangle 3 ... octagon 8
+}
+
 std::string shape_name(const Shape& s) {
-  static const char* const kRegular[] = {"triangle", "square", "pentagon", "hexagon", "heptagon", "octagon"};
-  if (s.is_disk()) return "disk";
-  if (s.is_regular()) return kRegular[s.sides() - 3];
+  if (s.is_disk()) return regular_shape_names().front();
+  if (s.is_regular()) return regular_shape_names()[static_cast<std::size_t>(s.sides() - 2)];
   return "polygon" + std::to_string(s.sides());
 }
 

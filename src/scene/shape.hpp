@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/units.hpp"
 
@@ -69,6 +70,11 @@ class Shape {
 // "disk", "triangle", "square", "pentagon", "hexagon", "heptagon", "octagon" (regular), or
 // "polygon<n>" for any other polygon of n vertices.
 std::string shape_name(const Shape& s);
+// The names of the disk and the regular polygons, in that order ("disk", "triangle", ...,
+// "octagon"): what a [[types]] shape key and an XYZ shape column accept by name.
+const std::vector<std::string>& regular_shape_names();
+// The sides the name of a disk (0) or a regular polygon (3 to 8) stands for; -1 for any other.
+int sides_of_shape_name(std::string_view name);
 
 // What is wrong with a vertex list as a grain outline, or "" when it is a convex polygon of
 // 3..8 distinct vertices wound counter-clockwise with no three in a line.

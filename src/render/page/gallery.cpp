@@ -41,7 +41,7 @@ Canvas layout_gallery(FontAtlas& fonts, const GallerySpec& spec, const std::vect
   const int rows = (static_cast<int>(items.size()) + cols - 1) / cols;
   const float cell = static_cast<float>(spec.cell_px);
   const float min_text = spec.cell_options.min_text_px;  // at print size; 0: none
-  const float label_px = std::max(page_label_px(spec.cell_px, spec.cell_options.font_scale), min_text);
+  const float label_px = page_label_px(spec.cell_px, spec.cell_options);
   const float pad = std::round(0.8f * label_px);
   TextStyle title;
   title.size_px = 1.35f * label_px;

@@ -15,8 +15,10 @@ constexpr float kFill = 0.9f;       // the most of a cell's width a label or cap
 constexpr float kMinTextPx = 8.0f;  // labels shrink to fit their cell, not below this (nor below min_text_px)
 }  // namespace
 
-float page_label_px(int cell_px, double font_scale) {
-  return std::max(12.0f, 0.05f * static_cast<float>(cell_px)) * static_cast<float>(font_scale);
+float page_label_px(int cell_px, const RenderOptions& cell_options) {
+  const float scaled =
+      std::max(12.0f, 0.05f * static_cast<float>(cell_px)) * static_cast<float>(cell_options.font_scale);
+  return std::max(scaled, cell_options.min_text_px);
 }
 
 Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<PanelCell>& cells) {
@@ -27,8 +29,7 @@ Canvas layout_panel(FontAtlas& fonts, const PanelSpec& spec, const std::vector<P
                      " rows x " + std::to_string(cols) + " columns");
   const float cell = static_cast<float>(spec.cell_px);
   const float min_text = std::max(kMinTextPx, spec.cell_options.min_text_px);
-  const float label_px =
-      std::max(page_label_px(spec.cell_px, spec.cell_options.font_scale), spec.cell_options.min_text_px);
+  const float label_px = page_label_px(spec.cell_px, spec.cell_options);
   const float pad = std::round(0.6f * label_px);
 
   TextStyle title;

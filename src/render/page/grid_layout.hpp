@@ -31,8 +31,9 @@ struct PanelCell {
 };
 
 // Text size of a page's labels (panel and gallery): 5 % of a cell's side, at least 12 px,
-// times font_scale; titles are 1.35 times it.
-float page_label_px(int cell_px, double font_scale);
+// times the options' font_scale, and never below their min_text_px (print size); titles are
+// 1.35 times it.
+float page_label_px(int cell_px, const RenderOptions& cell_options);
 
 struct Canvas {
   DrawList list;
